@@ -1,0 +1,428 @@
+//! Common-subexpression sharing. Polynomials are factored Horner-style
+//! (common factors first, then the most frequent symbol) into a hash-consed
+//! arena in the manner of egg: a node is stored once, children always precede
+//! their parents, so equal subexpressions across all outputs of a function are
+//! one node and the temporaries come out in a deterministic topological order.
+
+use crate::poly::{Mono, Poly, Var};
+use std::collections::BTreeMap;
+
+/// Index of a node in a [`Dag`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Id(pub usize);
+
+/// One operation. Commutative operations store their children in order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Node {
+    /// A symbol.
+    Var(Var),
+    /// A non-negative integer constant.
+    Int(i64),
+    /// `1 / x`.
+    Recip(Id),
+    /// `−x`.
+    Neg(Id),
+    /// `x + y`.
+    Add(Id, Id),
+    /// `x − y`.
+    Sub(Id, Id),
+    /// `x · y`.
+    Mul(Id, Id),
+}
+
+/// Arithmetic cost of evaluating some outputs of a [`Dag`], every shared node
+/// counted once.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct OpCount {
+    /// Multiplications.
+    pub mul: usize,
+    /// Additions and subtractions.
+    pub add: usize,
+    /// Negations.
+    pub neg: usize,
+    /// Divisions (reciprocals).
+    pub div: usize,
+    /// Angles whose sine or cosine is needed: one `sin_cos` each.
+    pub sin_cos: usize,
+}
+
+impl OpCount {
+    /// Multiplications + additions + negations.
+    pub fn arithmetic(&self) -> usize {
+        self.mul + self.add + self.neg
+    }
+}
+
+/// A hash-consed expression arena.
+#[derive(Clone, Debug, Default)]
+pub struct Dag {
+    nodes: Vec<Node>,
+    index: BTreeMap<Node, Id>,
+}
+
+/// A node that stands for `−node` when `neg` is set.
+#[derive(Clone, Copy)]
+struct Signed {
+    neg: bool,
+    id: Id,
+}
+
+impl Dag {
+    /// The nodes, children before parents.
+    pub fn nodes(&self) -> &[Node] {
+        &self.nodes
+    }
+
+    /// The node with this id.
+    pub fn node(&self, id: Id) -> Node {
+        self.nodes[id.0]
+    }
+
+    /// Interns a node, returning the existing id for an equal one.
+    pub fn add(&mut self, node: Node) -> Id {
+        let node = match node {
+            Node::Add(a, b) if b < a => Node::Add(b, a),
+            Node::Mul(a, b) if b < a => Node::Mul(b, a),
+            n => n,
+        };
+        if let Some(&id) = self.index.get(&node) {
+            return id;
+        }
+        let id = Id(self.nodes.len());
+        self.nodes.push(node);
+        self.index.insert(node, id);
+        id
+    }
+
+    /// Adds `p`, factored, and returns the node computing it.
+    pub fn poly(&mut self, p: &Poly) -> Id {
+        let s = self.signed(p);
+        if !s.neg {
+            return s.id;
+        }
+        match self.negated(s.id) {
+            Some(id) => id,
+            None => self.add(Node::Neg(s.id)),
+        }
+    }
+
+    /// A node equal to `−id` built without a negation, where one exists:
+    /// `−(a − b) = b − a`, and a product with such a factor.
+    fn negated(&mut self, id: Id) -> Option<Id> {
+        match self.node(id) {
+            Node::Sub(a, b) => Some(self.add(Node::Sub(b, a))),
+            Node::Neg(a) => Some(a),
+            Node::Mul(a, b) => match self.negated(b) {
+                Some(nb) => Some(self.add(Node::Mul(a, nb))),
+                None => self.negated(a).map(|na| self.add(Node::Mul(na, b))),
+            },
+            _ => None,
+        }
+    }
+
+    fn signed(&mut self, p: &Poly) -> Signed {
+        let Some((_, lead)) = p.terms().next() else {
+            return self.plain(Node::Int(0));
+        };
+        if lead < 0 {
+            let s = self.signed(&-p);
+            return Signed { neg: !s.neg, ..s };
+        }
+        let g = p.terms().fold(0, |g, (_, c)| gcd(g, c.abs()));
+        if g > 1 {
+            let inner = scale_down(p, g);
+            let k = self.plain(Node::Int(g));
+            let rest = self.signed(&inner);
+            return self.times(k, rest);
+        }
+        if p.len() == 1 {
+            let (m, _) = p.terms().next().expect("one term");
+            return self.mono(m);
+        }
+        let common = common_factor(p);
+        if common != Mono::ONE {
+            let factor = self.mono(&common);
+            let rest = self.signed(&p.times_mono(&Mono::ONE.over(&common)));
+            return self.times(factor, rest);
+        }
+        match most_frequent_factor(p) {
+            Some(f) => {
+                let (with, without) = split(p, &f);
+                let factor = self.mono(&f);
+                let inner = self.signed(&with.times_mono(&Mono::ONE.over(&f)));
+                let product = self.times(factor, inner);
+                let rest = self.signed(&without);
+                self.plus(product, rest)
+            }
+            None => {
+                let mut terms = p
+                    .terms()
+                    .map(|(m, c)| Poly::term(*m, c))
+                    .collect::<Vec<_>>()
+                    .into_iter();
+                let first = self.signed(&terms.next().expect("two terms"));
+                terms.fold(first, |acc, t| {
+                    let t = self.signed(&t);
+                    self.plus(acc, t)
+                })
+            }
+        }
+    }
+
+    fn plain(&mut self, node: Node) -> Signed {
+        Signed {
+            neg: false,
+            id: self.add(node),
+        }
+    }
+
+    fn times(&mut self, a: Signed, b: Signed) -> Signed {
+        Signed {
+            neg: a.neg != b.neg,
+            id: self.add(Node::Mul(a.id, b.id)),
+        }
+    }
+
+    fn plus(&mut self, a: Signed, b: Signed) -> Signed {
+        match (a.neg, b.neg) {
+            (false, false) => self.plain(Node::Add(a.id, b.id)),
+            (false, true) => self.plain(Node::Sub(a.id, b.id)),
+            (true, false) => self.plain(Node::Sub(b.id, a.id)),
+            (true, true) => Signed {
+                neg: true,
+                id: self.add(Node::Add(a.id, b.id)),
+            },
+        }
+    }
+
+    /// A product of symbols: positive powers first, in symbol order, then the
+    /// reciprocals.
+    fn mono(&mut self, m: &Mono) -> Signed {
+        let mut factors = Vec::new();
+        for (v, e) in m.factors() {
+            let leaf = self.add(Node::Var(v));
+            let f = if e > 0 {
+                leaf
+            } else {
+                self.add(Node::Recip(leaf))
+            };
+            factors.extend(std::iter::repeat_n(f, e.unsigned_abs() as usize));
+        }
+        factors.sort_by_key(|f| matches!(self.node(*f), Node::Recip(_)));
+        let mut it = factors.into_iter();
+        let Some(first) = it.next() else {
+            return self.plain(Node::Int(1));
+        };
+        let id = it.fold(first, |acc, f| self.add(Node::Mul(acc, f)));
+        Signed { neg: false, id }
+    }
+
+    /// The cost of computing `roots`.
+    pub fn count(&self, roots: &[Id]) -> OpCount {
+        let live = self.live(roots);
+        let mut n = OpCount::default();
+        let mut angles = [false; 3];
+        for (i, node) in self.nodes.iter().enumerate() {
+            if !live[i] {
+                continue;
+            }
+            match node {
+                Node::Mul(..) => n.mul += 1,
+                Node::Add(..) | Node::Sub(..) => n.add += 1,
+                Node::Neg(_) => n.neg += 1,
+                Node::Recip(_) => n.div += 1,
+                Node::Var(Var::Sin(k) | Var::Cos(k)) => angles[usize::from(*k)] = true,
+                Node::Var(_) | Node::Int(_) => {}
+            }
+        }
+        n.sin_cos = angles.iter().filter(|a| **a).count();
+        n
+    }
+
+    /// Which nodes `roots` depend on.
+    pub fn live(&self, roots: &[Id]) -> Vec<bool> {
+        let mut live = vec![false; self.nodes.len()];
+        for r in roots {
+            live[r.0] = true;
+        }
+        for i in (0..self.nodes.len()).rev() {
+            if !live[i] {
+                continue;
+            }
+            match self.nodes[i] {
+                Node::Recip(a) | Node::Neg(a) => live[a.0] = true,
+                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => {
+                    live[a.0] = true;
+                    live[b.0] = true;
+                }
+                Node::Var(_) | Node::Int(_) => {}
+            }
+        }
+        live
+    }
+
+    /// Evaluates node `id` with `value` giving each symbol's value.
+    pub fn eval(&self, id: Id, value: &impl Fn(Var) -> f64) -> f64 {
+        match self.node(id) {
+            Node::Var(v) => value(v),
+            Node::Int(k) => k as f64,
+            Node::Recip(a) => 1.0 / self.eval(a, value),
+            Node::Neg(a) => -self.eval(a, value),
+            Node::Add(a, b) => self.eval(a, value) + self.eval(b, value),
+            Node::Sub(a, b) => self.eval(a, value) - self.eval(b, value),
+            Node::Mul(a, b) => self.eval(a, value) * self.eval(b, value),
+        }
+    }
+}
+
+fn gcd(a: i64, b: i64) -> i64 {
+    if b == 0 { a } else { gcd(b, a % b) }
+}
+
+fn scale_down(p: &Poly, g: i64) -> Poly {
+    let mut q = Poly::zero();
+    for (m, c) in p.terms() {
+        q.add_term(*m, c / g);
+    }
+    q
+}
+
+/// The largest monomial dividing every term: per symbol, the smallest positive
+/// power common to all terms, or the reciprocal power common to all.
+fn common_factor(p: &Poly) -> Mono {
+    let mut common = Mono::ONE;
+    for v in Var::all() {
+        let exps: Vec<i8> = p.terms().map(|(m, _)| m.exp(v)).collect();
+        let (lo, hi) = (
+            exps.iter().copied().min().unwrap_or(0),
+            exps.iter().copied().max().unwrap_or(0),
+        );
+        if lo > 0 {
+            common = common.shift(v, lo);
+        } else if hi < 0 {
+            common = common.shift(v, hi);
+        }
+    }
+    common
+}
+
+/// The single symbol (or reciprocal) that occurs in the most terms, if some
+/// occurs in at least two; ties go to the first in symbol order.
+fn most_frequent_factor(p: &Poly) -> Option<Mono> {
+    let mut best: Option<(usize, Mono)> = None;
+    for v in Var::all() {
+        for sign in [1i8, -1] {
+            let n = p.terms().filter(|(m, _)| m.exp(v).signum() == sign).count();
+            if n >= 2 && best.is_none_or(|(b, _)| n > b) {
+                best = Some((n, Mono::ONE.shift(v, sign)));
+            }
+        }
+    }
+    best.map(|(_, m)| m)
+}
+
+/// The terms containing the factor `f` (a single symbol or reciprocal), and
+/// the others.
+fn split(p: &Poly, f: &Mono) -> (Poly, Poly) {
+    let (v, sign) = f.factors().next().expect("a single factor");
+    let (mut with, mut without) = (Poly::zero(), Poly::zero());
+    for (m, c) in p.terms() {
+        if m.exp(v).signum() == sign {
+            with.add_term(*m, c);
+        } else {
+            without.add_term(*m, c);
+        }
+    }
+    (with, without)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(s: &str) -> Poly {
+        s.parse().unwrap()
+    }
+
+    fn value(v: Var) -> f64 {
+        let k = f64::from(v.index()) + 1.0;
+        match v {
+            Var::Sin(_) => 0.3 * k,
+            Var::Cos(_) => -0.7 + 0.1 * k,
+            Var::Rate(_) => 1.5 - k,
+            Var::Accel(_) => 0.25 * k,
+            Var::Omega(_) => 2.0 - 0.5 * k,
+        }
+    }
+
+    #[test]
+    fn dag_evaluates_to_the_polynomial() {
+        for s in [
+            "C1C2",
+            "-S2θ̇1 + θ̇3",
+            "ω1 + (S2S3ω2 + S2C3ω3)/C2",
+            "-2S1C1 - 2S1^2C2 + 3",
+            "-S1 - C1",
+            "C1S3 - S1S2C3",
+            "-(C1S3 - S1S2C3)/C2",
+            "0",
+            "1",
+        ] {
+            let poly = p(s);
+            let mut dag = Dag::default();
+            let id = dag.poly(&poly);
+            let (a, b) = (dag.eval(id, &value), poly.eval(value));
+            assert!((a - b).abs() < 1e-12, "{s}: {a} vs {b}");
+        }
+    }
+
+    #[test]
+    fn shared_subexpressions_are_one_node() {
+        let mut dag = Dag::default();
+        let r1 = dag.poly(&p("(S3ω2 + C3ω3)/C2"));
+        let r3 = dag.poly(&p("ω1 + S2(S3ω2 + C3ω3)/C2"));
+        let count = dag.count(&[r1, r3]);
+        // 1/C2, S3ω2, C3ω3, their sum, its product with 1/C2, that times S2, + ω1.
+        assert_eq!(
+            count,
+            OpCount {
+                mul: 4,
+                add: 2,
+                neg: 0,
+                div: 1,
+                sin_cos: 2
+            }
+        );
+    }
+
+    #[test]
+    fn a_negated_difference_is_the_reversed_difference() {
+        let mut dag = Dag::default();
+        let id = dag.poly(&p("S1S2C3 - C1S3"));
+        assert!(matches!(dag.node(id), Node::Sub(..)));
+        assert_eq!(
+            dag.count(&[id]),
+            OpCount {
+                mul: 3,
+                add: 1,
+                neg: 0,
+                div: 0,
+                sin_cos: 3
+            }
+        );
+        let id = dag.poly(&p("(C1S3 - S1S2C3)/C2"));
+        let neg = dag.poly(&p("(S1S2C3 - C1S3)/C2"));
+        assert_eq!(dag.count(&[neg]).neg, 0);
+        assert_ne!(id, neg);
+    }
+
+    #[test]
+    fn interning_is_deterministic_and_commutative() {
+        let mut dag = Dag::default();
+        let a = dag.add(Node::Var(Var::Sin(0)));
+        let b = dag.add(Node::Var(Var::Cos(0)));
+        assert_eq!(dag.add(Node::Mul(a, b)), dag.add(Node::Mul(b, a)));
+        assert_ne!(dag.add(Node::Sub(a, b)), dag.add(Node::Sub(b, a)));
+        assert_eq!(dag.nodes().len(), 5);
+    }
+}

@@ -1,0 +1,69 @@
+//! Exact time differentiation. Angles depend on time, so `d/dt Sk = Ck θ̇k`,
+//! `d/dt Ck = −Sk θ̇k` and `d/dt θ̇k = θ̈k`; the product (and, for negative
+//! exponents, quotient) rule does the rest.
+
+use crate::poly::{Mono, Poly, Var};
+
+/// The derivative of one symbol, or `None` for the symbols that are not
+/// functions of time here (accelerations and ω components are inputs).
+fn derivative_of(v: Var) -> Option<Poly> {
+    let k = v.index();
+    let rate = Mono::var(Var::Rate(k));
+    match v {
+        Var::Sin(_) => Some(Poly::term(Mono::var(Var::Cos(k)).times(&rate), 1)),
+        Var::Cos(_) => Some(Poly::term(Mono::var(Var::Sin(k)).times(&rate), -1)),
+        Var::Rate(_) => Some(Poly::var(Var::Accel(k))),
+        Var::Accel(_) | Var::Omega(_) => None,
+    }
+}
+
+/// `d/dt p`.
+///
+/// # Panics
+/// If `p` contains accelerations or ω components: their derivatives are not
+/// part of the model, and no stage asks for them.
+pub fn time_derivative(p: &Poly) -> Poly {
+    let mut out = Poly::zero();
+    for (m, c) in p.terms() {
+        for (v, e) in m.factors() {
+            let dv = derivative_of(v)
+                .unwrap_or_else(|| panic!("{v:?} is an input, not a function of time"));
+            let rest = Poly::term(m.shift(v, -1), c * i64::from(e));
+            out = &out + &(&rest * &dv);
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(s: &str) -> Poly {
+        s.parse().unwrap()
+    }
+
+    #[test]
+    fn chain_rule_for_each_symbol() {
+        assert_eq!(time_derivative(&p("S1")), p("C1θ̇1"));
+        assert_eq!(time_derivative(&p("C2")), p("-S2θ̇2"));
+        assert_eq!(time_derivative(&p("θ̇3")), p("θ̈3"));
+        assert_eq!(time_derivative(&p("7")), p("0"));
+    }
+
+    #[test]
+    fn product_and_quotient_rules() {
+        assert_eq!(
+            time_derivative(&p("S1C2θ̇3")),
+            p("C1C2θ̇1θ̇3 - S1S2θ̇2θ̇3 + S1C2θ̈3")
+        );
+        assert_eq!(time_derivative(&p("S1^2")), p("2S1C1θ̇1"));
+        assert_eq!(time_derivative(&p("1/C2")), p("S2θ̇2/C2^2"));
+    }
+
+    #[test]
+    #[should_panic(expected = "is an input")]
+    fn inputs_are_not_differentiated() {
+        time_derivative(&p("ω1"));
+    }
+}

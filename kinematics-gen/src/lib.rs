@@ -1,0 +1,154 @@
+//! The symbolic engine behind `kinematics::seq!`.
+//!
+//! It turns a rotation sequence such as body 3-2-1 into exact closed forms of
+//! every kinematic quantity, then prints them as Rust tokens or as a textbook
+//! table. Nothing here uses floating point: each quantity is a polynomial with
+//! integer coefficients in `Sk = sin θk`, `Ck = cos θk`, the rates θ̇k, the
+//! accelerations θ̈k and the components ωk (see [`Poly`]).
+//!
+//! The pipeline, one module a stage:
+//!
+//! ```text
+//! tokens ─input─▶ SeqInput ─valid─▶ Sequence ─model─▶ [R], ω ─diff─▶ ω̇
+//!                                           └─inverse─▶ θ̇(ω) ─simplify─▶ Kinematics
+//! Kinematics ─cse─▶ Dag ─emit::rust─▶ TokenStream      Kinematics ─emit::text─▶ table
+//! ```
+//!
+//! Conventions, used throughout:
+//! - angles `(θ1, θ2, θ3)` are numbered in order of application;
+//! - `base_to_body` is Kamman's `[R]`: body components = `[R]` · base components;
+//!   `body_to_base` is its transpose, the robotics texts' `ᴺ_B R`;
+//! - ω is the angular velocity of the body relative to the base; `omega_body`
+//!   and `omega_base` are its components along body and base axes, and the
+//!   omega maps `W` satisfy `ω = W(θ) θ̇`.
+//!
+//! ```
+//! use kinematics_gen::{Frame, Sequence};
+//! let k = Sequence::new([3, 2, 1], Frame::Body).unwrap().derive();
+//! assert_eq!(k.omega_body[0].to_string(), "θ̇3 - S2θ̇1");
+//! assert_eq!(k.rates_body[0].to_string(), "(S3ω2 + C3ω3)/C2");
+//! ```
+
+pub mod cse;
+pub mod diff;
+pub mod emit;
+mod fallback;
+pub mod input;
+pub mod inverse;
+pub mod model;
+pub mod parse;
+pub mod poly;
+pub mod quantity;
+pub mod sequence;
+pub mod simplify;
+mod valid;
+
+pub use input::SeqInput;
+pub use poly::{Mono, Poly, PolyMatrix, PolyVector, Var};
+pub use quantity::Quantity;
+pub use sequence::{Frame, Sequence, SequenceError};
+
+use proc_macro2::TokenStream;
+
+/// Every quantity of one sequence, exact and simplified.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Kinematics {
+    /// The sequence these formulas belong to.
+    pub sequence: Sequence,
+    /// Kamman's `[R]`: body components = `[R]` · base components.
+    pub base_to_body: PolyMatrix,
+    /// `W_body` with `ω_body = W_body θ̇`.
+    pub omega_map_body: PolyMatrix,
+    /// `W_base` with `ω_base = W_base θ̇`.
+    pub omega_map_base: PolyMatrix,
+    /// ω along body axes, in θ and θ̇.
+    pub omega_body: PolyVector,
+    /// ω along base axes, in θ and θ̇.
+    pub omega_base: PolyVector,
+    /// `W_body⁻¹`; its entries divide by the singular factor.
+    pub rates_map_body: PolyMatrix,
+    /// `W_base⁻¹`.
+    pub rates_map_base: PolyMatrix,
+    /// θ̇ in θ and the body components ωk.
+    pub rates_body: PolyVector,
+    /// θ̇ in θ and the base components ωk.
+    pub rates_base: PolyVector,
+    /// dω_body/dt in θ, θ̇, θ̈ (the body-frame and base-frame derivatives of ω
+    /// coincide, so this is also the angular acceleration in body components).
+    pub omega_dot_body: PolyVector,
+    /// dω_base/dt in θ, θ̇, θ̈: the angular acceleration in base components.
+    pub omega_dot_base: PolyVector,
+}
+
+impl Sequence {
+    /// Derives every quantity: the matrix from simple rotations, ω from
+    /// `[ω×] = −Ṙ Rᵀ`, the rate maps by exact inversion, ω̇ by exact time
+    /// differentiation, each simplified.
+    pub fn derive(&self) -> Kinematics {
+        let r = model::base_to_body(self);
+        let omega_body = model::omega_body(&r);
+        let omega_base = model::omega_base(&r, &omega_body);
+        let omega_map_body = model::omega_map(&omega_body);
+        let omega_map_base = model::omega_map(&omega_base);
+        let invert = |w: &PolyMatrix| {
+            inverse::invert(w).unwrap_or_else(|| {
+                panic!("the omega map of {self} has a determinant other than ±sin θ2 or ±cos θ2")
+            })
+        };
+        let rates_map_body = invert(&omega_map_body);
+        let rates_map_base = invert(&omega_map_base);
+        let rates = |m: &PolyMatrix| {
+            poly::matvec(m, &poly::symbols(Var::Omega)).map(|e| simplify::simplify(&e))
+        };
+        let omega_dot = |w: &PolyVector| {
+            w.clone()
+                .map(|e| simplify::simplify(&diff::time_derivative(&e)))
+        };
+        Kinematics {
+            sequence: *self,
+            rates_body: rates(&rates_map_body),
+            rates_base: rates(&rates_map_base),
+            omega_dot_body: omega_dot(&omega_body),
+            omega_dot_base: omega_dot(&omega_base),
+            base_to_body: r.map(|row| row.map(|e| simplify::simplify(&e))),
+            omega_map_body,
+            omega_map_base,
+            rates_map_body,
+            rates_map_base,
+            omega_body,
+            omega_base,
+        }
+    }
+}
+
+impl Kinematics {
+    /// `[R]ᵀ`, the body-to-base matrix (columns: body axes in base components).
+    pub fn body_to_base(&self) -> PolyMatrix {
+        poly::transpose(&self.base_to_body)
+    }
+
+    /// The textbook table of every quantity.
+    pub fn table(&self) -> String {
+        emit::text::table(self)
+    }
+}
+
+/// Expands a parsed `seq!` invocation: validates it, derives the formulas and
+/// emits the Rust items, or a spanned error.
+pub fn expand(input: &SeqInput) -> syn::Result<TokenStream> {
+    let seq = valid::check(input)?;
+    Ok(match &input.item {
+        Some(head) => emit::rust::item(head, &seq.derive()),
+        None => emit::rust::path(&seq),
+    })
+}
+
+/// The whole macro on tokens: parse, expand, and on error emit the error
+/// together with a stand-in of the right shape, so that one mistake in a spec
+/// gives one error rather than a cascade at every use.
+pub fn seq(tokens: TokenStream) -> TokenStream {
+    let form = input::form(tokens.clone());
+    syn::parse2::<SeqInput>(tokens)
+        .and_then(|input| expand(&input))
+        .unwrap_or_else(|e| fallback::expand(&form, e))
+}

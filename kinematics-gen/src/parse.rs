@@ -1,0 +1,240 @@
+//! Reads polynomials written in the textbook notation that [`crate::emit::text`]
+//! prints, so tests and tools can state formulas as the references print them
+//! (`C1S2C3 + S1S3`, `(S3ω2 + C3ω3)/C2`) and compare them canonically.
+//!
+//! Grammar: sums and differences of products; a product is factors written
+//! side by side or joined by `*` and `/`; a factor is an integer, a symbol, or a
+//! parenthesised sum, optionally raised to `^n`. Symbols are `S1`..`S3`,
+//! `C1`..`C3` (either case), `θ̇1` or `d1` (rates), `θ̈1` or `dd1`
+//! (accelerations), and `ω1` or `w1`. Division is by products of symbols only.
+
+use crate::poly::{Mono, Poly, Var};
+use std::str::FromStr;
+
+/// Why a formula could not be read: the message and the character offset.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ParseError {
+    /// What was expected.
+    pub message: String,
+    /// Byte offset into the input where reading stopped.
+    pub offset: usize,
+}
+
+impl std::fmt::Display for ParseError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} at byte {}", self.message, self.offset)
+    }
+}
+
+impl std::error::Error for ParseError {}
+
+impl FromStr for Poly {
+    type Err = ParseError;
+
+    fn from_str(s: &str) -> Result<Poly, ParseError> {
+        let mut r = Reader { src: s, pos: 0 };
+        let p = r.sum()?;
+        r.skip_ws();
+        if r.pos < s.len() {
+            return Err(r.error("expected `+`, `-`, `*`, `/` or the end"));
+        }
+        Ok(p)
+    }
+}
+
+struct Reader<'a> {
+    src: &'a str,
+    pos: usize,
+}
+
+impl Reader<'_> {
+    fn error(&self, message: &str) -> ParseError {
+        ParseError {
+            message: message.to_owned(),
+            offset: self.pos,
+        }
+    }
+
+    fn rest(&self) -> &str {
+        &self.src[self.pos..]
+    }
+
+    fn skip_ws(&mut self) {
+        let trimmed = self.rest().trim_start();
+        self.pos = self.src.len() - trimmed.len();
+    }
+
+    fn eat(&mut self, prefix: &str) -> bool {
+        self.skip_ws();
+        if self.rest().starts_with(prefix) {
+            self.pos += prefix.len();
+            true
+        } else {
+            false
+        }
+    }
+
+    fn sum(&mut self) -> Result<Poly, ParseError> {
+        let mut total = if self.eat("-") {
+            -&self.product()?
+        } else {
+            self.eat("+");
+            self.product()?
+        };
+        loop {
+            if self.eat("+") {
+                total = &total + &self.product()?;
+            } else if self.eat("-") {
+                total = &total - &self.product()?;
+            } else {
+                return Ok(total);
+            }
+        }
+    }
+
+    fn product(&mut self) -> Result<Poly, ParseError> {
+        let mut p = self.power()?;
+        loop {
+            if self.eat("*") {
+                p = &p * &self.power()?;
+            } else if self.eat("/") {
+                let at = self.pos;
+                let d = self.power()?;
+                let mut terms = d.terms();
+                let (mono, coef) = match (terms.next(), terms.next()) {
+                    (Some((m, c)), None) if c == 1 || c == -1 => (*m, c),
+                    _ => {
+                        return Err(ParseError {
+                            message: "can only divide by a product of symbols".into(),
+                            offset: at,
+                        });
+                    }
+                };
+                p = &p.times_mono(&Mono::ONE.over(&mono)) * &Poly::constant(coef);
+            } else if self.starts_factor() {
+                p = &p * &self.power()?;
+            } else {
+                return Ok(p);
+            }
+        }
+    }
+
+    fn starts_factor(&mut self) -> bool {
+        self.skip_ws();
+        self.rest()
+            .chars()
+            .next()
+            .is_some_and(|c| c == '(' || c.is_ascii_digit() || "SCscdwθω".contains(c))
+    }
+
+    fn power(&mut self) -> Result<Poly, ParseError> {
+        let base = self.atom()?;
+        if !self.eat("^") {
+            return Ok(base);
+        }
+        let n = self.integer()?;
+        Ok((0..n).fold(Poly::constant(1), |acc, _| &acc * &base))
+    }
+
+    fn integer(&mut self) -> Result<i64, ParseError> {
+        self.skip_ws();
+        let digits = self.rest().len()
+            - self
+                .rest()
+                .trim_start_matches(|c: char| c.is_ascii_digit())
+                .len();
+        if digits == 0 {
+            return Err(self.error("expected a number"));
+        }
+        let n = self.rest()[..digits]
+            .parse()
+            .map_err(|_| self.error("number too large"))?;
+        self.pos += digits;
+        Ok(n)
+    }
+
+    fn atom(&mut self) -> Result<Poly, ParseError> {
+        if self.eat("(") {
+            let p = self.sum()?;
+            if !self.eat(")") {
+                return Err(self.error("expected `)`"));
+            }
+            return Ok(p);
+        }
+        self.skip_ws();
+        if self.rest().starts_with(|c: char| c.is_ascii_digit()) {
+            return Ok(Poly::constant(self.integer()?));
+        }
+        type Symbol = (&'static str, fn(u8) -> Var);
+        const SYMBOLS: [Symbol; 10] = [
+            ("θ\u{308}", Var::Accel),
+            ("θ\u{307}", Var::Rate),
+            ("dd", Var::Accel),
+            ("d", Var::Rate),
+            ("ω", Var::Omega),
+            ("w", Var::Omega),
+            ("S", Var::Sin),
+            ("s", Var::Sin),
+            ("C", Var::Cos),
+            ("c", Var::Cos),
+        ];
+        for (name, make) in SYMBOLS {
+            if self.rest().starts_with(name) {
+                let after = self.pos + name.len();
+                let index = self.src[after..].chars().next();
+                if let Some(k @ '1'..='3') = index {
+                    self.pos = after + 1;
+                    return Ok(Poly::var(make(k as u8 - b'1')));
+                }
+                self.pos = after;
+                return Err(self.error("expected a symbol index 1, 2 or 3"));
+            }
+        }
+        Err(self.error("expected a number, a symbol (S1, C2, θ̇3, θ̈1, ω2) or `(`"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(s: &str) -> Poly {
+        s.parse().unwrap()
+    }
+
+    #[test]
+    fn juxtaposition_is_multiplication() {
+        assert_eq!(p("C1S2C3"), p("C1*S2*C3"));
+        assert_eq!(p("c1 s2 c3"), p("C1S2C3"));
+    }
+
+    #[test]
+    fn ascii_and_unicode_symbols_agree() {
+        assert_eq!(p("θ̇1θ̈2ω3"), p("d1 dd2 w3"));
+    }
+
+    #[test]
+    fn precedence_and_signs() {
+        assert_eq!(p("-S1 + C1S2 - 2(S3 - C3)"), p("2C3 - 2S3 + C1S2 - S1"));
+        assert_eq!(p("(S1 + C1)^2"), p("S1^2 + 2S1C1 + C1^2"));
+    }
+
+    #[test]
+    fn division_by_a_product() {
+        let q = p("(S3ω2 + C3ω3)/C2");
+        assert_eq!(q.min_exp(Var::Cos(1)), -1);
+        assert_eq!(&q.times_mono(&Mono::var(Var::Cos(1))), &p("S3ω2 + C3ω3"));
+    }
+
+    #[test]
+    fn errors_name_the_place() {
+        let e = "S1 + S4".parse::<Poly>().unwrap_err();
+        assert_eq!(e.offset, 6);
+        let e = "S1/(C1 + C2)".parse::<Poly>().unwrap_err();
+        assert_eq!(e.message, "can only divide by a product of symbols");
+        assert!("(S1".parse::<Poly>().is_err());
+        assert!("S1 +".parse::<Poly>().is_err());
+        assert!("S1 ) ".parse::<Poly>().is_err());
+        assert!("x".parse::<Poly>().is_err());
+    }
+}

@@ -1,0 +1,382 @@
+//! The term representation: exact polynomials with integer coefficients in the
+//! sines and cosines of the three angles, their rates and accelerations, and the
+//! components of ω.
+//!
+//! Every quantity of a rotation sequence is such a polynomial, except that the
+//! inverse rate maps divide by cos θ2 or sin θ2; exponents may therefore be
+//! negative, which makes a [`Poly`] a Laurent polynomial. Terms live in a
+//! `BTreeMap`, so iteration order, and with it every printed or emitted form,
+//! is deterministic.
+
+use std::collections::BTreeMap;
+use std::fmt;
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// One symbol of the term language. The index `k` is 0-based (`Sin(0)` is S1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Var {
+    /// sin θk+1, written `Sk+1`.
+    Sin(u8),
+    /// cos θk+1, written `Ck+1`.
+    Cos(u8),
+    /// The angle rate θ̇k+1.
+    Rate(u8),
+    /// The angle acceleration θ̈k+1.
+    Accel(u8),
+    /// The component ωk+1 of the angular velocity, in whichever frame the
+    /// quantity says.
+    Omega(u8),
+}
+
+const VARS: usize = 15;
+
+impl Var {
+    fn slot(self) -> usize {
+        match self {
+            Var::Sin(k) => k as usize,
+            Var::Cos(k) => 3 + k as usize,
+            Var::Rate(k) => 6 + k as usize,
+            Var::Accel(k) => 9 + k as usize,
+            Var::Omega(k) => 12 + k as usize,
+        }
+    }
+
+    fn from_slot(slot: usize) -> Var {
+        let k = (slot % 3) as u8;
+        match slot / 3 {
+            0 => Var::Sin(k),
+            1 => Var::Cos(k),
+            2 => Var::Rate(k),
+            3 => Var::Accel(k),
+            _ => Var::Omega(k),
+        }
+    }
+
+    /// All symbols, in slot order.
+    pub fn all() -> impl Iterator<Item = Var> {
+        (0..VARS).map(Var::from_slot)
+    }
+
+    /// The 0-based index of the angle (or component) this symbol belongs to.
+    pub fn index(self) -> u8 {
+        match self {
+            Var::Sin(k) | Var::Cos(k) | Var::Rate(k) | Var::Accel(k) | Var::Omega(k) => k,
+        }
+    }
+}
+
+/// A product of symbols with integer (possibly negative) exponents.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Default)]
+pub struct Mono([i8; VARS]);
+
+impl Mono {
+    /// The empty product, 1.
+    pub const ONE: Mono = Mono([0; VARS]);
+
+    /// The single symbol `v`.
+    pub fn var(v: Var) -> Mono {
+        let mut m = Mono::ONE;
+        m.0[v.slot()] = 1;
+        m
+    }
+
+    /// The exponent of `v` in this product.
+    pub fn exp(&self, v: Var) -> i8 {
+        self.0[v.slot()]
+    }
+
+    /// This product with the exponent of `v` changed by `by`.
+    pub fn shift(mut self, v: Var, by: i8) -> Mono {
+        self.0[v.slot()] += by;
+        self
+    }
+
+    /// The symbols with a non-zero exponent, in slot order.
+    pub fn factors(&self) -> impl Iterator<Item = (Var, i8)> + '_ {
+        self.0
+            .iter()
+            .enumerate()
+            .filter(|(_, e)| **e != 0)
+            .map(|(s, e)| (Var::from_slot(s), *e))
+    }
+
+    /// The product of two monomials.
+    pub fn times(&self, other: &Mono) -> Mono {
+        let mut m = *self;
+        for (a, b) in m.0.iter_mut().zip(other.0) {
+            *a += b;
+        }
+        m
+    }
+
+    /// The quotient of two monomials.
+    pub fn over(&self, other: &Mono) -> Mono {
+        let mut m = *self;
+        for (a, b) in m.0.iter_mut().zip(other.0) {
+            *a -= b;
+        }
+        m
+    }
+
+    /// Sum of the absolute exponents: the number of factors when written out.
+    pub fn degree(&self) -> u32 {
+        self.0.iter().map(|e| e.unsigned_abs() as u32).sum()
+    }
+}
+
+/// A Laurent polynomial with integer coefficients over [`Var`]; zero terms are
+/// never stored, so structural equality is equality of expanded forms.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Default)]
+pub struct Poly {
+    terms: BTreeMap<Mono, i64>,
+}
+
+impl Poly {
+    /// The zero polynomial.
+    pub fn zero() -> Poly {
+        Poly::default()
+    }
+
+    /// The constant `k`.
+    pub fn constant(k: i64) -> Poly {
+        Poly::term(Mono::ONE, k)
+    }
+
+    /// The single symbol `v`.
+    pub fn var(v: Var) -> Poly {
+        Poly::term(Mono::var(v), 1)
+    }
+
+    /// `coef · mono`.
+    pub fn term(mono: Mono, coef: i64) -> Poly {
+        let mut p = Poly::zero();
+        p.add_term(mono, coef);
+        p
+    }
+
+    /// Adds `coef · mono` in place, dropping the term if it cancels.
+    pub fn add_term(&mut self, mono: Mono, coef: i64) {
+        if coef == 0 {
+            return;
+        }
+        let c = self.terms.entry(mono).or_insert(0);
+        *c += coef;
+        if *c == 0 {
+            self.terms.remove(&mono);
+        }
+    }
+
+    /// Whether this is the zero polynomial.
+    pub fn is_zero(&self) -> bool {
+        self.terms.is_empty()
+    }
+
+    /// The terms in canonical order.
+    pub fn terms(&self) -> impl Iterator<Item = (&Mono, i64)> {
+        self.terms.iter().map(|(m, c)| (m, *c))
+    }
+
+    /// The number of terms.
+    pub fn len(&self) -> usize {
+        self.terms.len()
+    }
+
+    /// Whether the polynomial has no terms (is zero).
+    pub fn is_empty(&self) -> bool {
+        self.terms.is_empty()
+    }
+
+    /// The coefficient of `mono` (0 if absent).
+    pub fn coef(&self, mono: &Mono) -> i64 {
+        self.terms.get(mono).copied().unwrap_or(0)
+    }
+
+    /// Whether `v` occurs in any term.
+    pub fn contains(&self, v: Var) -> bool {
+        self.terms.keys().any(|m| m.exp(v) != 0)
+    }
+
+    /// Multiplies every term by `mono`.
+    pub fn times_mono(&self, mono: &Mono) -> Poly {
+        Poly {
+            terms: self
+                .terms
+                .iter()
+                .map(|(m, c)| (m.times(mono), *c))
+                .collect(),
+        }
+    }
+
+    /// The part of a polynomial linear in `v`, divided by `v`: the coefficient
+    /// of `v` when the polynomial is read as `a·v + b` with `b` free of `v`.
+    pub fn linear_coefficient(&self, v: Var) -> Poly {
+        let mut p = Poly::zero();
+        for (m, c) in self.terms() {
+            if m.exp(v) == 1 {
+                p.add_term(m.shift(v, -1), c);
+            }
+        }
+        p
+    }
+
+    /// Evaluates the polynomial with `value` giving each symbol's value.
+    pub fn eval(&self, value: impl Fn(Var) -> f64) -> f64 {
+        self.terms()
+            .map(|(m, c)| {
+                m.factors()
+                    .fold(c as f64, |acc, (v, e)| acc * value(v).powi(e as i32))
+            })
+            .sum()
+    }
+
+    /// Applies `f` to every symbol of every term, multiplying out the images.
+    pub fn substitute(&self, f: impl Fn(Var) -> Poly) -> Poly {
+        let mut out = Poly::zero();
+        for (m, c) in self.terms() {
+            let mut t = Poly::constant(c);
+            for (v, e) in m.factors() {
+                assert!(e > 0, "substitute needs non-negative exponents");
+                for _ in 0..e {
+                    t = &t * &f(v);
+                }
+            }
+            out = &out + &t;
+        }
+        out
+    }
+
+    /// The lowest power of `v` over all terms (0 for the zero polynomial).
+    pub fn min_exp(&self, v: Var) -> i8 {
+        self.terms.keys().map(|m| m.exp(v)).min().unwrap_or(0)
+    }
+}
+
+impl Add for &Poly {
+    type Output = Poly;
+    fn add(self, rhs: &Poly) -> Poly {
+        let mut p = self.clone();
+        for (m, c) in rhs.terms() {
+            p.add_term(*m, c);
+        }
+        p
+    }
+}
+
+impl Sub for &Poly {
+    type Output = Poly;
+    fn sub(self, rhs: &Poly) -> Poly {
+        let mut p = self.clone();
+        for (m, c) in rhs.terms() {
+            p.add_term(*m, -c);
+        }
+        p
+    }
+}
+
+impl Neg for &Poly {
+    type Output = Poly;
+    fn neg(self) -> Poly {
+        Poly {
+            terms: self.terms.iter().map(|(m, c)| (*m, -c)).collect(),
+        }
+    }
+}
+
+impl Mul for &Poly {
+    type Output = Poly;
+    fn mul(self, rhs: &Poly) -> Poly {
+        let mut p = Poly::zero();
+        for (a, x) in self.terms() {
+            for (b, y) in rhs.terms() {
+                p.add_term(a.times(b), x * y);
+            }
+        }
+        p
+    }
+}
+
+/// A 3×3 matrix of polynomials, row-major.
+pub type PolyMatrix = [[Poly; 3]; 3];
+
+/// A 3-vector of polynomials.
+pub type PolyVector = [Poly; 3];
+
+/// The matrix product `a · b`.
+pub fn matmul(a: &PolyMatrix, b: &PolyMatrix) -> PolyMatrix {
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| (0..3).fold(Poly::zero(), |acc, k| &acc + &(&a[i][k] * &b[k][j])))
+    })
+}
+
+/// The matrix-vector product `a · x`.
+pub fn matvec(a: &PolyMatrix, x: &PolyVector) -> PolyVector {
+    std::array::from_fn(|i| (0..3).fold(Poly::zero(), |acc, k| &acc + &(&a[i][k] * &x[k])))
+}
+
+/// The transpose of `a`.
+pub fn transpose(a: &PolyMatrix) -> PolyMatrix {
+    std::array::from_fn(|i| std::array::from_fn(|j| a[j][i].clone()))
+}
+
+/// The vector `[v(0), v(1), v(2)]` of symbols, e.g. the rates θ̇.
+pub fn symbols(v: fn(u8) -> Var) -> PolyVector {
+    std::array::from_fn(|k| Poly::var(v(k as u8)))
+}
+
+/// Prints the polynomial in the engine's textbook notation (see
+/// [`crate::emit::text`]).
+impl fmt::Display for Poly {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&crate::emit::text::poly(self))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn arithmetic_cancels_terms() {
+        let s = Poly::var(Var::Sin(0));
+        let c = Poly::var(Var::Cos(0));
+        let sum = &(&s * &c) - &(&c * &s);
+        assert!(sum.is_zero());
+        let square = &(&s + &c) * &(&s + &c);
+        assert_eq!(square.len(), 3);
+        assert_eq!(
+            square.coef(&Mono::var(Var::Sin(0)).times(&Mono::var(Var::Cos(0)))),
+            2
+        );
+    }
+
+    #[test]
+    fn negative_exponents_cancel() {
+        let c = Mono::var(Var::Cos(1));
+        let m = c.over(&c);
+        assert_eq!(m, Mono::ONE);
+        assert_eq!(m.degree(), 0);
+        assert_eq!(c.shift(Var::Cos(1), -2).exp(Var::Cos(1)), -1);
+    }
+
+    #[test]
+    fn linear_coefficient_extracts_rate_columns() {
+        let p: Poly = "S2θ̇1 + C2θ̇2θ̇3 - θ̇3".parse().unwrap();
+        assert_eq!(p.linear_coefficient(Var::Rate(0)), "S2".parse().unwrap());
+        assert_eq!(
+            p.linear_coefficient(Var::Rate(2)),
+            "C2θ̇2 - 1".parse().unwrap()
+        );
+    }
+
+    #[test]
+    fn eval_uses_exponents() {
+        let p: Poly = "2S1^2/C2 - ω3".parse().unwrap();
+        let v = p.eval(|v| match v {
+            Var::Sin(0) => 3.0,
+            Var::Cos(1) => 2.0,
+            Var::Omega(2) => 1.0,
+            _ => 0.0,
+        });
+        assert_eq!(v, 8.0);
+    }
+}

@@ -1,0 +1,282 @@
+//! [`Sequence`]: the 24 sequences as one enum, for programs that pick the
+//! sequence at run time (from a configuration file, say). Each method matches
+//! on the variant and calls the generated type, so the numbers are exactly
+//! those of the static types.
+
+use crate::sequences::*;
+use crate::{Frame, Singularity};
+use nalgebra::{Matrix3, RealField, Rotation3, Vector3};
+use std::fmt;
+use std::str::FromStr;
+
+macro_rules! dispatch {
+    ($($name:ident),* $(,)?) => {
+        /// One of the 24 rotation sequences, chosen at run time.
+        ///
+        /// ```
+        /// use kinematics::{Sequence, nalgebra::Vector3};
+        /// let s: Sequence = "zyx intrinsic".parse().unwrap();
+        /// assert_eq!(s, Sequence::Body321);
+        /// assert_eq!(s.to_string(), "body 3-2-1");
+        /// let r = s.base_to_body(&Vector3::new(0.3, -0.2, 0.1));
+        /// assert_eq!(r, kinematics::sequences::Body321.base_to_body(&Vector3::new(0.3, -0.2, 0.1)));
+        /// ```
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+        pub enum Sequence {
+            $(
+                #[doc = concat!("[`", stringify!($name), "`](crate::sequences::", stringify!($name), ").")]
+                $name,
+            )*
+        }
+
+        impl Sequence {
+            /// All 24: the 12 body-fixed patterns, then the 12 space-fixed ones.
+            pub const ALL: [Sequence; 24] = [$(Sequence::$name),*];
+
+            /// The sequence in words, e.g. `"body 3-2-1"`.
+            pub fn name(self) -> &'static str {
+                match self { $(Sequence::$name => $name::NAME),* }
+            }
+
+            /// The axes, 1-based, in order of application.
+            pub fn axes(self) -> [u8; 3] {
+                match self { $(Sequence::$name => $name::AXES),* }
+            }
+
+            /// Body-fixed or space-fixed.
+            pub fn frame(self) -> Frame {
+                match self { $(Sequence::$name => $name::FRAME),* }
+            }
+
+            /// Where the rate maps are singular.
+            pub fn singularity(self) -> &'static str {
+                match self { $(Sequence::$name => $name::SINGULARITY),* }
+            }
+
+            /// Every formula, as a textbook table.
+            pub fn formulas(self) -> &'static str {
+                match self { $(Sequence::$name => $name::FORMULAS),* }
+            }
+
+            /// Kamman's `[R]`: body components = `[R]` · base components.
+            pub fn base_to_body<T: RealField + Copy>(self, angles: &Vector3<T>) -> Matrix3<T> {
+                match self { $(Sequence::$name => $name.base_to_body(angles)),* }
+            }
+
+            /// `[R]ᵀ`: base components = `[R]ᵀ` · body components.
+            pub fn body_to_base<T: RealField + Copy>(self, angles: &Vector3<T>) -> Rotation3<T> {
+                match self { $(Sequence::$name => $name.body_to_base(angles)),* }
+            }
+
+            /// `W_body` with ω along body axes = `W_body` θ̇.
+            pub fn omega_map_body<T: RealField + Copy>(self, angles: &Vector3<T>) -> Matrix3<T> {
+                match self { $(Sequence::$name => $name.omega_map_body(angles)),* }
+            }
+
+            /// `W_base` with ω along base axes = `W_base` θ̇.
+            pub fn omega_map_base<T: RealField + Copy>(self, angles: &Vector3<T>) -> Matrix3<T> {
+                match self { $(Sequence::$name => $name.omega_map_base(angles)),* }
+            }
+
+            /// ω along body axes.
+            pub fn omega_body<T: RealField + Copy>(self, angles: &Vector3<T>, rates: &Vector3<T>) -> Vector3<T> {
+                match self { $(Sequence::$name => $name.omega_body(angles, rates)),* }
+            }
+
+            /// ω along base axes.
+            pub fn omega_base<T: RealField + Copy>(self, angles: &Vector3<T>, rates: &Vector3<T>) -> Vector3<T> {
+                match self { $(Sequence::$name => $name.omega_base(angles, rates)),* }
+            }
+
+            /// θ̇ from ω along body axes, or [`Singularity`].
+            pub fn rates_from_omega_body<T: RealField + Copy>(
+                self,
+                angles: &Vector3<T>,
+                omega: &Vector3<T>,
+            ) -> Result<Vector3<T>, Singularity> {
+                match self { $(Sequence::$name => $name.rates_from_omega_body(angles, omega)),* }
+            }
+
+            /// θ̇ from ω along base axes, or [`Singularity`].
+            pub fn rates_from_omega_base<T: RealField + Copy>(
+                self,
+                angles: &Vector3<T>,
+                omega: &Vector3<T>,
+            ) -> Result<Vector3<T>, Singularity> {
+                match self { $(Sequence::$name => $name.rates_from_omega_base(angles, omega)),* }
+            }
+
+            /// dω/dt along body axes.
+            pub fn omega_dot_body<T: RealField + Copy>(
+                self,
+                angles: &Vector3<T>,
+                rates: &Vector3<T>,
+                accels: &Vector3<T>,
+            ) -> Vector3<T> {
+                match self { $(Sequence::$name => $name.omega_dot_body(angles, rates, accels)),* }
+            }
+
+            /// dω/dt along base axes.
+            pub fn omega_dot_base<T: RealField + Copy>(
+                self,
+                angles: &Vector3<T>,
+                rates: &Vector3<T>,
+                accels: &Vector3<T>,
+            ) -> Vector3<T> {
+                match self { $(Sequence::$name => $name.omega_dot_base(angles, rates, accels)),* }
+            }
+        }
+
+        $(
+            impl From<$name> for Sequence {
+                fn from(_: $name) -> Sequence {
+                    Sequence::$name
+                }
+            }
+        )*
+    };
+}
+
+dispatch!(
+    Body123, Body132, Body213, Body231, Body312, Body321, Body121, Body131, Body212, Body232,
+    Body313, Body323, Space123, Space132, Space213, Space231, Space312, Space321, Space121,
+    Space131, Space212, Space232, Space313, Space323,
+);
+
+impl Sequence {
+    /// The same rotation as the other kind of sequence: space A-B-C is body
+    /// C-B-A with the angles reversed, and the other way round.
+    pub fn mirror(self) -> Sequence {
+        let [a, b, c] = self.axes();
+        let frame = match self.frame() {
+            Frame::Body => Frame::Space,
+            Frame::Space => Frame::Body,
+        };
+        Sequence::find([c, b, a], frame).expect("the mirror of a valid sequence is valid")
+    }
+
+    fn find(axes: [u8; 3], frame: Frame) -> Option<Sequence> {
+        Sequence::ALL
+            .into_iter()
+            .find(|s| s.axes() == axes && s.frame() == frame)
+    }
+}
+
+/// `"body 3-2-1"`, the same as [`RotationSequence::NAME`].
+impl fmt::Display for Sequence {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Why a string is not a sequence.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ParseSequenceError {
+    message: String,
+}
+
+impl fmt::Display for ParseSequenceError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for ParseSequenceError {}
+
+/// Reads the axes and the frame in either order, as `seq!` spells them:
+/// `"3-2-1 body"`, `"zyx intrinsic"`, `"ZYX, extrinsic"`, `"space 1-2-3"`,
+/// `"313 body"`.
+impl FromStr for Sequence {
+    type Err = ParseSequenceError;
+
+    fn from_str(s: &str) -> Result<Sequence, ParseSequenceError> {
+        let fail = |message: String| ParseSequenceError { message };
+        let words: Vec<&str> = s
+            .split(|c: char| c.is_whitespace() || c == ',')
+            .filter(|w| !w.is_empty())
+            .collect();
+        let frame_of = |w: &str| match w.to_ascii_lowercase().as_str() {
+            "body" | "intrinsic" => Some(Frame::Body),
+            "space" | "extrinsic" => Some(Frame::Space),
+            _ => None,
+        };
+        let (axes, frame) = match words[..] {
+            [a, f] if frame_of(f).is_some() => (a, frame_of(f)),
+            [f, a] if frame_of(f).is_some() => (a, frame_of(f)),
+            [a, f] => {
+                return Err(fail(format!(
+                    "unknown frame `{f}` in `{a} {f}`: expected `body` (or `intrinsic`) or `space` (or `extrinsic`)"
+                )));
+            }
+            _ => {
+                return Err(fail(format!(
+                    "expected axes and a frame, such as `3-2-1 body` or `zyx intrinsic`, not `{s}`"
+                )));
+            }
+        };
+        let frame = frame.expect("checked above");
+        let chars: Vec<char> = axes.chars().filter(|c| *c != '-').collect();
+        let digits: Option<Vec<u8>> = chars
+            .iter()
+            .map(|c| match c.to_ascii_lowercase() {
+                '1' | 'x' => Some(1),
+                '2' | 'y' => Some(2),
+                '3' | 'z' => Some(3),
+                _ => None,
+            })
+            .collect();
+        match digits.as_deref() {
+            Some(&[a, b, c]) if a != b && b != c => {
+                Ok(Sequence::find([a, b, c], frame).expect("every valid pattern is listed"))
+            }
+            Some(&[_, _, _]) => Err(fail(format!(
+                "consecutive rotations must use different axes, which `{axes}` does not"
+            ))),
+            _ => Err(fail(format!(
+                "expected three axes, each 1, 2, 3 or x, y, z, such as `3-2-1` or `zyx`, not `{axes}`"
+            ))),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_round_trip() {
+        for s in Sequence::ALL {
+            assert_eq!(s.to_string().parse::<Sequence>(), Ok(s));
+            assert_eq!(s.mirror().mirror(), s);
+        }
+        let mut names: Vec<_> = Sequence::ALL.iter().map(|s| s.name()).collect();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), 24);
+    }
+
+    #[test]
+    fn accepts_every_spelling() {
+        for (text, s) in [
+            ("3-2-1 body", Sequence::Body321),
+            ("zyx body", Sequence::Body321),
+            ("ZYX intrinsic", Sequence::Body321),
+            ("z-y-x, extrinsic", Sequence::Space321),
+            ("space 1-2-3", Sequence::Space123),
+            ("313 Body", Sequence::Body313),
+        ] {
+            assert_eq!(text.parse::<Sequence>(), Ok(s), "{text}");
+        }
+    }
+
+    #[test]
+    fn refuses_with_a_reason() {
+        let err = |s: &str| s.parse::<Sequence>().unwrap_err().to_string();
+        assert!(err("3-3-1 body").contains("different axes"));
+        assert!(err("3-2-4 body").contains("three axes"));
+        assert!(err("3-2 body").contains("three axes"));
+        assert!(err("3-2-1 sideways").contains("unknown frame `sideways`"));
+        assert!(err("").contains("expected axes and a frame"));
+        assert!(err("3-2-1 body extra").contains("expected axes and a frame"));
+    }
+}

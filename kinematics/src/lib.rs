@@ -1,0 +1,71 @@
+#![doc = include_str!("../../README.md")]
+#![forbid(unsafe_code)]
+
+extern crate self as kinematics;
+
+mod dynamic;
+mod error;
+mod frame;
+mod rotation_sequence;
+pub mod sequences;
+
+pub use dynamic::{ParseSequenceError, Sequence};
+pub use error::{Singularity, singularity_threshold};
+pub use frame::Frame;
+pub use nalgebra;
+pub use rotation_sequence::RotationSequence;
+
+/// Generates closed-form kinematics for a rotation sequence at compile time.
+///
+/// Two forms:
+///
+/// - `kinematics::seq!(3-2-1, body)` is a value: the pre-generated unit
+///   struct [`sequences::Body321`].
+/// - `kinematics::seq!(pub Aircraft = 3-2-1, body);` declares `pub struct
+///   Aircraft;` with the inherent consts and methods below, and implements
+///   [`RotationSequence`]. Outer attributes before the visibility go on the
+///   struct.
+///
+/// Axes are digits `1-2-3`, letters `x-y-z` or `X-Y-Z`, or one word `xyz` /
+/// `ZYX` (or literal `123`); consecutive axes must differ. The frame is `body`
+/// (alias `intrinsic`) or `space` (alias `extrinsic`). A malformed spec is a
+/// compile error on the offending token that says what is valid.
+///
+/// ```
+/// use kinematics::nalgebra::Vector3;
+///
+/// kinematics::seq!(pub Aircraft = z-y-x, intrinsic);
+///
+/// let angles = Vector3::new(0.3, -0.2, 0.1); // yaw, pitch, roll
+/// let r = Aircraft.base_to_body(&angles);
+/// assert_eq!(r, kinematics::seq!(3-2-1, body).base_to_body(&angles));
+/// assert_eq!(Aircraft::NAME, "body 3-2-1");
+/// assert_eq!(Aircraft::SINGULARITY, "cos θ2 = 0");
+/// ```
+///
+/// Expands to (item form, abridged):
+///
+/// ```text
+/// pub struct Aircraft;
+/// impl Aircraft {
+///     pub const NAME: &'static str = "body 3-2-1";
+///     pub const AXES: [u8; 3] = [3, 2, 1];
+///     pub const FRAME: Frame = Frame::Body;
+///     pub const SINGULARITY: &'static str = "cos θ2 = 0";
+///     pub const FORMULAS: &'static str = "…the textbook table…";
+///     pub fn base_to_body<T: RealField + Copy>(&self, angles: &Vector3<T>) -> Matrix3<T> {
+///         let (s1, c1) = <T as ComplexField>::sin_cos(angles[0]);
+///         …
+///         Matrix3::new(t3, t5, t6, …)
+///     }
+///     // body_to_base, omega_map_body, omega_map_base, omega_body, omega_base,
+///     // rates_from_omega_body, rates_from_omega_base, omega_dot_body, omega_dot_base
+/// }
+/// impl RotationSequence for Aircraft { … }
+/// ```
+pub use kinematics_macros::seq;
+
+#[doc(hidden)]
+pub mod __private {
+    pub use nalgebra;
+}

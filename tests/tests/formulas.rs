@@ -1,0 +1,73 @@
+//! Snapshots of the formula table of every sequence, the text `seq!` puts in
+//! each type's `FORMULAS` and docs. Each was read against the references
+//! before it was committed; `textbook.rs` pins the printed tables
+//! independently, and `numeric.rs` checks every formula numerically.
+
+use kinematics_gen::{Frame, Poly, Sequence, emit::text};
+
+fn suffix(s: &Sequence) -> String {
+    let [a, b, c] = s.axes();
+    let frame = match s.frame() {
+        Frame::Body => "body",
+        Frame::Space => "space",
+    };
+    format!("{frame}_{a}{b}{c}")
+}
+
+#[test]
+fn formula_tables() {
+    for s in Sequence::all() {
+        let mut settings = insta::Settings::clone_current();
+        settings.set_snapshot_suffix(suffix(&s));
+        settings.set_description(format!("{s}: {}", text::description(&s)));
+        settings.set_omit_expression(true);
+        settings.bind(|| insta::assert_snapshot!("table", s.derive().table()));
+    }
+}
+
+/// Every formula printed in a table reads back as exactly the polynomial the
+/// engine derived (and the numeric tests check): the snapshot text cannot
+/// drift from the code it documents.
+#[test]
+fn printed_tables_read_back_as_the_derived_formulas() {
+    for s in Sequence::all() {
+        let k = s.derive();
+        let table = k.table();
+        let mut expected: Vec<Poly> = k.base_to_body.iter().flatten().cloned().collect();
+        for v in [
+            &k.omega_body,
+            &k.omega_base,
+            &k.rates_body,
+            &k.rates_base,
+            &k.omega_dot_body,
+            &k.omega_dot_base,
+        ] {
+            expected.extend(v.iter().cloned());
+        }
+        let mut printed: Vec<Poly> = Vec::new();
+        for line in table.lines() {
+            let line = line.trim();
+            if let Some(row) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
+                printed.extend(
+                    row.split("   ")
+                        .filter(|c| !c.trim().is_empty())
+                        .map(|c| c.trim().parse::<Poly>().unwrap()),
+                );
+            } else if let Some((_, rhs)) = line
+                .split_once(" = ")
+                .filter(|(lhs, _)| !lhs.contains(' ') && *lhs != "Sk")
+            {
+                printed.push(rhs.parse().unwrap_or_else(|e| panic!("{s}: `{rhs}`: {e}")));
+            }
+        }
+        assert_eq!(printed, expected, "{s}");
+    }
+}
+
+#[test]
+fn the_runtime_constants_are_the_engine_tables() {
+    for s in kinematics::Sequence::ALL {
+        let engine: Sequence = s.name().parse().unwrap();
+        assert_eq!(s.formulas(), engine.derive().table(), "{s}");
+    }
+}

@@ -1,0 +1,3 @@
+fn main() {
+    let _ = kinematics::seq!(zy, body);
+}

@@ -1,0 +1,3 @@
+fn main() {
+    let _ = kinematics::seq!(3u8-2-1, body);
+}
