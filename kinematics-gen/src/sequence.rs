@@ -164,23 +164,29 @@ impl fmt::Display for Sequence {
     }
 }
 
+/// The `seq!` form of a written spec: `"3-2-1 body"` and `"body 3-2-1"`
+/// become `"3-2-1, body"`; anything else is returned as written, to be
+/// reported by the parser.
+pub fn canonical_spec(s: &str) -> String {
+    let words: Vec<&str> = s
+        .split(|c: char| c.is_whitespace() || c == ',')
+        .filter(|w| !w.is_empty())
+        .collect();
+    let is_frame = |w: &str| ["body", "intrinsic", "space", "extrinsic"].contains(&w);
+    match words[..] {
+        [frame, axes] if is_frame(frame) && !is_frame(axes) => format!("{axes}, {frame}"),
+        [axes, frame] => format!("{axes}, {frame}"),
+        _ => words.join(" "),
+    }
+}
+
 /// Reads `"3-2-1 body"`, `"zyx, intrinsic"`, `"XYZ space"` or `"body 3-2-1"`:
 /// the `seq!` grammar with the comma optional and the frame on either side.
 impl std::str::FromStr for Sequence {
     type Err = syn::Error;
 
     fn from_str(s: &str) -> Result<Sequence, syn::Error> {
-        let words: Vec<&str> = s
-            .split(|c: char| c.is_whitespace() || c == ',')
-            .filter(|w| !w.is_empty())
-            .collect();
-        let is_frame = |w: &str| ["body", "intrinsic", "space", "extrinsic"].contains(&w);
-        let spec = match words[..] {
-            [frame, axes] if is_frame(frame) && !is_frame(axes) => format!("{axes}, {frame}"),
-            [axes, frame] => format!("{axes}, {frame}"),
-            _ => words.join(" "),
-        };
-        let input: crate::SeqInput = syn::parse_str(&spec)?;
+        let input: crate::SeqInput = syn::parse_str(&canonical_spec(s))?;
         crate::valid::check(&input)
     }
 }

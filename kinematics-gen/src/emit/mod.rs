@@ -1,6 +1,18 @@
 //! Printers, one module per target, in the manner of SymPy's printers: the
-//! same [`crate::Kinematics`] printed as Rust tokens for `seq!` or as a
-//! textbook table for people and snapshots.
+//! same [`crate::Kinematics`] as Rust tokens for `seq!`, as a textbook table
+//! for people and snapshots, and as LaTeX, Markdown, C, Python and JSON for
+//! the `kinematics-gen` tool. [`layout`] holds what the human notations
+//! share, [`program`] what the code printers share.
 
+pub mod c;
+#[cfg(feature = "cli")]
+pub mod figure;
+#[cfg(feature = "cli")]
+pub mod json;
+pub mod latex;
+pub mod layout;
+pub mod markdown;
+pub mod program;
+pub mod python;
 pub mod rust;
 pub mod text;

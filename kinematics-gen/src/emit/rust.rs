@@ -8,6 +8,7 @@
 //! `#![no_implicit_prelude]`.
 
 use crate::cse::{Dag, Id, Node};
+use crate::emit::program::{self, Program};
 use crate::emit::text;
 use crate::input::ItemHead;
 use crate::quantity::Quantity;
@@ -226,14 +227,7 @@ fn method(q: Quantity, k: &Kinematics) -> TokenStream {
 }
 
 fn symbol(v: Var) -> proc_macro2::Ident {
-    let k = v.index() + 1;
-    match v {
-        Var::Sin(_) => format_ident!("s{k}"),
-        Var::Cos(_) => format_ident!("c{k}"),
-        Var::Rate(_) => format_ident!("r{k}"),
-        Var::Accel(_) => format_ident!("a{k}"),
-        Var::Omega(_) => format_ident!("w{k}"),
-    }
+    format_ident!("{}", program::name(v))
 }
 
 /// The tokens standing for node `id` once it is bound.
@@ -261,44 +255,26 @@ fn operand(dag: &Dag, id: Id) -> TokenStream {
 fn body(q: Quantity, k: &Kinematics) -> TokenStream {
     let na = nalgebra();
     let complex = quote!(<T as #na::ComplexField>);
-    let (dag, roots) = q.dag(k);
-    let live = dag.live(&roots);
-    let used = |v: Var| {
-        dag.nodes()
-            .iter()
-            .enumerate()
-            .any(|(i, n)| live[i] && *n == Node::Var(v))
-    };
+    let program = Program::new(q, k);
+    let dag = &program.dag;
     let mut stmts = Vec::new();
     for a in 0..3u8 {
         let i = usize::from(a);
         let (s, c) = (symbol(Var::Sin(a)), symbol(Var::Cos(a)));
-        match (used(Var::Sin(a)), used(Var::Cos(a))) {
+        match (program.uses(Var::Sin(a)), program.uses(Var::Cos(a))) {
             (true, true) => stmts.push(quote!(let (#s, #c) = #complex::sin_cos(angles[#i]);)),
             (true, false) => stmts.push(quote!(let #s = #complex::sin(angles[#i]);)),
             (false, true) => stmts.push(quote!(let #c = #complex::cos(angles[#i]);)),
             (false, false) => {}
         }
     }
-    for (family, source) in [
-        (Var::Rate as fn(u8) -> Var, quote!(rates)),
-        (Var::Accel, quote!(accels)),
-        (Var::Omega, quote!(omega)),
-    ] {
-        for a in 0..3u8 {
-            if used(family(a)) {
-                let v = symbol(family(a));
-                let i = usize::from(a);
-                stmts.push(quote!(let #v = #source[#i];));
-            }
-        }
+    for v in program.inputs() {
+        let (array, i) = program::source(v);
+        let (name, array) = (symbol(v), format_ident!("{array}"));
+        stmts.push(quote!(let #name = #array[#i];));
     }
-    if q.is_fallible() {
-        let d = if k.sequence.is_symmetric() {
-            symbol(Var::Sin(1))
-        } else {
-            symbol(Var::Cos(1))
-        };
+    if let Some(d) = program.guard {
+        let d = symbol(d);
         stmts.push(quote! {
             if #complex::abs(#d) < ::kinematics::singularity_threshold::<T>() {
                 return ::core::result::Result::Err(
@@ -307,14 +283,11 @@ fn body(q: Quantity, k: &Kinematics) -> TokenStream {
             }
         });
     }
-    for (i, node) in dag.nodes().iter().enumerate() {
-        if !live[i] {
-            continue;
-        }
-        let t = format_ident!("t{i}");
-        let o = |id: Id| operand(&dag, id);
-        let value = match *node {
-            Node::Var(_) | Node::Int(_) => continue,
+    for (id, node) in program.steps() {
+        let t = format_ident!("t{}", id.0);
+        let o = |id: Id| operand(dag, id);
+        let value = match node {
+            Node::Var(_) | Node::Int(_) => unreachable!("steps are operations"),
             Node::Recip(a) => {
                 let a = o(a);
                 quote!(#na::one::<T>() / #a)
@@ -338,7 +311,7 @@ fn body(q: Quantity, k: &Kinematics) -> TokenStream {
         };
         stmts.push(quote!(let #t: T = #value;));
     }
-    let outs: Vec<TokenStream> = roots.iter().map(|r| operand(&dag, *r)).collect();
+    let outs: Vec<TokenStream> = program.roots.iter().map(|r| operand(dag, *r)).collect();
     let value = match q {
         Quantity::BaseToBody | Quantity::OmegaMapBody | Quantity::OmegaMapBase => {
             quote!(#na::Matrix3::new(#(#outs),*))
@@ -360,4 +333,17 @@ fn body(q: Quantity, k: &Kinematics) -> TokenStream {
         #(#stmts)*
         #value
     }
+}
+
+/// The item `seq!(pub BodyABC = …)` expands to, formatted by prettyplease:
+/// what users of the macro get, for reading.
+#[cfg(feature = "cli")]
+pub fn pretty(k: &Kinematics) -> String {
+    let head = ItemHead {
+        attrs: Vec::new(),
+        vis: syn::parse_quote!(pub),
+        name: format_ident!("{}", k.sequence.type_name()),
+    };
+    let file: syn::File = syn::parse2(item(&head, k)).expect("the expansion is valid Rust");
+    prettyplease::unparse(&file)
 }

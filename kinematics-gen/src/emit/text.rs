@@ -4,9 +4,46 @@
 //! accelerations and ω components; terms with a denominator are grouped over
 //! it. [`crate::parse`] reads this notation back.
 
-use crate::poly::{Mono, Poly, Var};
-use crate::{Kinematics, Sequence};
+use super::layout::{Notation, layout};
+use crate::poly::{Poly, Var};
+use crate::{Kinematics, Quantity, Sequence};
 use std::fmt::Write;
+
+/// Kamman's notation, in plain Unicode text.
+pub struct Text;
+
+impl Notation for Text {
+    fn factor(&self, v: Var, e: i8) -> String {
+        if e == 1 {
+            symbol(v)
+        } else {
+            format!("{}^{e}", symbol(v))
+        }
+    }
+
+    fn separator(&self) -> &'static str {
+        ""
+    }
+
+    fn quotient(&self, front: &str, numerator: &str, grouped: bool, denominator: &str) -> String {
+        if grouped {
+            format!("{front}({numerator})/{denominator}")
+        } else {
+            format!("{front}{numerator}/{denominator}")
+        }
+    }
+}
+
+/// Prints a polynomial in textbook notation.
+///
+/// ```
+/// use kinematics_gen::{Poly, emit::text};
+/// let p: Poly = "ω1 + (S2S3ω2 + S2C3ω3)/C2".parse().unwrap();
+/// assert_eq!(text::poly(&p), "ω1 + S2(S3ω2 + C3ω3)/C2");
+/// ```
+pub fn poly(p: &Poly) -> String {
+    layout(p, &Text)
+}
 
 /// The symbol's name: `S1`, `C2`, `θ̇3`, `θ̈1`, `ω2`.
 pub fn symbol(v: Var) -> String {
@@ -18,142 +55,6 @@ pub fn symbol(v: Var) -> String {
         Var::Accel(_) => format!("θ\u{308}{k}"),
         Var::Omega(_) => format!("ω{k}"),
     }
-}
-
-/// The order factors are written in within a term.
-fn written_order(m: &Mono) -> Vec<(Var, i8)> {
-    let mut f: Vec<_> = m.factors().collect();
-    f.sort_by_key(|(v, _)| {
-        let group = match v {
-            Var::Sin(_) | Var::Cos(_) => 0,
-            Var::Rate(_) => 1,
-            Var::Accel(_) => 2,
-            Var::Omega(_) => 3,
-        };
-        (group, v.index(), matches!(v, Var::Cos(_)))
-    });
-    f
-}
-
-/// The order terms are written in: by ω, θ̈, θ̇ (lowest index first), then by
-/// the trigonometric factors in angle order.
-fn term_key(m: &Mono) -> Vec<i8> {
-    let mut key = Vec::new();
-    for family in [Var::Omega, Var::Accel, Var::Rate] {
-        key.extend((0..3).map(|k| -m.exp(family(k))));
-    }
-    for k in 0..3 {
-        key.push(-m.exp(Var::Sin(k)));
-        key.push(-m.exp(Var::Cos(k)));
-    }
-    key
-}
-
-fn factors(m: &Mono) -> String {
-    let mut s = String::new();
-    for (v, e) in written_order(m) {
-        s.push_str(&symbol(v));
-        if e != 1 {
-            write!(s, "^{e}").expect("writing to a String");
-        }
-    }
-    s
-}
-
-/// One term without its sign: `2S1C2`, `θ̇3`, `1`.
-fn magnitude(m: &Mono, c: i64) -> String {
-    let body = factors(m);
-    match (c.abs(), body.is_empty()) {
-        (k, true) => k.to_string(),
-        (1, false) => body,
-        (k, false) => format!("{k}{body}"),
-    }
-}
-
-/// Joins signed parts, starting with a positive one where there is one (as
-/// the references print `C1C3 − S1C2S3`, not `−S1C2S3 + C1C3`).
-fn join(mut parts: Vec<(bool, String)>) -> String {
-    if parts.first().is_some_and(|(neg, _)| *neg)
-        && let Some(i) = parts.iter().position(|(neg, _)| !neg)
-    {
-        let first = parts.remove(i);
-        parts.insert(0, first);
-    }
-    let mut s = String::new();
-    for (i, (neg, text)) in parts.iter().enumerate() {
-        s.push_str(match (i, neg) {
-            (0, true) => "-",
-            (0, false) => "",
-            (_, true) => " - ",
-            (_, false) => " + ",
-        });
-        s.push_str(text);
-    }
-    s
-}
-
-/// Prints a polynomial. Terms sharing a denominator are grouped over it, with
-/// their common factor in front: `ω3 − C2(S3ω1 + C3ω2)/S2`.
-///
-/// ```
-/// use kinematics_gen::{Poly, emit::text};
-/// let p: Poly = "ω1 + (S2S3ω2 + S2C3ω3)/C2".parse().unwrap();
-/// assert_eq!(text::poly(&p), "ω1 + S2(S3ω2 + C3ω3)/C2");
-/// ```
-pub fn poly(p: &Poly) -> String {
-    if p.is_zero() {
-        return "0".into();
-    }
-    // Group by denominator: the monomial of negative powers, written positive.
-    let mut groups: Vec<(Mono, Vec<(Mono, i64)>)> = Vec::new();
-    let mut terms: Vec<(Mono, i64)> = p.terms().map(|(m, c)| (*m, c)).collect();
-    terms.sort_by_key(|(m, _)| term_key(m));
-    for (m, c) in terms {
-        let mut denominator = Mono::ONE;
-        for (v, e) in m.factors() {
-            if e < 0 {
-                denominator = denominator.shift(v, -e);
-            }
-        }
-        let numerator = m.times(&denominator);
-        match groups.iter_mut().find(|(d, _)| *d == denominator) {
-            Some((_, g)) => g.push((numerator, c)),
-            None => groups.push((denominator, vec![(numerator, c)])),
-        }
-    }
-    groups.sort_by_key(|(d, _)| *d != Mono::ONE);
-    let mut parts = Vec::new();
-    for (d, g) in groups {
-        if d == Mono::ONE {
-            parts.extend(g.iter().map(|(m, c)| (*c < 0, magnitude(m, *c))));
-            continue;
-        }
-        if let [(m, c)] = g[..] {
-            parts.push((c < 0, format!("{}/{}", magnitude(&m, c), factors(&d))));
-            continue;
-        }
-        let common = Var::all().fold(Mono::ONE, |acc, v| {
-            let e = g.iter().map(|(m, _)| m.exp(v)).min().unwrap_or(0);
-            acc.shift(v, e.max(0))
-        });
-        // A quotient whose terms are all negative reads better as `− (…)/D`.
-        let neg = g.iter().all(|(_, c)| *c < 0);
-        let inner = join(
-            g.iter()
-                .map(|(m, c)| {
-                    let c = if neg { -c } else { *c };
-                    (c < 0, magnitude(&m.over(&common), c))
-                })
-                .collect(),
-        );
-        let front = if common == Mono::ONE {
-            String::new()
-        } else {
-            factors(&common)
-        };
-        parts.push((neg, format!("{front}({inner})/{}", factors(&d))));
-    }
-    join(parts)
 }
 
 /// A matrix as aligned rows in brackets, one line a row.
@@ -207,31 +108,81 @@ pub fn description(seq: &Sequence) -> String {
     }
 }
 
-/// The formula table of a sequence: every quantity, in textbook notation.
-pub fn table(k: &Kinematics) -> String {
-    let seq = &k.sequence;
-    let mut s = String::new();
-    writeln!(s, "{seq}: {}", description(seq)).expect("writing to a String");
-    writeln!(
-        s,
-        "Sk = sin θk, Ck = cos θk; the rate maps are singular where {}",
+/// The quantities a table shows by default, in order.
+pub const TABLE: [Quantity; 7] = [
+    Quantity::BaseToBody,
+    Quantity::OmegaBody,
+    Quantity::OmegaBase,
+    Quantity::RatesFromOmegaBody,
+    Quantity::RatesFromOmegaBase,
+    Quantity::OmegaDotBody,
+    Quantity::OmegaDotBase,
+];
+
+/// What a section is headed with: the method name and what it gives, in the
+/// convention it uses.
+pub fn heading(q: Quantity) -> &'static str {
+    match q {
+        Quantity::BaseToBody => "base_to_body [R], body components = [R] · base components",
+        Quantity::BodyToBase => "body_to_base [R]ᵀ, base components = [R]ᵀ · body components",
+        Quantity::OmegaMapBody => "omega_map_body W, ω along body axes = W θ̇",
+        Quantity::OmegaMapBase => "omega_map_base W, ω along base axes = W θ̇",
+        Quantity::OmegaBody => "omega_body, ω along body axes",
+        Quantity::OmegaBase => "omega_base, ω along base axes",
+        Quantity::RatesFromOmegaBody => "rates_from_omega_body, ωk along body axes",
+        Quantity::RatesFromOmegaBase => "rates_from_omega_base, ωk along base axes",
+        Quantity::OmegaDotBody => "omega_dot_body, ω̇ along body axes",
+        Quantity::OmegaDotBase => "omega_dot_base, ω̇ along base axes",
+    }
+}
+
+/// The left-hand side of a quantity's component equations, if it is a vector.
+pub fn lhs(q: Quantity) -> Option<&'static str> {
+    match q {
+        Quantity::OmegaBody | Quantity::OmegaBase => Some("ω"),
+        Quantity::RatesFromOmegaBody | Quantity::RatesFromOmegaBase => Some("θ\u{307}"),
+        Quantity::OmegaDotBody | Quantity::OmegaDotBase => Some("ω\u{307}"),
+        _ => None,
+    }
+}
+
+/// One section of a table: the heading, then the matrix or the equations.
+pub fn section(q: Quantity, k: &Kinematics) -> String {
+    let outputs = q.outputs(k);
+    let body = match lhs(q) {
+        Some(lhs) => equations(
+            lhs,
+            &[outputs[0].clone(), outputs[1].clone(), outputs[2].clone()],
+        ),
+        None => matrix(&std::array::from_fn(|i| {
+            std::array::from_fn(|j| outputs[3 * i + j].clone())
+        })),
+    };
+    format!("{}:\n{body}", heading(q))
+}
+
+/// The two header lines of a table: the sequence in words and the notation.
+pub fn header(seq: &Sequence) -> String {
+    format!(
+        "{seq}: {}\nSk = sin θk, Ck = cos θk; the rate maps are singular where {}\n",
+        description(seq),
         seq.singularity()
     )
-    .expect("writing to a String");
-    s.push_str("\nbase_to_body [R], body components = [R] · base components:\n");
-    s.push_str(&matrix(&k.base_to_body));
-    s.push_str("\nomega_body, ω along body axes:\n");
-    s.push_str(&equations("ω", &k.omega_body));
-    s.push_str("\nomega_base, ω along base axes:\n");
-    s.push_str(&equations("ω", &k.omega_base));
-    s.push_str("\nrates_from_omega_body, ωk along body axes:\n");
-    s.push_str(&equations("θ\u{307}", &k.rates_body));
-    s.push_str("\nrates_from_omega_base, ωk along base axes:\n");
-    s.push_str(&equations("θ\u{307}", &k.rates_base));
-    s.push_str("\nomega_dot_body, ω̇ along body axes:\n");
-    s.push_str(&equations("ω\u{307}", &k.omega_dot_body));
-    s.push_str("\nomega_dot_base, ω̇ along base axes:\n");
-    s.push_str(&equations("ω\u{307}", &k.omega_dot_base));
+}
+
+/// The formula table of a sequence: the [`TABLE`] quantities, in textbook
+/// notation.
+pub fn table(k: &Kinematics) -> String {
+    sections(k, &TABLE)
+}
+
+/// A table of the chosen quantities.
+pub fn sections(k: &Kinematics, quantities: &[Quantity]) -> String {
+    let mut s = header(&k.sequence);
+    for q in quantities {
+        s.push('\n');
+        s.push_str(&section(*q, k));
+    }
     s
 }
 

@@ -1,0 +1,144 @@
+//! The layout every human notation shares, after SymPy's printers: which
+//! order factors and terms come in, how terms over a common denominator are
+//! grouped with their common factor in front, and where signs go. A
+//! [`Notation`] says only how to write a symbol, a product and a quotient;
+//! [`super::text`] and [`super::latex`] are the two notations.
+
+use crate::poly::{Mono, Poly, Var};
+
+/// How one notation writes the pieces of a formula.
+pub trait Notation {
+    /// One factor `v^e`, `e > 0`.
+    fn factor(&self, v: Var, e: i8) -> String;
+    /// What stands between two factors of a product.
+    fn separator(&self) -> &'static str;
+    /// `front · (numerator) / denominator`; `grouped` says the numerator is a
+    /// sum, and `front` may be empty.
+    fn quotient(&self, front: &str, numerator: &str, grouped: bool, denominator: &str) -> String;
+}
+
+/// The order factors are written in within a term.
+fn written_order(m: &Mono) -> Vec<(Var, i8)> {
+    let mut f: Vec<_> = m.factors().collect();
+    f.sort_by_key(|(v, _)| {
+        let group = match v {
+            Var::Sin(_) | Var::Cos(_) => 0,
+            Var::Rate(_) => 1,
+            Var::Accel(_) => 2,
+            Var::Omega(_) => 3,
+        };
+        (group, v.index(), matches!(v, Var::Cos(_)))
+    });
+    f
+}
+
+/// The order terms are written in: by ω, θ̈, θ̇ (lowest index first), then by
+/// the trigonometric factors in angle order.
+fn term_key(m: &Mono) -> Vec<i8> {
+    let mut key = Vec::new();
+    for family in [Var::Omega, Var::Accel, Var::Rate] {
+        key.extend((0..3).map(|k| -m.exp(family(k))));
+    }
+    for k in 0..3 {
+        key.push(-m.exp(Var::Sin(k)));
+        key.push(-m.exp(Var::Cos(k)));
+    }
+    key
+}
+
+/// A product of symbols, each with a positive exponent.
+pub fn factors(m: &Mono, n: &impl Notation) -> String {
+    written_order(m)
+        .into_iter()
+        .map(|(v, e)| n.factor(v, e))
+        .collect::<Vec<_>>()
+        .join(n.separator())
+}
+
+/// One term without its sign: `2S1C2`, `θ̇3`, `1`.
+fn magnitude(m: &Mono, c: i64, n: &impl Notation) -> String {
+    let body = factors(m, n);
+    match (c.abs(), body.is_empty()) {
+        (k, true) => k.to_string(),
+        (1, false) => body,
+        (k, false) => format!("{k}{}{body}", n.separator()),
+    }
+}
+
+/// Joins signed parts, starting with a positive one where there is one (as
+/// the references print `C1C3 − S1C2S3`, not `−S1C2S3 + C1C3`).
+fn join(mut parts: Vec<(bool, String)>) -> String {
+    if parts.first().is_some_and(|(neg, _)| *neg)
+        && let Some(i) = parts.iter().position(|(neg, _)| !neg)
+    {
+        let first = parts.remove(i);
+        parts.insert(0, first);
+    }
+    let mut s = String::new();
+    for (i, (neg, text)) in parts.iter().enumerate() {
+        s.push_str(match (i, neg) {
+            (0, true) => "-",
+            (0, false) => "",
+            (_, true) => " - ",
+            (_, false) => " + ",
+        });
+        s.push_str(text);
+    }
+    s
+}
+
+/// Lays out a polynomial in notation `n`. Terms sharing a denominator are
+/// grouped over it, with their common factor in front (in text,
+/// `ω3 − C2(S3ω1 + C3ω2)/S2`).
+pub fn layout(p: &Poly, n: &impl Notation) -> String {
+    if p.is_zero() {
+        return "0".into();
+    }
+    // Group by denominator: the monomial of negative powers, written positive.
+    let mut groups: Vec<(Mono, Vec<(Mono, i64)>)> = Vec::new();
+    let mut terms: Vec<(Mono, i64)> = p.terms().map(|(m, c)| (*m, c)).collect();
+    terms.sort_by_key(|(m, _)| term_key(m));
+    for (m, c) in terms {
+        let mut denominator = Mono::ONE;
+        for (v, e) in m.factors() {
+            if e < 0 {
+                denominator = denominator.shift(v, -e);
+            }
+        }
+        let numerator = m.times(&denominator);
+        match groups.iter_mut().find(|(d, _)| *d == denominator) {
+            Some((_, g)) => g.push((numerator, c)),
+            None => groups.push((denominator, vec![(numerator, c)])),
+        }
+    }
+    groups.sort_by_key(|(d, _)| *d != Mono::ONE);
+    let mut parts = Vec::new();
+    for (d, g) in groups {
+        if d == Mono::ONE {
+            parts.extend(g.iter().map(|(m, c)| (*c < 0, magnitude(m, *c, n))));
+            continue;
+        }
+        if let [(m, c)] = g[..] {
+            let num = magnitude(&m, c, n);
+            parts.push((c < 0, n.quotient("", &num, false, &factors(&d, n))));
+            continue;
+        }
+        let common = Var::all().fold(Mono::ONE, |acc, v| {
+            let e = g.iter().map(|(m, _)| m.exp(v)).min().unwrap_or(0);
+            acc.shift(v, e.max(0))
+        });
+        // A quotient whose terms are all negative reads better as `− (…)/D`.
+        let neg = g.iter().all(|(_, c)| *c < 0);
+        let inner = join(
+            g.iter()
+                .map(|(m, c)| {
+                    let c = if neg { -c } else { *c };
+                    (c < 0, magnitude(&m.over(&common), c, n))
+                })
+                .collect(),
+        );
+        let front = factors(&common, n);
+        parts.push((neg, n.quotient(&front, &inner, true, &factors(&d, n))));
+    }
+    join(parts)
+}

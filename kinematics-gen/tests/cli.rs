@@ -1,0 +1,182 @@
+//! The `kinematics-gen` command as a user runs it: arguments, exit codes,
+//! error reports and that each flag selects what it says.
+
+use kinematics_gen::emit::text;
+use kinematics_gen::{Quantity, Sequence};
+use std::process::{Command, Output};
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_kinematics-gen"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn stdout(args: &[&str]) -> String {
+    let out = run(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+#[test]
+fn the_readme_command_prints_the_table() {
+    let k = "3-2-1 body".parse::<Sequence>().unwrap().derive();
+    assert_eq!(stdout(&["3-2-1", "body"]), text::table(&k));
+    assert_eq!(stdout(&["zyx", "intrinsic"]), text::table(&k));
+    assert_eq!(stdout(&["3-2-1,", "body"]), text::table(&k));
+    assert_eq!(stdout(&["body", "3-2-1"]), text::table(&k));
+}
+
+#[test]
+fn list_and_all_cover_24_sequences() {
+    let list = stdout(&["--list"]);
+    assert_eq!(list.lines().count(), 24);
+    assert_eq!(list.lines().next(), Some("body 1-2-3"));
+    let all = stdout(&["--all"]);
+    assert_eq!(all.matches("base_to_body [R]").count(), 24);
+}
+
+#[test]
+fn a_bad_spec_is_reported_with_a_caret_and_exit_code_2() {
+    let out = run(&["3-4-1", "body"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.starts_with("error: axis must be 1, 2 or 3 (or x, y, z)\n"),
+        "{err}"
+    );
+    assert!(err.contains("  | 3-4-1, body\n  |   ^\n"), "{err}");
+    let err = String::from_utf8(run(&["3-2-1", "bdoy"]).stderr).unwrap();
+    assert!(err.contains("did you mean `body`?"), "{err}");
+    assert!(err.contains("  | 3-2-1, bdoy\n  |        ^^^^\n"), "{err}");
+    let err = String::from_utf8(run(&["3-3-1", "body"]).stderr).unwrap();
+    assert!(
+        err.contains("consecutive rotations must use different axes"),
+        "{err}"
+    );
+    assert!(err.contains("  | 3-3-1, body\n  |   ^\n"), "{err}");
+    assert_eq!(run(&[]).status.code(), Some(2));
+    assert_eq!(
+        run(&["3-2-1", "body", "--format", "pdf"]).status.code(),
+        Some(2)
+    );
+}
+
+#[test]
+fn quantity_and_matrix_select_the_sections() {
+    let rates = stdout(&["3-1-3", "space", "--quantity", "rates"]);
+    assert!(rates.contains("rates_from_omega_body") && rates.contains("rates_from_omega_base"));
+    assert!(!rates.contains("base_to_body") && !rates.contains("omega_dot"));
+    let m = stdout(&[
+        "3-1-3",
+        "space",
+        "--quantity",
+        "matrix",
+        "--matrix",
+        "body-to-base",
+    ]);
+    assert!(m.contains("body_to_base [R]ᵀ") && !m.contains("omega_body"));
+    let tex = stdout(&[
+        "3-1-3",
+        "space",
+        "--format",
+        "latex",
+        "--quantity",
+        "omega-dot",
+    ]);
+    assert_eq!(tex.matches("\\begin{align}").count(), 2);
+    let c = stdout(&["3-1-3", "space", "--format", "c", "--quantity", "omega"]);
+    assert!(c.contains("space_313_omega_map_body") && c.contains("space_313_omega_base("));
+    assert!(!c.contains("space_313_rates"));
+}
+
+#[test]
+fn every_format_is_produced() {
+    for (format, marker) in [
+        ("text", "base_to_body [R]"),
+        ("latex", "\\begin{bmatrix}"),
+        ("markdown", "| component | formula |"),
+        ("rust", "pub struct Body321;"),
+        ("c", "static inline void body_321_base_to_body"),
+        ("python", "def body_321_base_to_body(angles):"),
+        ("json", "\"sequence\": \"body 3-2-1\""),
+    ] {
+        assert!(
+            stdout(&["3-2-1", "body", "--format", format]).contains(marker),
+            "{format}"
+        );
+    }
+}
+
+#[test]
+fn stats_report_the_engine_counts() {
+    let out = stdout(&["3-2-1", "body", "--stats"]);
+    let k = "3-2-1 body".parse::<Sequence>().unwrap().derive();
+    for q in Quantity::ALL {
+        let n = q.op_count(&k);
+        let line = out
+            .lines()
+            .find(|l| l.split_whitespace().nth(2) == Some(q.name()))
+            .unwrap();
+        let numbers: Vec<usize> = line
+            .split_whitespace()
+            .skip(3)
+            .map(|x| x.parse().unwrap())
+            .collect();
+        assert_eq!(
+            numbers,
+            vec![n.mul, n.add, n.neg, n.div, n.sin_cos, n.arithmetic()],
+            "{line}"
+        );
+    }
+    assert!(out.contains("derived in"));
+    assert_eq!(
+        stdout(&["--all", "--stats"]).matches("derived in").count(),
+        24
+    );
+}
+
+#[test]
+fn figure_is_written_to_the_file() {
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("frames.svg");
+    let _ = std::fs::remove_file(&path);
+    stdout(&[
+        "1-2-3",
+        "body",
+        "--figure",
+        path.to_str().unwrap(),
+        "--angles",
+        "-30,20,10",
+    ]);
+    let svg = std::fs::read_to_string(&path).unwrap();
+    let doc = roxmltree::Document::parse(&svg).unwrap();
+    assert_eq!(doc.root_element().tag_name().name(), "svg");
+    assert!(svg.contains("θ1 = -30° about n1"));
+    assert_eq!(
+        run(&[
+            "1-2-3",
+            "body",
+            "--figure",
+            path.to_str().unwrap(),
+            "--angles",
+            "1,2"
+        ])
+        .status
+        .code(),
+        Some(2)
+    );
+}
+
+#[test]
+fn help_shows_examples() {
+    let help = stdout(&["--help"]);
+    assert!(help.contains("Examples:") && help.contains("kinematics-gen 3-2-1 body"));
+    assert!(
+        help.contains("text, latex, markdown, rust, c, python, json")
+            || help.contains("possible values")
+    );
+}

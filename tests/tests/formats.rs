@@ -1,0 +1,431 @@
+//! Every output format of `kinematics-gen`, checked by running or rendering
+//! what it prints, for all 24 sequences: the C header compiled with
+//! `cc -std=c99 -Wall -Wextra -Werror` and the Python module run with
+//! `python3`, both compared with the Rust functions at random points; the
+//! LaTeX and Markdown math rendered by KaTeX; the JSON parsed back; the SVG
+//! figure parsed and its geometry checked. Body 3-2-1 is snapshotted in every
+//! format.
+
+use kinematics::nalgebra::Vector3;
+use kinematics_gen::emit::{c, figure, json, latex, markdown, python, rust, text};
+use kinematics_gen::{Kinematics, Poly, Quantity, Sequence};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+fn all() -> Vec<Kinematics> {
+    Sequence::all().map(|s| s.derive()).collect()
+}
+
+fn body_321() -> Kinematics {
+    "3-2-1 body".parse::<Sequence>().unwrap().derive()
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Deterministic points away from every singularity: θ2 in [0.3, 1.2].
+fn points() -> Vec<[f64; 12]> {
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    (0..20)
+        .map(|_| {
+            let mut p = [0.0; 12];
+            for (i, x) in p.iter_mut().enumerate() {
+                *x = if i == 1 {
+                    0.3 + 0.9 * next()
+                } else {
+                    6.0 * next() - 3.0
+                };
+            }
+            p
+        })
+        .collect()
+}
+
+/// What the Rust runtime computes for a quantity at a point (angles, rates,
+/// accels, omega), flattened row-major.
+fn runtime(s: kinematics::Sequence, q: Quantity, p: &[f64; 12]) -> Vec<f64> {
+    let v = |i: usize| Vector3::new(p[i], p[i + 1], p[i + 2]);
+    let (a, d, dd, w) = (v(0), v(3), v(6), v(9));
+    let m = |m: kinematics::nalgebra::Matrix3<f64>| (0..9).map(|i| m[(i / 3, i % 3)]).collect();
+    let v = |v: Vector3<f64>| v.iter().copied().collect();
+    match q {
+        Quantity::BaseToBody => m(s.base_to_body(&a)),
+        Quantity::BodyToBase => m(*s.body_to_base(&a).matrix()),
+        Quantity::OmegaMapBody => m(s.omega_map_body(&a)),
+        Quantity::OmegaMapBase => m(s.omega_map_base(&a)),
+        Quantity::OmegaBody => v(s.omega_body(&a, &d)),
+        Quantity::OmegaBase => v(s.omega_base(&a, &d)),
+        Quantity::RatesFromOmegaBody => v(s.rates_from_omega_body(&a, &w).unwrap()),
+        Quantity::RatesFromOmegaBase => v(s.rates_from_omega_base(&a, &w).unwrap()),
+        Quantity::OmegaDotBody => v(s.omega_dot_body(&a, &d, &dd)),
+        Quantity::OmegaDotBase => v(s.omega_dot_base(&a, &d, &dd)),
+    }
+}
+
+fn arguments(q: Quantity) -> &'static str {
+    match q {
+        Quantity::BaseToBody
+        | Quantity::BodyToBase
+        | Quantity::OmegaMapBody
+        | Quantity::OmegaMapBase => "a",
+        Quantity::OmegaBody | Quantity::OmegaBase => "a, d",
+        Quantity::RatesFromOmegaBody | Quantity::RatesFromOmegaBase => "a, w",
+        Quantity::OmegaDotBody | Quantity::OmegaDotBase => "a, d, dd",
+    }
+}
+
+/// Compares lines of numbers printed by a foreign program with the runtime,
+/// in the order sequence × quantity × point.
+fn compare(output: &str, ks: &[Kinematics]) -> usize {
+    let mut lines = output.lines();
+    let mut checked = 0;
+    for k in ks {
+        let s: kinematics::Sequence = k.sequence.to_string().parse().unwrap();
+        for q in Quantity::ALL {
+            for p in points() {
+                let line = lines
+                    .next()
+                    .unwrap_or_else(|| panic!("output ends before {s} {}", q.name()));
+                let got: Vec<f64> = line
+                    .split_whitespace()
+                    .map(|x| x.parse().unwrap())
+                    .collect();
+                let expected = runtime(s, q, &p);
+                assert_eq!(got.len(), expected.len(), "{s} {}", q.name());
+                for (g, e) in got.iter().zip(&expected) {
+                    assert!(
+                        (g - e).abs() <= 1e-13 * (1.0 + e.abs()),
+                        "{s} {} at {p:?}: {g} vs {e}",
+                        q.name()
+                    );
+                }
+                checked += 1;
+            }
+        }
+    }
+    assert!(lines.next().is_none(), "extra output");
+    checked
+}
+
+fn run(cmd: &mut Command, stdin: &str) -> String {
+    let mut child = cmd
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(stdin.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{cmd:?} failed:\n{stderr}");
+    String::from_utf8(out.stdout).unwrap()
+}
+
+#[test]
+fn c_header_compiles_strictly_and_matches_rust() {
+    let ks = all();
+    let dir = scratch("c");
+    std::fs::write(dir.join("kinematics.h"), c::header(&ks, &Quantity::ALL)).unwrap();
+    let mut driver = String::from(
+        "#include <stdio.h>\n#include \"kinematics.h\"\n\nstatic void show(const double *x, int n) {\n    \
+         for (int i = 0; i < n; i++) printf(\"%.17g \", x[i]);\n    printf(\"\\n\");\n}\n\n\
+         int main(void) {\n    int n;\n    if (scanf(\"%d\", &n) != 1) return 1;\n    double pts[64][12];\n    \
+         for (int i = 0; i < n; i++) for (int j = 0; j < 12; j++) if (scanf(\"%lf\", &pts[i][j]) != 1) return 1;\n",
+    );
+    for k in &ks {
+        for q in Quantity::ALL {
+            let width = if q.outputs(k).len() == 9 { 9 } else { 3 };
+            let call = format!("{}_{}", c::prefix(k), q.name());
+            let args = arguments(q)
+                .replace("dd", "p + 6")
+                .replace('d', "p + 3")
+                .replace('w', "p + 9")
+                .replace('a', "p");
+            let check = if q.is_fallible() { "if (" } else { "" };
+            let close = if q.is_fallible() {
+                " != 0) return 2"
+            } else {
+                ""
+            };
+            driver.push_str(&format!(
+                "    for (int i = 0; i < n; i++) {{ const double *p = pts[i]; double out[9]; {check}{call}({args}, out){close}; show(out, {width}); }}\n"
+            ));
+        }
+    }
+    driver.push_str("    return 0;\n}\n");
+    std::fs::write(dir.join("driver.c"), driver).unwrap();
+    let exe = dir.join("driver");
+    let status = Command::new("cc")
+        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-O1", "-o"])
+        .arg(&exe)
+        .arg(dir.join("driver.c"))
+        .arg("-lm")
+        .status()
+        .expect("a C compiler `cc`");
+    assert!(status.success(), "cc rejected the header");
+    let input = std::iter::once(points().len().to_string())
+        .chain(
+            points()
+                .iter()
+                .map(|p| p.map(|x| format!("{x:.17e}")).join(" ")),
+        )
+        .collect::<Vec<_>>()
+        .join("\n");
+    let checked = compare(&run(&mut Command::new(&exe), &input), &ks);
+    assert_eq!(checked, 24 * 10 * 20);
+}
+
+#[test]
+fn c_rate_maps_report_the_singularity() {
+    let k = body_321();
+    let dir = scratch("c-singular");
+    std::fs::write(
+        dir.join("k.h"),
+        c::header(std::slice::from_ref(&k), &[Quantity::RatesFromOmegaBody]),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("main.c"),
+        "#include <stdio.h>\n#include \"k.h\"\nint main(void) {\n    const double a[3] = {0.1, 1.5707963267948966, 0.2};\n    \
+         const double w[3] = {1, 2, 3};\n    double out[3] = {7, 7, 7};\n    \
+         printf(\"%d %g\\n\", body_321_rates_from_omega_body(a, w, out), out[0]);\n    return 0;\n}\n",
+    )
+    .unwrap();
+    let exe = dir.join("main");
+    let status = Command::new("cc")
+        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-o"])
+        .arg(&exe)
+        .arg(dir.join("main.c"))
+        .arg("-lm")
+        .status()
+        .unwrap();
+    assert!(status.success());
+    assert_eq!(run(&mut Command::new(&exe), "").trim(), "-1 7");
+}
+
+#[test]
+fn python_module_runs_and_matches_rust() {
+    let ks = all();
+    let dir = scratch("python");
+    std::fs::write(
+        dir.join("kinematics_generated.py"),
+        python::module(&ks, &Quantity::ALL),
+    )
+    .unwrap();
+    let mut script = String::from(
+        "import sys\nsys.path.insert(0, sys.argv[1])\nimport kinematics_generated as k\n\
+         pts = [list(map(float, l.split())) for l in sys.stdin if l.strip()]\n\
+         def show(x):\n    flat = [v for r in x for v in r] if isinstance(x[0], list) else x\n    \
+         print(' '.join(repr(v) for v in flat))\n",
+    );
+    for kin in &ks {
+        for q in Quantity::ALL {
+            script.push_str(&format!(
+                "for p in pts:\n    a, d, dd, w = p[0:3], p[3:6], p[6:9], p[9:12]\n    show(k.{}_{}({}))\n",
+                c::prefix(kin),
+                q.name(),
+                arguments(q)
+            ));
+        }
+    }
+    script.push_str(
+        "try:\n    k.body_321_rates_from_omega_body([0.1, 1.5707963267948966, 0.2], [1, 2, 3])\n    sys.exit(3)\n\
+         except k.Singularity as e:\n    assert 'cos θ2 = 0' in str(e), e\n",
+    );
+    std::fs::write(dir.join("check.py"), script).unwrap();
+    let input = points()
+        .iter()
+        .map(|p| p.map(|x| format!("{x:.17e}")).join(" "))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let out = run(
+        Command::new("python3").arg(dir.join("check.py")).arg(&dir),
+        &input,
+    );
+    assert_eq!(compare(&out, &ks), 24 * 10 * 20);
+}
+
+fn katex(display: &[String], inline: &[String]) -> String {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("katex");
+    if !dir.join("node_modules/katex").exists() {
+        let status = Command::new("npm")
+            .args(["ci", "--no-audit", "--no-fund"])
+            .current_dir(&dir)
+            .status()
+            .expect("npm, to install KaTeX");
+        assert!(status.success(), "npm ci failed in {}", dir.display());
+    }
+    let input = serde_json::json!({ "display": display, "inline": inline }).to_string();
+    run(Command::new("node").arg(dir.join("render.js")), &input)
+}
+
+/// The math between `$…$` and `$$…$$` in a Markdown document.
+fn math(md: &str) -> (Vec<String>, Vec<String>) {
+    let mut display = Vec::new();
+    let mut inline = Vec::new();
+    for (i, block) in md.split("$$").enumerate() {
+        if i % 2 == 1 {
+            display.push(block.trim().to_owned());
+        } else {
+            inline.extend(block.split('$').skip(1).step_by(2).map(str::to_owned));
+        }
+    }
+    (display, inline)
+}
+
+#[test]
+fn latex_and_markdown_math_render_in_katex() {
+    let ks = all();
+    let mut display: Vec<String> = Vec::new();
+    for k in &ks {
+        for q in Quantity::ALL {
+            let block = latex::block(q, k);
+            let body: String = block
+                .lines()
+                .filter(|l| !l.starts_with('%'))
+                .collect::<Vec<_>>()
+                .join("\n");
+            display.push(body);
+        }
+    }
+    let (md_display, md_inline) = math(&markdown::document(&ks, &Quantity::ALL));
+    assert_eq!(md_display.len(), 24 * 4);
+    assert_eq!(md_inline.len(), 24 * 6 * 3 * 2);
+    let n_display = display.len() + md_display.len();
+    display.extend(md_display);
+    let out = katex(&display, &md_inline);
+    assert_eq!(
+        out.trim(),
+        format!("rendered {}", n_display + md_inline.len())
+    );
+}
+
+#[test]
+fn katex_rejects_broken_math() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("katex");
+    katex(&[], &[]);
+    let mut child = Command::new("node")
+        .arg(dir.join("render.js"))
+        .stdin(Stdio::piped())
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(br#"{"display": ["\\frac{1}{"], "inline": []}"#)
+        .unwrap();
+    assert!(
+        !child.wait().unwrap().success(),
+        "the render check must be able to fail"
+    );
+}
+
+#[test]
+fn json_reads_back_exactly() {
+    for k in all() {
+        let v: serde_json::Value =
+            serde_json::from_str(&json::document(std::slice::from_ref(&k), &Quantity::ALL))
+                .unwrap();
+        assert_eq!(v["sequence"], k.sequence.to_string());
+        assert_eq!(v["singularity"], k.sequence.singularity());
+        for q in Quantity::ALL {
+            let entry = &v["quantities"][q.name()];
+            let outputs = q.outputs(&k);
+            let texts = entry["text"].as_array().unwrap();
+            assert_eq!(texts.len(), outputs.len());
+            for ((t, p), terms) in texts
+                .iter()
+                .zip(&outputs)
+                .zip(entry["terms"].as_array().unwrap())
+            {
+                assert_eq!(&t.as_str().unwrap().parse::<Poly>().unwrap(), p);
+                assert_eq!(terms.as_array().unwrap().len(), p.len());
+            }
+            let n = q.op_count(&k);
+            assert_eq!(entry["ops"]["mul"], n.mul);
+            assert_eq!(entry["ops"]["sin_cos"], n.sin_cos);
+            assert_eq!(entry["fallible"], q.is_fallible());
+        }
+    }
+}
+
+#[test]
+fn figure_draws_each_frame_where_the_rotation_puts_it() {
+    for k in all() {
+        let degrees = [30.0, 20.0, 10.0];
+        let svg = figure::figure(&k.sequence, degrees).to_string();
+        let doc = roxmltree::Document::parse(&svg).expect("well-formed SVG");
+        let lines: Vec<_> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("line"))
+            .collect();
+        let texts: Vec<String> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("text"))
+            .map(|n| n.text().unwrap_or("").trim().to_owned())
+            .collect();
+        assert_eq!(lines.len(), 3 + 3 * 6);
+        assert_eq!(texts.len(), 1 + 4 * 4);
+        let s: kinematics::Sequence = k.sequence.to_string().parse().unwrap();
+        let axis = s.axes();
+        // θ1 is about base axis A in both kinds of sequence.
+        assert!(
+            texts
+                .iter()
+                .any(|t| t == &format!("A: θ1 = 30° about n{}", axis[0])),
+            "{texts:?}"
+        );
+        assert!(
+            texts
+                .iter()
+                .any(|t| t.starts_with("E: body: θ3 = 10° about"))
+        );
+        // The body frame's axes (last group) end where body_to_base sends them.
+        let q = s.body_to_base(&Vector3::from(degrees.map(f64::to_radians)));
+        let body = &lines[lines.len() - 3..];
+        for (i, line) in body.iter().enumerate() {
+            let column = [q[(0, i)], q[(1, i)], q[(2, i)]];
+            let (x, y) = figure::tip(3, column);
+            let at = |name| line.attribute(name).unwrap().parse::<f64>().unwrap();
+            assert!(
+                (at("x2") - x).abs() < 1e-9 && (at("y2") - y).abs() < 1e-9,
+                "{s} axis {i}"
+            );
+        }
+    }
+}
+
+#[test]
+fn body_321_in_every_format() {
+    let k = body_321();
+    let one = std::slice::from_ref(&k);
+    insta::assert_snapshot!("text", text::table(&k));
+    insta::assert_snapshot!("latex", latex::document(&k, &text::TABLE));
+    insta::assert_snapshot!("markdown", markdown::document(one, &text::TABLE));
+    insta::assert_snapshot!("rust", rust::pretty(&k));
+    insta::assert_snapshot!("c", c::header(one, &Quantity::ALL));
+    insta::assert_snapshot!("python", python::module(one, &Quantity::ALL));
+    insta::assert_snapshot!("json", json::document(one, &Quantity::ALL));
+    insta::assert_snapshot!(
+        "figure",
+        figure::figure(&k.sequence, [30.0, 20.0, 10.0]).to_string()
+    );
+}
