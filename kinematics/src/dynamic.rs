@@ -162,7 +162,7 @@ impl Sequence {
     }
 }
 
-/// `"body 3-2-1"`, the same as [`RotationSequence::NAME`].
+/// `"body 3-2-1"`, the same as [`RotationSequence::NAME`](crate::RotationSequence::NAME).
 impl fmt::Display for Sequence {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.name())

@@ -1,19 +1,13 @@
-//! The Rust that `seq!` expands to: one snapshot (body 3-2-1, formatted with
-//! prettyplease) to review the shape of the generated code, and determinism
-//! for all 24, since reproducible builds depend on identical tokens.
+//! The Rust that `seq!` expands to (its formatted form for body 3-2-1 is the
+//! `formats__rust` snapshot): determinism for all 24, since reproducible
+//! builds depend on identical tokens, the two forms, the fallback after an
+//! error, and the operation counts.
 
 use kinematics_gen::{Quantity, Sequence};
 use quote::quote;
 
 fn expand(tokens: proc_macro2::TokenStream) -> String {
     kinematics_gen::seq(tokens).to_string()
-}
-
-#[test]
-fn body_321_expansion() {
-    let tokens = kinematics_gen::seq(quote!(pub Body321 = 3-2-1, body));
-    let file: syn::File = syn::parse2(tokens).expect("the expansion is valid Rust");
-    insta::assert_snapshot!(prettyplease::unparse(&file));
 }
 
 #[test]
