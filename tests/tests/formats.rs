@@ -260,16 +260,26 @@ fn python_module_runs_and_matches_rust() {
     assert_eq!(compare(&out, &ks), 24 * 10 * 20);
 }
 
+/// The KaTeX check's folder, with KaTeX installed (once per test run, even
+/// when several tests ask at the same time).
+fn katex_dir() -> &'static Path {
+    static INSTALLED: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    INSTALLED.get_or_init(|| {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("katex");
+        if !dir.join("node_modules/katex").exists() {
+            let status = Command::new("npm")
+                .args(["ci", "--no-audit", "--no-fund"])
+                .current_dir(&dir)
+                .status()
+                .expect("npm, to install KaTeX");
+            assert!(status.success(), "npm ci failed in {}", dir.display());
+        }
+        dir
+    })
+}
+
 fn katex(display: &[String], inline: &[String]) -> String {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("katex");
-    if !dir.join("node_modules/katex").exists() {
-        let status = Command::new("npm")
-            .args(["ci", "--no-audit", "--no-fund"])
-            .current_dir(&dir)
-            .status()
-            .expect("npm, to install KaTeX");
-        assert!(status.success(), "npm ci failed in {}", dir.display());
-    }
+    let dir = katex_dir();
     let input = serde_json::json!({ "display": display, "inline": inline }).to_string();
     run(Command::new("node").arg(dir.join("render.js")), &input)
 }
@@ -317,8 +327,7 @@ fn latex_and_markdown_math_render_in_katex() {
 
 #[test]
 fn katex_rejects_broken_math() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("katex");
-    katex(&[], &[]);
+    let dir = katex_dir();
     let mut child = Command::new("node")
         .arg(dir.join("render.js"))
         .stdin(Stdio::piped())
