@@ -1,14 +1,13 @@
 //! Every output format of `kinematics-gen`, checked by running or rendering
 //! what it prints, for all 24 sequences: the C header compiled with
 //! `cc -std=c99 -Wall -Wextra -Werror` and the Python module run with
-//! `python3`, both compared with the Rust functions at random points; the
+//! `python3`, both compared with the exact formulas at random points; the
 //! LaTeX and Markdown math rendered by KaTeX; the JSON parsed back; the SVG
 //! figure parsed and its geometry checked. Body 3-2-1 is snapshotted in every
 //! format.
 
-use kinematics::nalgebra::Vector3;
 use kinematics_gen::emit::{c, figure, json, latex, markdown, python, rust, text};
-use kinematics_gen::{Kinematics, Poly, Quantity, Sequence};
+use kinematics_gen::{Kinematics, Poly, Quantity, Sequence, Var};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -51,25 +50,26 @@ fn points() -> Vec<[f64; 12]> {
         .collect()
 }
 
-/// What the Rust runtime computes for a quantity at a point (angles, rates,
-/// accels, omega), flattened row-major.
-fn runtime(s: kinematics::Sequence, q: Quantity, p: &[f64; 12]) -> Vec<f64> {
-    let v = |i: usize| Vector3::new(p[i], p[i + 1], p[i + 2]);
-    let (a, d, dd, w) = (v(0), v(3), v(6), v(9));
-    let m = |m: kinematics::nalgebra::Matrix3<f64>| (0..9).map(|i| m[(i / 3, i % 3)]).collect();
-    let v = |v: Vector3<f64>| v.iter().copied().collect();
-    match q {
-        Quantity::BaseToBody => m(s.base_to_body(&a)),
-        Quantity::BodyToBase => m(*s.body_to_base(&a).matrix()),
-        Quantity::OmegaMapBody => m(s.omega_map_body(&a)),
-        Quantity::OmegaMapBase => m(s.omega_map_base(&a)),
-        Quantity::OmegaBody => v(s.omega_body(&a, &d)),
-        Quantity::OmegaBase => v(s.omega_base(&a, &d)),
-        Quantity::RatesFromOmegaBody => v(s.rates_from_omega_body(&a, &w).unwrap()),
-        Quantity::RatesFromOmegaBase => v(s.rates_from_omega_base(&a, &w).unwrap()),
-        Quantity::OmegaDotBody => v(s.omega_dot_body(&a, &d, &dd)),
-        Quantity::OmegaDotBase => v(s.omega_dot_base(&a, &d, &dd)),
+/// The value of a symbol at a point (angles, rates, accels, omega).
+fn value(v: Var, p: &[f64; 12]) -> f64 {
+    let k = usize::from(v.index());
+    match v {
+        Var::Sin(_) => p[k].sin(),
+        Var::Cos(_) => p[k].cos(),
+        Var::Rate(_) => p[3 + k],
+        Var::Accel(_) => p[6 + k],
+        Var::Omega(_) => p[9 + k],
     }
+}
+
+/// The exact formulas of a quantity evaluated at a point, row-major: what
+/// the emitted code must compute (the formulas themselves are checked against
+/// independent numerics in the workspace's `tests` crate).
+fn exact(k: &Kinematics, q: Quantity, p: &[f64; 12]) -> Vec<f64> {
+    q.outputs(k)
+        .iter()
+        .map(|poly| poly.eval(|v| value(v, p)))
+        .collect()
 }
 
 fn arguments(q: Quantity) -> &'static str {
@@ -84,13 +84,13 @@ fn arguments(q: Quantity) -> &'static str {
     }
 }
 
-/// Compares lines of numbers printed by a foreign program with the runtime,
+/// Compares lines of numbers printed by a foreign program with the formulas,
 /// in the order sequence × quantity × point.
 fn compare(output: &str, ks: &[Kinematics]) -> usize {
     let mut lines = output.lines();
     let mut checked = 0;
     for k in ks {
-        let s: kinematics::Sequence = k.sequence.to_string().parse().unwrap();
+        let s = k.sequence;
         for q in Quantity::ALL {
             for p in points() {
                 let line = lines
@@ -100,7 +100,7 @@ fn compare(output: &str, ks: &[Kinematics]) -> usize {
                     .split_whitespace()
                     .map(|x| x.parse().unwrap())
                     .collect();
-                let expected = runtime(s, q, &p);
+                let expected = exact(k, q, &p);
                 assert_eq!(got.len(), expected.len(), "{s} {}", q.name());
                 for (g, e) in got.iter().zip(&expected) {
                     assert!(
@@ -265,7 +265,7 @@ fn python_module_runs_and_matches_rust() {
 fn katex_dir() -> &'static Path {
     static INSTALLED: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
     INSTALLED.get_or_init(|| {
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("katex");
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/katex");
         if !dir.join("node_modules/katex").exists() {
             let status = Command::new("npm")
                 .args(["ci", "--no-audit", "--no-fund"])
@@ -393,7 +393,7 @@ fn figure_draws_each_frame_where_the_rotation_puts_it() {
             .collect();
         assert_eq!(lines.len(), 3 + 3 * 6);
         assert_eq!(texts.len(), 1 + 4 * 4);
-        let s: kinematics::Sequence = k.sequence.to_string().parse().unwrap();
+        let s = k.sequence;
         let axis = s.axes();
         // θ1 is about base axis A in both kinds of sequence.
         assert!(
@@ -408,10 +408,12 @@ fn figure_draws_each_frame_where_the_rotation_puts_it() {
                 .any(|t| t.starts_with("E: body: θ3 = 10° about"))
         );
         // The body frame's axes (last group) end where body_to_base sends them.
-        let q = s.body_to_base(&Vector3::from(degrees.map(f64::to_radians)));
+        let mut p = [0.0; 12];
+        p[..3].copy_from_slice(&degrees.map(f64::to_radians));
+        let q = exact(&k, Quantity::BodyToBase, &p);
         let body = &lines[lines.len() - 3..];
         for (i, line) in body.iter().enumerate() {
-            let column = [q[(0, i)], q[(1, i)], q[(2, i)]];
+            let column = [q[i], q[3 + i], q[6 + i]];
             let (x, y) = figure::tip(3, column);
             let at = |name| line.attribute(name).unwrap().parse::<f64>().unwrap();
             assert!(
