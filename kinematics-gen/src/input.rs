@@ -146,70 +146,15 @@ fn parse_head(input: ParseStream) -> syn::Result<Option<ItemHead>> {
     Ok(Some(ItemHead { attrs, vis, name }))
 }
 
-fn parse_axes(input: ParseStream) -> syn::Result<[Axis; 3]> {
-    if let Some(axes) = compact_axes(input)? {
-        return Ok(axes);
-    }
-    let mut axes = vec![single_axis(input)?];
-    while axes.len() < 3 {
-        if !input.peek(Token![-]) {
-            let found = axes.len();
-            return Err(input.error(format!(
-                "expected `-` and another axis: a rotation sequence has three axes, found {found}"
-            )));
-        }
-        input.parse::<Token![-]>()?;
-        axes.push(single_axis(input)?);
-    }
-    Ok([axes[0], axes[1], axes[2]])
+/// One axis token as written: its text, where, and whether it is a letter.
+struct Raw {
+    text: String,
+    span: Span,
+    letters: bool,
 }
 
-/// `xyz`, `ZYX` or `321`: three axes in one token. `None` if the next token is
-/// a single axis (the dashed form).
-fn compact_axes(input: ParseStream) -> syn::Result<Option<[Axis; 3]>> {
-    let (text, span, letters) = if input.peek(LitInt) {
-        let lit: LitInt = input.fork().parse()?;
-        if !lit.suffix().is_empty() {
-            return Err(syn::Error::new(
-                lit.span(),
-                "an axis is a plain digit 1, 2 or 3, without a suffix",
-            ));
-        }
-        (lit.base10_digits().to_owned(), lit.span(), false)
-    } else if input.peek(Ident) {
-        let id: Ident = input.fork().parse()?;
-        (id.to_string(), id.span(), true)
-    } else {
-        return Err(input.error(EXAMPLE));
-    };
-    let n = text.chars().count();
-    if n == 1 {
-        return Ok(None);
-    }
-    if n != 3 {
-        let what = if letters { "letters" } else { "digits" };
-        return Err(syn::Error::new(
-            span,
-            format!(
-                "a rotation sequence has three axes, such as `3-2-1` or `zyx`; `{text}` has {n} {what}"
-            ),
-        ));
-    }
-    let mut axes = [Axis { value: 0, span }; 3];
-    for (axis, ch) in axes.iter_mut().zip(text.chars()) {
-        axis.value =
-            axis_value(ch, letters).ok_or_else(|| syn::Error::new(span, axis_message(letters)))?;
-    }
-    if letters {
-        input.parse::<Ident>()?;
-    } else {
-        input.parse::<LitInt>()?;
-    }
-    Ok(Some(axes))
-}
-
-fn single_axis(input: ParseStream) -> syn::Result<Axis> {
-    let (text, span, letters) = if input.peek(LitInt) {
+fn raw_axis(input: ParseStream) -> syn::Result<Raw> {
+    if input.peek(LitInt) {
         let lit: LitInt = input.parse()?;
         if !lit.suffix().is_empty() {
             return Err(syn::Error::new(
@@ -217,21 +162,126 @@ fn single_axis(input: ParseStream) -> syn::Result<Axis> {
                 "an axis is a plain digit 1, 2 or 3, without a suffix",
             ));
         }
-        (lit.base10_digits().to_owned(), lit.span(), false)
+        Ok(Raw {
+            text: lit.base10_digits().to_owned(),
+            span: lit.span(),
+            letters: false,
+        })
     } else if input.peek(Ident) {
         let id: Ident = input.parse()?;
-        (id.to_string(), id.span(), true)
+        Ok(Raw {
+            text: id.to_string(),
+            span: id.span(),
+            letters: true,
+        })
     } else if input.is_empty() || input.peek(Token![,]) {
-        return Err(input.error("expected an axis: 1, 2 or 3 (or x, y, z)"));
+        Err(input.error("expected an axis: 1, 2 or 3 (or x, y, z)"))
     } else {
-        return Err(input.error(axis_message(false)));
+        Err(input.error(EXAMPLE))
+    }
+}
+
+/// Reads `A-B-C`, or three axes in one token (`xyz`, `ZYX`, `321`), then
+/// checks each axis, suggesting the valid spec closest to a wrong one.
+fn parse_axes(input: ParseStream) -> syn::Result<[Axis; 3]> {
+    let first = raw_axis(input)?;
+    let n = first.text.chars().count();
+    let (chars, spans, dashed): (Vec<char>, Vec<Span>, bool) = match n {
+        3 => (first.text.chars().collect(), vec![first.span; 3], false),
+        1 => {
+            let mut raws = vec![first];
+            while raws.len() < 3 {
+                if !input.peek(Token![-]) {
+                    let found = raws.len();
+                    return Err(input.error(format!(
+                        "expected `-` and another axis: a rotation sequence has three axes, found {found}"
+                    )));
+                }
+                input.parse::<Token![-]>()?;
+                let raw = raw_axis(input)?;
+                if raw.text.chars().count() != 1 {
+                    return Err(syn::Error::new(raw.span, axis_message(raw.letters)));
+                }
+                raws.push(raw);
+            }
+            (
+                raws.iter().flat_map(|r| r.text.chars()).collect(),
+                raws.iter().map(|r| r.span).collect(),
+                true,
+            )
+        }
+        _ => {
+            let what = if first.letters { "letters" } else { "digits" };
+            return Err(syn::Error::new(
+                first.span,
+                format!(
+                    "a rotation sequence has three axes, such as `3-2-1` or `zyx`; `{}` has {n} {what}",
+                    first.text
+                ),
+            ));
+        }
     };
-    let mut chars = text.chars();
-    match (chars.next(), chars.next()) {
-        (Some(ch), None) => axis_value(ch, letters)
-            .map(|value| Axis { value, span })
-            .ok_or_else(|| syn::Error::new(span, axis_message(letters))),
-        _ => Err(syn::Error::new(span, axis_message(letters))),
+    let mut axes = [Axis {
+        value: 0,
+        span: spans[0],
+    }; 3];
+    for (i, axis) in axes.iter_mut().enumerate() {
+        let letter = chars[i].is_ascii_alphabetic();
+        match axis_value(chars[i], letter) {
+            Some(value) => {
+                *axis = Axis {
+                    value,
+                    span: spans[i],
+                }
+            }
+            None => {
+                let mut message = axis_message(letter).to_owned();
+                if let Some(s) = suggest_axes(&chars, i, dashed) {
+                    message.push_str(&format!("; did you mean {s}?"));
+                }
+                return Err(syn::Error::new(spans[i], message));
+            }
+        }
+    }
+    Ok(axes)
+}
+
+/// The valid specs that differ from `chars` only at position `bad`, written as
+/// the user wrote the others (case, digits or letters, dashes).
+fn suggest_axes(chars: &[char], bad: usize, dashed: bool) -> Option<String> {
+    let others: Vec<(usize, char)> = chars
+        .iter()
+        .copied()
+        .enumerate()
+        .filter(|(i, _)| *i != bad)
+        .collect();
+    let letters = others.iter().all(|(_, c)| c.is_ascii_alphabetic());
+    let values: Vec<Option<u8>> = chars.iter().map(|c| axis_value(*c, letters)).collect();
+    if others.iter().any(|(i, _)| values[*i].is_none()) {
+        return None;
+    }
+    let upper = others.iter().all(|(_, c)| c.is_ascii_uppercase());
+    let write = |v: u8| match (letters, upper) {
+        (false, _) => char::from(b'0' + v),
+        (true, false) => char::from(b'w' + v),
+        (true, true) => char::from(b'W' + v),
+    };
+    let candidates: Vec<String> = (1..=3u8)
+        .filter(|v| {
+            let left = bad.checked_sub(1).and_then(|i| values[i]);
+            let right = values.get(bad + 1).copied().flatten();
+            left != Some(*v) && right != Some(*v)
+        })
+        .map(|v| {
+            let spec: Vec<String> = (0..3)
+                .map(|i| if i == bad { write(v) } else { chars[i] }.to_string())
+                .collect();
+            format!("`{}`", spec.join(if dashed { "-" } else { "" }))
+        })
+        .collect();
+    match candidates.len() {
+        0 => None,
+        _ => Some(candidates.join(" or ")),
     }
 }
 
@@ -363,14 +413,26 @@ mod tests {
 
     #[test]
     fn local_errors() {
+        let bad_digit = "axis must be 1, 2 or 3 (or x, y, z)";
+        let bad_letter = "axis must be x, y or z (or 1, 2, 3)";
         assert_eq!(
             error(quote!(3 - 4 - 1, body)),
-            "axis must be 1, 2 or 3 (or x, y, z)"
+            format!("{bad_digit}; did you mean `3-2-1`?")
         );
         assert_eq!(
             error(quote!(x - w - z, body)),
-            "axis must be x, y or z (or 1, 2, 3)"
+            format!("{bad_letter}; did you mean `x-y-z`?")
         );
+        assert_eq!(
+            error(quote!(ZYW, body)),
+            format!("{bad_letter}; did you mean `ZYX` or `ZYZ`?")
+        );
+        assert_eq!(
+            error(quote!(3 - 0 - 3, body)),
+            format!("{bad_digit}; did you mean `3-1-3` or `3-2-3`?")
+        );
+        assert_eq!(error(quote!(x - ab - z, body)), bad_letter);
+        assert_eq!(error(quote!(w - w - z, body)), bad_letter);
         assert_eq!(
             error(quote!(3 - 2, body)),
             "expected `-` and another axis: a rotation sequence has three axes, found 2"

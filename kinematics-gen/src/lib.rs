@@ -29,6 +29,8 @@
 //! assert_eq!(k.rates_body[0].to_string(), "(S3ω2 + C3ω3)/C2");
 //! ```
 
+#[cfg(feature = "cli")]
+pub mod cli;
 pub mod cse;
 pub mod diff;
 pub mod emit;
@@ -151,4 +153,62 @@ pub fn seq(tokens: TokenStream) -> TokenStream {
     syn::parse2::<SeqInput>(tokens)
         .and_then(|input| expand(&input))
         .unwrap_or_else(|e| fallback::expand(&form, e))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use quote::quote;
+
+    #[test]
+    fn the_item_form_declares_the_struct_and_its_impls() {
+        let input: SeqInput = syn::parse2(quote!(pub Plane = 3-2-1, body)).unwrap();
+        let file: syn::File = syn::parse2(expand(&input).unwrap()).unwrap();
+        let names: Vec<String> = file
+            .items
+            .iter()
+            .map(|item| match item {
+                syn::Item::Struct(s) => format!("struct {}", s.ident),
+                syn::Item::Impl(i) => format!("impl {}", i.trait_.is_some()),
+                _ => "other".into(),
+            })
+            .collect();
+        assert_eq!(names, ["struct Plane", "impl false", "impl true"]);
+    }
+
+    #[test]
+    fn the_expression_form_names_the_prebuilt_type() {
+        let input: SeqInput = syn::parse2(quote!(z - x - z, extrinsic)).unwrap();
+        assert_eq!(
+            expand(&input).unwrap().to_string(),
+            quote!(::kinematics::sequences::Space313).to_string()
+        );
+    }
+
+    #[test]
+    fn errors_come_with_a_stand_in() {
+        let out = seq(quote!(pub Plane = 3-3-1, body)).to_string();
+        assert!(out.starts_with(":: core :: compile_error !"), "{out}");
+        assert!(
+            out.ends_with("pub use :: kinematics :: sequences :: Body123 as Plane ;"),
+            "{out}"
+        );
+        let out = seq(quote!(3 - 3 - 1, body)).to_string();
+        assert!(
+            out.ends_with(":: kinematics :: sequences :: Body123 }"),
+            "{out}"
+        );
+        assert_eq!(
+            seq(quote!(pub fn = 3-2-1, body))
+                .to_string()
+                .matches("compile_error")
+                .count(),
+            1
+        );
+        assert!(
+            !seq(quote!(3 - 2 - 1, body))
+                .to_string()
+                .contains("compile_error")
+        );
+    }
 }

@@ -5,9 +5,12 @@
 
 use crate::sequences::*;
 use crate::{Frame, Singularity};
+use alloc::format;
+use alloc::string::String;
+use alloc::vec::Vec;
+use core::fmt;
+use core::str::FromStr;
 use nalgebra::{Matrix3, RealField, Rotation3, Vector3};
-use std::fmt;
-use std::str::FromStr;
 
 macro_rules! dispatch {
     ($($name:ident),* $(,)?) => {
@@ -181,7 +184,7 @@ impl fmt::Display for ParseSequenceError {
     }
 }
 
-impl std::error::Error for ParseSequenceError {}
+impl core::error::Error for ParseSequenceError {}
 
 /// Reads the axes and the frame in either order, as `seq!` spells them:
 /// `"3-2-1 body"`, `"zyx intrinsic"`, `"ZYX, extrinsic"`, `"space 1-2-3"`,
@@ -242,6 +245,7 @@ impl FromStr for Sequence {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use alloc::string::ToString;
 
     #[test]
     fn names_round_trip() {

@@ -1,7 +1,7 @@
 //! The one way a kinematic map fails: a singular configuration.
 
+use core::fmt;
 use nalgebra::RealField;
-use std::fmt;
 
 /// The magnitude below which the singular factor of a rate map (cos θ2 or
 /// sin θ2) counts as zero: `√ε` of `T`, 1.49e-8 for `f64` and 3.45e-4 for
@@ -77,11 +77,12 @@ impl fmt::Display for Singularity {
     }
 }
 
-impl std::error::Error for Singularity {}
+impl core::error::Error for Singularity {}
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use alloc::string::ToString;
 
     #[test]
     fn thresholds_per_precision() {

@@ -1,6 +1,6 @@
 //! Body-fixed or space-fixed.
 
-use std::fmt;
+use core::fmt;
 
 /// Whether a sequence rotates about axes fixed in the moving body (intrinsic)
 /// or in the base (extrinsic, "fixed angles").

@@ -1,7 +1,11 @@
 #![doc = include_str!("../../README.md")]
 #![forbid(unsafe_code)]
+#![no_std]
 
+extern crate alloc;
 extern crate self as kinematics;
+#[cfg(feature = "std")]
+extern crate std;
 
 mod dynamic;
 mod error;

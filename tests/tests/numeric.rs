@@ -237,19 +237,6 @@ fn the_threshold_separates_ok_from_err() {
     }
 }
 
-#[test]
-fn non_finite_input_gives_nan_not_a_panic() {
-    let nan = Vector3::new(f64::NAN, 0.2, 0.3);
-    let w = Vector3::new(0.3, -0.2, 0.5);
-    for s in Sequence::ALL {
-        assert!(s.base_to_body(&nan).iter().any(|x| x.is_nan()));
-        let r = s
-            .rates_from_omega_body(&Vector3::new(0.1, f64::NAN, 0.3), &w)
-            .unwrap();
-        assert!(r.iter().any(|x| x.is_nan()), "{s}");
-    }
-}
-
 macro_rules! each_type {
     ($check:ident: $($name:ident),*) => { $( $check($name, Sequence::$name); )* };
 }
@@ -305,4 +292,79 @@ fn the_expression_form_is_the_prebuilt_type() {
     let u: Body123 = kinematics::seq!(xyz, intrinsic);
     let v: Space321 = kinematics::seq!(321, space);
     assert_eq!((s, t, u, v), (Body321, Space313, Body123, Space321));
+}
+
+#[test]
+fn huge_angles_and_subnormal_rates_stay_finite() {
+    let tiny = f64::MIN_POSITIVE / 4.0;
+    assert!(tiny > 0.0 && !tiny.is_normal());
+    for s in Sequence::ALL {
+        for a in [
+            Vector3::new(1e6, -1e6, 3e5),
+            Vector3::new(-7.5e5, 2.5e5, 1e6),
+        ] {
+            let d = Vector3::new(tiny, -tiny, 0.5);
+            let r = s.base_to_body(&a);
+            assert_relative_eq!(r * r.transpose(), Matrix3::identity(), epsilon = 1e-12);
+            let all = [
+                s.omega_body(&a, &d),
+                s.omega_base(&a, &d),
+                s.omega_dot_body(&a, &d, &d),
+                s.omega_dot_base(&a, &d, &d),
+            ];
+            assert!(
+                all.iter().flat_map(|v| v.iter()).all(|x| x.is_finite()),
+                "{s} at {a:?}"
+            );
+            for rates in [
+                s.rates_from_omega_body(&a, &d),
+                s.rates_from_omega_base(&a, &d),
+            ] {
+                match rates {
+                    Ok(v) => assert!(v.iter().all(|x| x.is_finite()), "{s}"),
+                    Err(e) => assert!(e.value().abs() < e.threshold()),
+                }
+            }
+        }
+    }
+}
+
+/// Non-finite input gives non-finite output (NaN, or ±inf where an infinite
+/// rate is only scaled), never a panic, and never a finite number that hides
+/// the bad input; the rate maps return `Ok` with NaN for a NaN angle, since
+/// NaN is not below the threshold.
+#[test]
+fn non_finite_input_propagates() {
+    let w = Vector3::new(0.3, -0.2, 0.5);
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        for s in Sequence::ALL {
+            for k in 0..3 {
+                let mut a = Vector3::new(0.3, 0.4, 0.5);
+                a[k] = bad;
+                let uses = |m: Matrix3<f64>| m.iter().any(|x| !x.is_finite());
+                assert!(uses(s.base_to_body(&a)), "{s} θ{}", k + 1);
+                let mut d = Vector3::new(0.1, 0.2, 0.3);
+                d[k] = bad;
+                let a = Vector3::new(0.3, 0.4, 0.5);
+                assert!(
+                    s.omega_body(&a, &d).iter().any(|x| !x.is_finite()),
+                    "{s} θ̇{}",
+                    k + 1
+                );
+                assert!(
+                    s.omega_dot_base(&a, &d, &d).iter().any(|x| !x.is_finite()),
+                    "{s}"
+                );
+                let mut om = w;
+                om[k] = bad;
+                let r = s.rates_from_omega_body(&a, &om).expect("not singular");
+                assert!(r.iter().any(|x| !x.is_finite()), "{s} ω{}", k + 1);
+            }
+            let nan_middle = Vector3::new(0.3, f64::NAN, 0.5);
+            let r = s
+                .rates_from_omega_base(&nan_middle, &w)
+                .expect("NaN is not below the threshold");
+            assert!(r.iter().any(|x| x.is_nan()));
+        }
+    }
 }

@@ -1,0 +1,268 @@
+//! The `kinematics-gen` command line as a library function, so that tests
+//! (and the fuzzing of its argument parser) can run it without a process:
+//! [`run`] takes the arguments and two writers and returns the exit code.
+
+use crate::emit::{c, figure, json, latex, markdown, python, rust, text};
+use crate::{Kinematics, Quantity, Sequence};
+use clap::{Parser, ValueEnum};
+use std::io::Write;
+use std::time::Instant;
+
+/// Closed-form rigid-body kinematics of rotation sequences.
+///
+/// Prints the rotation matrix, the angular-velocity maps, the inverse rate
+/// maps and the angular acceleration of a sequence, derived exactly. Angles
+/// (θ1, θ2, θ3) are in order of application; base_to_body is Kamman's [R]
+/// (body components = [R] · base components).
+#[derive(Parser)]
+#[command(
+    name = "kinematics-gen",
+    version,
+    after_help = "Examples:\n  \
+        kinematics-gen 3-2-1 body                  the formula table of body 3-2-1\n  \
+        kinematics-gen zyx intrinsic --quantity rates\n  \
+        kinematics-gen 3-1-3 space --format latex  LaTeX align blocks\n  \
+        kinematics-gen --all --format c > kinematics.h\n  \
+        kinematics-gen 1-2-3 body --figure frames.svg --angles 30,20,10\n  \
+        kinematics-gen --list"
+)]
+struct Args {
+    /// The sequence: axes (3-2-1, x-y-z, ZYX) then frame (body, intrinsic, space, extrinsic)
+    spec: Vec<String>,
+    /// Output format
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    format: Format,
+    /// Which quantities to print
+    #[arg(long, value_enum, default_value_t = Which::All)]
+    quantity: Which,
+    /// Which rotation matrix to print
+    #[arg(long, value_enum, default_value_t = MatrixChoice::BaseToBody)]
+    matrix: MatrixChoice,
+    /// All 24 sequences
+    #[arg(long, conflicts_with = "spec")]
+    all: bool,
+    /// List the 24 sequences and exit
+    #[arg(long)]
+    list: bool,
+    /// Print operation counts and derivation time instead of formulas
+    #[arg(long)]
+    stats: bool,
+    /// Write an SVG figure of the frames to this file
+    #[arg(long, value_name = "FILE")]
+    figure: Option<std::path::PathBuf>,
+    /// Angles for the figure, in degrees
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, default_values_t = [30.0, 20.0, 10.0])]
+    angles: Vec<f64>,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Format {
+    Text,
+    Latex,
+    Markdown,
+    Rust,
+    C,
+    Python,
+    Json,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Which {
+    Matrix,
+    Omega,
+    Rates,
+    OmegaDot,
+    All,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum MatrixChoice {
+    BaseToBody,
+    BodyToBase,
+}
+
+impl Args {
+    /// The quantities to print: code and JSON get the omega maps and both
+    /// matrices with `all`, the human formats the table's choice.
+    fn quantities(&self) -> Vec<Quantity> {
+        let matrix = match self.matrix {
+            MatrixChoice::BaseToBody => Quantity::BaseToBody,
+            MatrixChoice::BodyToBase => Quantity::BodyToBase,
+        };
+        let code = matches!(self.format, Format::C | Format::Python | Format::Json);
+        match self.quantity {
+            Which::Matrix => vec![matrix],
+            Which::Omega if code => vec![
+                Quantity::OmegaMapBody,
+                Quantity::OmegaMapBase,
+                Quantity::OmegaBody,
+                Quantity::OmegaBase,
+            ],
+            Which::Omega => vec![Quantity::OmegaBody, Quantity::OmegaBase],
+            Which::Rates => vec![Quantity::RatesFromOmegaBody, Quantity::RatesFromOmegaBase],
+            Which::OmegaDot => vec![Quantity::OmegaDotBody, Quantity::OmegaDotBase],
+            Which::All if code && self.matrix == MatrixChoice::BaseToBody => Quantity::ALL.to_vec(),
+            Which::All => {
+                let mut t = text::TABLE.to_vec();
+                t[0] = matrix;
+                t
+            }
+        }
+    }
+}
+
+/// A spec error as rustc shows a macro error: the message, the spec, and a
+/// caret under the offending characters.
+fn report(spec: &str, error: syn::Error) -> String {
+    let mut out = String::new();
+    for e in error {
+        let (start, end) = (e.span().start().column, e.span().end().column);
+        let width = if end > start {
+            end - start
+        } else {
+            spec.chars().count().max(1)
+        };
+        let start = if end > start { start } else { 0 };
+        out.push_str(&format!(
+            "error: {e}\n  |\n  | {spec}\n  | {}{}\n",
+            " ".repeat(start),
+            "^".repeat(width)
+        ));
+    }
+    out
+}
+
+fn stats(ks: &[(Kinematics, f64)]) -> String {
+    let mut s =
+        String::from("sequence     quantity                 mul  add  neg  div  sin_cos  ops\n");
+    for (k, micros) in ks {
+        for q in Quantity::ALL {
+            let n = q.op_count(k);
+            s.push_str(&format!(
+                "{:<12} {:<23} {:>4} {:>4} {:>4} {:>4} {:>8} {:>4}\n",
+                k.sequence.to_string(),
+                q.name(),
+                n.mul,
+                n.add,
+                n.neg,
+                n.div,
+                n.sin_cos,
+                n.arithmetic()
+            ));
+        }
+        s.push_str(&format!(
+            "{:<12} derived in {micros:.0} µs\n",
+            k.sequence.to_string()
+        ));
+    }
+    s
+}
+
+/// Runs the command with `args` (the first is the program name), writing
+/// the output to `out` and messages to `err`; returns the exit code: 0, 1 when
+/// a file cannot be written or output fails, 2 for bad arguments or a bad spec.
+pub fn run<I, S>(args: I, out: &mut dyn Write, err: &mut dyn Write) -> u8
+where
+    I: IntoIterator<Item = S>,
+    S: Into<std::ffi::OsString> + Clone,
+{
+    let args = match Args::try_parse_from(args) {
+        Ok(args) => args,
+        Err(e) => {
+            let _ = if e.use_stderr() {
+                write!(err, "{}", e.render())
+            } else {
+                write!(out, "{}", e.render())
+            };
+            return u8::try_from(e.exit_code()).unwrap_or(2);
+        }
+    };
+    match execute(&args, out) {
+        Ok(()) => 0,
+        Err(Failure::Usage(message)) => {
+            let _ = write!(err, "{message}");
+            2
+        }
+        Err(Failure::Io(message)) => {
+            let _ = writeln!(err, "error: {message}");
+            1
+        }
+    }
+}
+
+enum Failure {
+    Usage(String),
+    Io(String),
+}
+
+fn io(e: std::io::Error) -> Failure {
+    Failure::Io(e.to_string())
+}
+
+fn execute(args: &Args, out: &mut dyn Write) -> Result<(), Failure> {
+    if args.list {
+        for s in Sequence::all() {
+            writeln!(out, "{s}").map_err(io)?;
+        }
+        return Ok(());
+    }
+    let sequences: Vec<Sequence> = if args.all {
+        Sequence::all().collect()
+    } else if args.spec.is_empty() {
+        return Err(Failure::Usage(
+            "error: name a sequence (for example `3-2-1 body`) or pass --all; see --help\n".into(),
+        ));
+    } else {
+        let words = args.spec.join(" ");
+        match words.parse() {
+            Ok(s) => vec![s],
+            Err(e) => {
+                let shown = crate::sequence::canonical_spec(&words);
+                return Err(Failure::Usage(format!(
+                    "{}\nvalid: axes such as 3-2-1, x-y-z or ZYX, then body, intrinsic, space or extrinsic\n",
+                    report(&shown, e)
+                )));
+            }
+        }
+    };
+    let timed: Vec<(Kinematics, f64)> = sequences
+        .iter()
+        .map(|s| {
+            let t = Instant::now();
+            let k = s.derive();
+            (k, t.elapsed().as_secs_f64() * 1e6)
+        })
+        .collect();
+    if let Some(path) = &args.figure {
+        let [t1, t2, t3] = args.angles[..] else {
+            return Err(Failure::Usage(
+                "error: --angles takes three numbers, such as 30,20,10\n".into(),
+            ));
+        };
+        return svg::save(path, &figure::figure(&sequences[0], [t1, t2, t3]))
+            .map_err(|e| Failure::Io(format!("cannot write {}: {e}", path.display())));
+    }
+    if args.stats {
+        return write!(out, "{}", stats(&timed)).map_err(io);
+    }
+    let ks: Vec<Kinematics> = timed.into_iter().map(|(k, _)| k).collect();
+    let qs = args.quantities();
+    let text = match args.format {
+        Format::Text => ks
+            .iter()
+            .map(|k| text::sections(k, &qs))
+            .collect::<Vec<_>>()
+            .join("\n"),
+        Format::Latex => ks
+            .iter()
+            .map(|k| latex::document(k, &qs))
+            .collect::<Vec<_>>()
+            .join("\n"),
+        Format::Markdown => markdown::document(&ks, &qs),
+        Format::Rust => ks.iter().map(rust::pretty).collect::<Vec<_>>().join("\n"),
+        Format::C => c::header(&ks, &qs),
+        Format::Python => python::module(&ks, &qs),
+        Format::Json => json::document(&ks, &qs) + "\n",
+    };
+    write!(out, "{text}").map_err(io)
+}
