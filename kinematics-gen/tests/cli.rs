@@ -46,7 +46,7 @@ fn a_bad_spec_is_reported_with_a_caret_and_exit_code_2() {
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8(out.stderr).unwrap();
     assert!(
-        err.starts_with("error: axis must be 1, 2 or 3 (or x, y, z)\n"),
+        err.starts_with("error: axis must be 1, 2 or 3 (or x, y, z); did you mean `3-2-1`?\n"),
         "{err}"
     );
     assert!(err.contains("  | 3-4-1, body\n  |   ^\n"), "{err}");
