@@ -171,7 +171,7 @@ fn c_header_compiles_strictly_and_matches_rust() {
     std::fs::write(dir.join("driver.c"), driver).unwrap();
     let exe = dir.join("driver");
     let status = Command::new("cc")
-        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-O1", "-o"])
+        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-o"])
         .arg(&exe)
         .arg(dir.join("driver.c"))
         .arg("-lm")
