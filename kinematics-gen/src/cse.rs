@@ -111,7 +111,6 @@ impl Dag {
     fn negated(&mut self, id: Id) -> Option<Id> {
         match self.node(id) {
             Node::Sub(a, b) => Some(self.add(Node::Sub(b, a))),
-            Node::Neg(a) => Some(a),
             Node::Mul(a, b) => match self.negated(b) {
                 Some(nb) => Some(self.add(Node::Mul(a, nb))),
                 None => self.negated(a).map(|na| self.add(Node::Mul(na, b))),
@@ -417,12 +416,41 @@ mod tests {
     }
 
     #[test]
+    fn a_shared_reciprocal_is_factored_out() {
+        let mut dag = Dag::default();
+        let id = dag.poly(&p("S1/C2 + S3/C2 + C1"));
+        assert_eq!(
+            dag.count(&[id]),
+            OpCount {
+                mul: 1,
+                add: 2,
+                neg: 0,
+                div: 1,
+                sin_cos: 3
+            }
+        );
+    }
+
+    #[test]
+    fn arithmetic_counts_mul_add_and_neg() {
+        let n = OpCount {
+            mul: 5,
+            add: 3,
+            neg: 2,
+            div: 7,
+            sin_cos: 11,
+        };
+        assert_eq!(n.arithmetic(), 10);
+    }
+
+    #[test]
     fn interning_is_deterministic_and_commutative() {
         let mut dag = Dag::default();
         let a = dag.add(Node::Var(Var::Sin(0)));
         let b = dag.add(Node::Var(Var::Cos(0)));
         assert_eq!(dag.add(Node::Mul(a, b)), dag.add(Node::Mul(b, a)));
+        assert_eq!(dag.add(Node::Add(b, a)), dag.add(Node::Add(a, b)));
         assert_ne!(dag.add(Node::Sub(a, b)), dag.add(Node::Sub(b, a)));
-        assert_eq!(dag.nodes().len(), 5);
+        assert_eq!(dag.nodes().len(), 6);
     }
 }

@@ -279,10 +279,8 @@ fn suggest_axes(chars: &[char], bad: usize, dashed: bool) -> Option<String> {
             format!("`{}`", spec.join(if dashed { "-" } else { "" }))
         })
         .collect();
-    match candidates.len() {
-        0 => None,
-        _ => Some(candidates.join(" or ")),
-    }
+    // Three axes less at most two distinct neighbours leave at least one.
+    Some(candidates.join(" or "))
 }
 
 fn axis_value(ch: char, letter: bool) -> Option<u8> {
@@ -405,6 +403,7 @@ mod tests {
             Form::UnnamedItem
         ));
         assert!(matches!(form(quote!(3 - 2 - 1, body)), Form::Expression));
+        assert!(matches!(form(quote!(zyx, body)), Form::Expression));
         assert!(matches!(
             form(quote!(Plane = 3 - 2 - 1, body)),
             Form::Item(_)
@@ -485,6 +484,11 @@ mod tests {
         assert!(error(quote!(3 - 2 - 1, Space)).ends_with("did you mean `space`?"));
         assert!(error(quote!(3 - 2 - 1, extrinsik)).ends_with("did you mean `extrinsic`?"));
         assert!(!error(quote!(3 - 2 - 1, fixed)).contains("did you mean"));
+        assert!(error(quote!(3 - 2 - 1, intrnsc)).ends_with("did you mean `intrinsic`?"));
+        assert_eq!(
+            error(quote!(3 - 2 -, body)),
+            "expected an axis: 1, 2 or 3 (or x, y, z)"
+        );
     }
 
     #[test]
@@ -493,5 +497,6 @@ mod tests {
         assert_eq!(edit_distance("bdoy", "body"), 2);
         assert_eq!(edit_distance("", "space"), 5);
         assert_eq!(edit_distance("spac", "space"), 1);
+        assert_eq!(edit_distance("abc", ""), 3);
     }
 }

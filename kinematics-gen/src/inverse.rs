@@ -83,6 +83,11 @@ mod tests {
     #[test]
     fn other_determinants_are_refused() {
         assert_eq!(
+            invert(&m([["2C2", "0", "0"], ["0", "1", "0"], ["0", "0", "1"]])),
+            None
+        );
+        assert!(invert(&m([["C2", "0", "0"], ["0", "1", "0"], ["0", "0", "1"]])).is_some());
+        assert_eq!(
             invert(&m([["1", "0", "0"], ["0", "1", "0"], ["0", "0", "1"]])),
             None
         );

@@ -25,7 +25,7 @@
 //! ```
 //! use kinematics_gen::{Frame, Sequence};
 //! let k = Sequence::new([3, 2, 1], Frame::Body).unwrap().derive();
-//! assert_eq!(k.omega_body[0].to_string(), "θ̇3 - S2θ̇1");
+//! assert_eq!(k.omega_body[0].to_string(), "-S2θ̇1 + θ̇3");
 //! assert_eq!(k.rates_body[0].to_string(), "(S3ω2 + C3ω3)/C2");
 //! ```
 

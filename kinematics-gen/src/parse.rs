@@ -230,6 +230,9 @@ mod tests {
     fn errors_name_the_place() {
         let e = "S1 + S4".parse::<Poly>().unwrap_err();
         assert_eq!(e.offset, 6);
+        assert_eq!(e.to_string(), "expected a symbol index 1, 2 or 3 at byte 6");
+        assert!("S1/(2C2)".parse::<Poly>().is_err());
+        assert_eq!(p("S1/(-C2)"), p("-S1/C2"));
         let e = "S1/(C1 + C2)".parse::<Poly>().unwrap_err();
         assert_eq!(e.message, "can only divide by a product of symbols");
         assert!("(S1".parse::<Poly>().is_err());

@@ -191,11 +191,6 @@ impl Poly {
         self.terms.get(mono).copied().unwrap_or(0)
     }
 
-    /// Whether `v` occurs in any term.
-    pub fn contains(&self, v: Var) -> bool {
-        self.terms.keys().any(|m| m.exp(v) != 0)
-    }
-
     /// Multiplies every term by `mono`.
     pub fn times_mono(&self, mono: &Mono) -> Poly {
         Poly {
@@ -227,22 +222,6 @@ impl Poly {
                     .fold(c as f64, |acc, (v, e)| acc * value(v).powi(e as i32))
             })
             .sum()
-    }
-
-    /// Applies `f` to every symbol of every term, multiplying out the images.
-    pub fn substitute(&self, f: impl Fn(Var) -> Poly) -> Poly {
-        let mut out = Poly::zero();
-        for (m, c) in self.terms() {
-            let mut t = Poly::constant(c);
-            for (v, e) in m.factors() {
-                assert!(e > 0, "substitute needs non-negative exponents");
-                for _ in 0..e {
-                    t = &t * &f(v);
-                }
-            }
-            out = &out + &t;
-        }
-        out
     }
 
     /// The lowest power of `v` over all terms (0 for the zero polynomial).
@@ -347,6 +326,34 @@ mod tests {
             square.coef(&Mono::var(Var::Sin(0)).times(&Mono::var(Var::Cos(0)))),
             2
         );
+    }
+
+    #[test]
+    fn products_multiply_coefficients() {
+        let p: Poly = "2S1".parse().unwrap();
+        let q: Poly = "-3C1".parse().unwrap();
+        assert_eq!(&p * &q, "-6S1C1".parse().unwrap());
+        assert!(Poly::zero().is_empty() && Poly::zero().is_zero());
+        assert!(!p.is_empty());
+        assert_eq!(Poly::zero().len(), 0);
+    }
+
+    #[test]
+    fn display_is_the_textbook_notation() {
+        let p: Poly = "C1S2C3 + S1S3".parse().unwrap();
+        assert_eq!(p.to_string(), crate::emit::text::poly(&p));
+        assert_eq!(format!("{}", Poly::zero()), "0");
+    }
+
+    #[test]
+    fn degrees_and_lowest_powers() {
+        let p: Poly = "S1^2/C2 + C2^2S3".parse().unwrap();
+        let degrees: Vec<u32> = p.terms().map(|(m, _)| m.degree()).collect();
+        assert_eq!(degrees.iter().sum::<u32>(), 6);
+        assert_eq!(p.min_exp(Var::Cos(1)), -1);
+        assert_eq!(p.min_exp(Var::Sin(2)), 0);
+        assert_eq!(p.min_exp(Var::Sin(0)), 0);
+        assert_eq!("S1 + S1^3".parse::<Poly>().unwrap().min_exp(Var::Sin(0)), 1);
     }
 
     #[test]

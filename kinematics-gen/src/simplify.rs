@@ -174,6 +174,27 @@ mod tests {
     }
 
     #[test]
+    fn rules_match_higher_powers() {
+        assert_eq!(Rule::Pythagorean.apply(&p("S1^3 + S1C1^2")), Some(p("S1")));
+        assert_eq!(
+            Rule::OneMinusCosSq.apply(&p("C2 - C2^3")),
+            Some(p("C2S2^2"))
+        );
+    }
+
+    #[test]
+    fn simplify_tries_every_choice_of_square() {
+        // Each shortest form needs a particular choice per angle: C to be
+        // eliminated for angles 1 and 2, S for angle 3.
+        assert_eq!(
+            simplify(&p("(C1^4 - 2C1^2 + 1)(C2^4 - 2C2^2 + 1)")),
+            p("S1^4S2^4")
+        );
+        assert_eq!(simplify(&p("S3^4 - 2S3^2 + 1")), p("C3^4"));
+        assert_eq!(simplify(&p("C1^4 - 2C1^2 + 1")), p("S1^4"));
+    }
+
+    #[test]
     fn one_minus_sin_sq() {
         assert_eq!(
             Rule::OneMinusSinSq.apply(&p("θ̇1 - S2^2θ̇1")),

@@ -95,6 +95,30 @@ fn quantity_and_matrix_select_the_sections() {
 }
 
 #[test]
+fn code_formats_get_the_omega_maps_and_both_matrices() {
+    let text = stdout(&["3-2-1", "body", "--quantity", "omega"]);
+    assert!(!text.contains("omega_map"), "{text}");
+    let c = stdout(&["3-2-1", "body", "--format", "c"]);
+    for q in Quantity::ALL {
+        assert!(
+            c.contains(&format!("body_321_{}(", q.name())),
+            "{}",
+            q.name()
+        );
+    }
+    let c = stdout(&["3-2-1", "body", "--format", "c", "--matrix", "body-to-base"]);
+    assert!(c.contains("body_321_body_to_base(") && !c.contains("body_321_base_to_body("));
+    assert!(!c.contains("omega_map"));
+}
+
+#[test]
+fn an_error_at_the_end_underlines_the_whole_spec() {
+    let err = String::from_utf8(run(&["3-2-1"]).stderr).unwrap();
+    assert!(err.contains("expected `,` and a frame"), "{err}");
+    assert!(err.contains("  | 3-2-1\n  | ^^^^^\n"), "{err}");
+}
+
+#[test]
 fn every_format_is_produced() {
     for (format, marker) in [
         ("text", "base_to_body [R]"),
@@ -133,7 +157,14 @@ fn stats_report_the_engine_counts() {
             "{line}"
         );
     }
-    assert!(out.contains("derived in"));
+    let micros: f64 = out
+        .lines()
+        .find_map(|l| {
+            l.split_once("derived in ")
+                .map(|(_, r)| r.trim_end_matches(" µs").parse().unwrap())
+        })
+        .unwrap();
+    assert!((1.0..500_000.0).contains(&micros), "derived in {micros} µs");
     assert_eq!(
         stdout(&["--all", "--stats"]).matches("derived in").count(),
         24

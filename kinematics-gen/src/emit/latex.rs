@@ -49,6 +49,14 @@ pub fn poly(p: &Poly) -> String {
     layout(p, &Latex)
 }
 
+/// The entries of a row-major matrix in LaTeX, ordered alike (see
+/// [`super::layout::matrix`]).
+pub fn matrix_cells(outputs: &[Poly]) -> [[String; 3]; 3] {
+    let m: [[Poly; 3]; 3] =
+        std::array::from_fn(|i| std::array::from_fn(|j| outputs[3 * i + j].clone()));
+    super::layout::matrix(&m, &Latex)
+}
+
 fn lhs(q: Quantity, i: usize) -> String {
     let k = i + 1;
     match q {
@@ -80,9 +88,9 @@ pub fn block(q: Quantity, k: &Kinematics) -> String {
             .map(|(i, p)| format!("{} &= {}", lhs(q, i), poly(p)))
             .collect()
     } else {
-        let cells: Vec<String> = outputs
-            .chunks(3)
-            .map(|row| row.iter().map(poly).collect::<Vec<_>>().join(" & "))
+        let cells: Vec<String> = matrix_cells(&outputs)
+            .iter()
+            .map(|row| row.join(" & "))
             .collect();
         vec![format!(
             "{} &= \\begin{{bmatrix}}\n{}\n\\end{{bmatrix}}",
@@ -142,9 +150,12 @@ mod tests {
         assert!(b.starts_with("% body 3-2-1: base_to_body"));
         assert!(b.contains("[R] &= \\begin{bmatrix}\n\\cos\\theta_1 \\cos\\theta_2 & "));
         assert_eq!(b.matches(" \\\\\n").count(), 2);
+        assert!(block(Quantity::BodyToBase, &k).contains("[R]^{T} &= "));
+        assert!(block(Quantity::OmegaMapBody, &k).contains("W_{\\mathrm{body}} &= "));
+        assert!(block(Quantity::OmegaMapBase, &k).contains("W_{\\mathrm{base}} &= "));
         let w = block(Quantity::OmegaBody, &k);
         assert!(
-            w.contains("\\omega_1 &= \\dot{\\theta}_3 - \\sin\\theta_2 \\dot{\\theta}_1 \\\\\n")
+            w.contains("\\omega_1 &= -\\sin\\theta_2 \\dot{\\theta}_1 + \\dot{\\theta}_3 \\\\\n")
         );
     }
 }

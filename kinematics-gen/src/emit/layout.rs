@@ -65,15 +65,23 @@ fn magnitude(m: &Mono, c: i64, n: &impl Notation) -> String {
     }
 }
 
-/// Joins signed parts, starting with a positive one where there is one (as
-/// the references print `C1C3 − S1C2S3`, not `−S1C2S3 + C1C3`).
-fn join(mut parts: Vec<(bool, String)>) -> String {
-    if parts.first().is_some_and(|(neg, _)| *neg)
-        && let Some(i) = parts.iter().position(|(neg, _)| !neg)
-    {
-        let first = parts.remove(i);
-        parts.insert(0, first);
-    }
+/// How the terms of one formula are ordered.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Order {
+    /// An equation of a vector: terms in index order of ω, θ̈, θ̇, then angle
+    /// order, so the rows of a block line up (a leading minus is allowed).
+    Equation,
+    /// A matrix entry: a positive term first (`C1C3 − S1C2S3`), otherwise the
+    /// longer or the shorter product first, as the whole matrix decides (see
+    /// [`matrix`]).
+    Entry {
+        /// Whether products with more factors come first.
+        longer_first: bool,
+    },
+}
+
+/// Joins signed parts in order.
+fn join(parts: &[(bool, String)]) -> String {
     let mut s = String::new();
     for (i, (neg, text)) in parts.iter().enumerate() {
         s.push_str(match (i, neg) {
@@ -87,10 +95,16 @@ fn join(mut parts: Vec<(bool, String)>) -> String {
     s
 }
 
-/// Lays out a polynomial in notation `n`. Terms sharing a denominator are
-/// grouped over it, with their common factor in front (in text,
-/// `ω3 − C2(S3ω1 + C3ω2)/S2`).
+/// Lays out a polynomial as an equation's right-hand side in notation `n`.
+/// Terms sharing a denominator are grouped over it, with their common factor
+/// in front and the sign outside, so a group that recurs in another row reads
+/// the same there (in text, `θ̇1 = (C3ω1 − S3ω2)/C2`, `θ̇3 = ω3 − S2(C3ω1 − S3ω2)/C2`).
 pub fn layout(p: &Poly, n: &impl Notation) -> String {
+    layout_in(p, n, Order::Equation)
+}
+
+/// Lays out a polynomial with the term order `order`.
+pub fn layout_in(p: &Poly, n: &impl Notation, order: Order) -> String {
     if p.is_zero() {
         return "0".into();
     }
@@ -98,6 +112,15 @@ pub fn layout(p: &Poly, n: &impl Notation) -> String {
     let mut groups: Vec<(Mono, Vec<(Mono, i64)>)> = Vec::new();
     let mut terms: Vec<(Mono, i64)> = p.terms().map(|(m, c)| (*m, c)).collect();
     terms.sort_by_key(|(m, _)| term_key(m));
+    if let Order::Entry { longer_first } = order {
+        terms.sort_by_key(|(m, _)| {
+            if longer_first {
+                -(m.degree() as i64)
+            } else {
+                m.degree() as i64
+            }
+        });
+    }
     for (m, c) in terms {
         let mut denominator = Mono::ONE;
         for (v, e) in m.factors() {
@@ -127,18 +150,54 @@ pub fn layout(p: &Poly, n: &impl Notation) -> String {
             let e = g.iter().map(|(m, _)| m.exp(v)).min().unwrap_or(0);
             acc.shift(v, e.max(0))
         });
-        // A quotient whose terms are all negative reads better as `− (…)/D`.
-        let neg = g.iter().all(|(_, c)| *c < 0);
-        let inner = join(
-            g.iter()
-                .map(|(m, c)| {
-                    let c = if neg { -c } else { *c };
-                    (c < 0, magnitude(&m.over(&common), c, n))
-                })
-                .collect(),
-        );
+        // The sign of the group's first term goes outside: `− S2(C3ω1 − S3ω2)/C2`.
+        let neg = g[0].1 < 0;
+        let inner: Vec<(bool, String)> = g
+            .iter()
+            .map(|(m, c)| {
+                let c = if neg { -c } else { *c };
+                (c < 0, magnitude(&m.over(&common), c, n))
+            })
+            .collect();
         let front = factors(&common, n);
-        parts.push((neg, n.quotient(&front, &inner, true, &factors(&d, n))));
+        parts.push((
+            neg,
+            n.quotient(&front, &join(&inner), true, &factors(&d, n)),
+        ));
     }
-    join(parts)
+    if let Order::Entry { .. } = order
+        && parts.first().is_some_and(|(neg, _)| *neg)
+        && let Some(i) = parts.iter().position(|(neg, _)| !neg)
+    {
+        let first = parts.remove(i);
+        parts.insert(0, first);
+    }
+    join(&parts)
+}
+
+/// Lays out the entries of a matrix with one term order for all of them: the
+/// entries that mix signs put their positive term first, and the longer or
+/// shorter product they then start with decides for the entries whose terms
+/// share a sign, so every entry of the matrix has the same shape (Kamman's
+/// body 3-2-1 `C1S2S3 − S1C3` beside `S1S2S3 + C1C3`).
+pub fn matrix(m: &[[Poly; 3]; 3], n: &impl Notation) -> [[String; 3]; 3] {
+    let mut votes = 0i32;
+    for p in m.iter().flatten() {
+        let terms: Vec<(&Mono, i64)> = p.terms().collect();
+        if let [(a, x), (b, y)] = terms[..]
+            && (x < 0) != (y < 0)
+            && a.degree() != b.degree()
+        {
+            let positive_is_longer = if x > 0 {
+                a.degree() > b.degree()
+            } else {
+                b.degree() > a.degree()
+            };
+            votes += if positive_is_longer { 1 } else { -1 };
+        }
+    }
+    let order = Order::Entry {
+        longer_first: votes >= 0,
+    };
+    std::array::from_fn(|i| std::array::from_fn(|j| layout_in(&m[i][j], n, order)))
 }

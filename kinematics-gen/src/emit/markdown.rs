@@ -45,9 +45,9 @@ pub fn section(k: &Kinematics, quantities: &[Quantity]) -> String {
             }
             s.push('\n');
         } else {
-            let rows: Vec<String> = outputs
-                .chunks(3)
-                .map(|r| r.iter().map(latex::poly).collect::<Vec<_>>().join(" & "))
+            let rows: Vec<String> = latex::matrix_cells(&outputs)
+                .iter()
+                .map(|r| r.join(" & "))
                 .collect();
             writeln!(
                 s,

@@ -347,3 +347,28 @@ pub fn pretty(k: &Kinematics) -> String {
     let file: syn::File = syn::parse2(item(&head, k)).expect("the expansion is valid Rust");
     prettyplease::unparse(&file)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn constants_are_converted_into_the_scalar_type() {
+        let mut dag = Dag::default();
+        let (zero, one, two) = (
+            dag.add(Node::Int(0)),
+            dag.add(Node::Int(1)),
+            dag.add(Node::Int(2)),
+        );
+        assert_eq!(
+            operand(&dag, zero).to_string(),
+            quote!(::kinematics::__private::nalgebra::zero::<T>()).to_string()
+        );
+        assert_eq!(
+            operand(&dag, one).to_string(),
+            quote!(::kinematics::__private::nalgebra::one::<T>()).to_string()
+        );
+        let two = operand(&dag, two).to_string();
+        assert!(two.contains("convert :: < f64 , T > (2f64)"), "{two}");
+    }
+}

@@ -60,7 +60,7 @@ pub fn symbol(v: Var) -> String {
 /// A matrix as aligned rows in brackets, one line a row.
 pub fn matrix(m: &[[Poly; 3]; 3]) -> String {
     let mut out = String::new();
-    let cells: Vec<Vec<String>> = m.iter().map(|r| r.iter().map(poly).collect()).collect();
+    let cells = super::layout::matrix(m, &Text);
     let width: Vec<usize> = (0..3)
         .map(|j| {
             cells
@@ -197,8 +197,8 @@ mod tests {
     #[test]
     fn prints_textbook_notation() {
         assert_eq!(round("C1*S2*C3 + S1*S3"), "S1S3 + C1S2C3");
-        assert_eq!(round("θ̇3 - S2θ̇1"), "θ̇3 - S2θ̇1");
-        assert_eq!(round("-S1C2S3 + C1C3"), "C1C3 - S1C2S3");
+        assert_eq!(round("θ̇3 - S2θ̇1"), "-S2θ̇1 + θ̇3");
+        assert_eq!(round("-S1C2S3 + C1C3"), "-S1C2S3 + C1C3");
         assert_eq!(round("-S1 - C1"), "-S1 - C1");
         assert_eq!(round("-2S2^2θ̇1θ̇2"), "-2S2^2θ̇1θ̇2");
         assert_eq!(round("0"), "0");
@@ -212,10 +212,43 @@ mod tests {
         );
         assert_eq!(
             round("ω3 + (C1C2ω2 - S1C2ω1)/S2"),
-            "ω3 + C2(C1ω2 - S1ω1)/S2"
+            "ω3 - C2(S1ω1 - C1ω2)/S2"
         );
-        assert_eq!(round("2S1/C2 - S3"), "2S1/C2 - S3");
+        assert_eq!(round("2S1/C2 - S3"), "-S3 + 2S1/C2");
         assert_eq!(round("-(S3ω1 + C3ω2)/S2"), "-(S3ω1 + C3ω2)/S2");
+    }
+
+    #[test]
+    fn matrices_share_one_term_order() {
+        let m = |rows: [[&str; 3]; 3]| rows.map(|r| r.map(|e| e.parse::<Poly>().unwrap()));
+        // Kamman's body 3-2-1: the mixed-sign entries start with the triple
+        // product once positive-first, so the same-sign ones do too.
+        let body_321 = m([
+            ["C1C2", "S1C2", "-S2"],
+            ["C1S2S3 - S1C3", "S1S2S3 + C1C3", "C2S3"],
+            ["C1S2C3 + S1S3", "S1S2C3 - C1S3", "C2C3"],
+        ]);
+        let cells = super::super::layout::matrix(&body_321, &Text);
+        assert_eq!(
+            cells[1],
+            ["C1S2S3 - S1C3", "S1S2S3 + C1C3", "C2S3"].map(String::from)
+        );
+        assert_eq!(cells[2][0], "C1S2C3 + S1S3");
+        // Kamman's body 1-2-3: here the double product comes first throughout.
+        let body_123 = m([
+            ["C2C3", "C1S3 + S1S2C3", "S1S3 - C1S2C3"],
+            ["-C2S3", "C1C3 - S1S2S3", "S1C3 + C1S2S3"],
+            ["S2", "-S1C2", "C1C2"],
+        ]);
+        let cells = super::super::layout::matrix(&body_123, &Text);
+        assert_eq!(
+            cells[0],
+            ["C2C3", "C1S3 + S1S2C3", "S1S3 - C1S2C3"].map(String::from)
+        );
+        assert_eq!(
+            cells[1],
+            ["-C2S3", "C1C3 - S1S2S3", "S1C3 + C1S2S3"].map(String::from)
+        );
     }
 
     #[test]
