@@ -117,12 +117,12 @@ fn report(spec: &str, error: syn::Error) -> String {
     let mut out = String::new();
     for e in error {
         let (start, end) = (e.span().start().column, e.span().end().column);
-        let width = if end > start {
-            end - start
+        // An error at the end of the input has an empty span: underline all.
+        let (start, width) = if end > start {
+            (start, end - start)
         } else {
-            spec.chars().count().max(1)
+            (0, spec.chars().count().max(1))
         };
-        let start = if end > start { start } else { 0 };
         out.push_str(&format!(
             "error: {e}\n  |\n  | {spec}\n  | {}{}\n",
             " ".repeat(start),

@@ -74,21 +74,29 @@ impl Reader<'_> {
         }
     }
 
+    /// `a op b`, or an error at the current place if a number overflows.
+    fn checked(&self, value: Option<Poly>) -> Result<Poly, ParseError> {
+        value.ok_or_else(|| self.error("a coefficient or exponent is too large"))
+    }
+
     fn sum(&mut self) -> Result<Poly, ParseError> {
         let mut total = if self.eat("-") {
-            -&self.product()?
+            let p = self.product()?;
+            self.checked(Poly::zero().checked_add(&p, -1))?
         } else {
             self.eat("+");
             self.product()?
         };
         loop {
-            if self.eat("+") {
-                total = &total + &self.product()?;
+            let sign = if self.eat("+") {
+                1
             } else if self.eat("-") {
-                total = &total - &self.product()?;
+                -1
             } else {
                 return Ok(total);
-            }
+            };
+            let p = self.product()?;
+            total = self.checked(total.checked_add(&p, sign))?;
         }
     }
 
@@ -96,7 +104,8 @@ impl Reader<'_> {
         let mut p = self.power()?;
         loop {
             if self.eat("*") {
-                p = &p * &self.power()?;
+                let q = self.power()?;
+                p = self.checked(p.checked_mul(&q))?;
             } else if self.eat("/") {
                 let at = self.pos;
                 let d = self.power()?;
@@ -110,9 +119,13 @@ impl Reader<'_> {
                         });
                     }
                 };
-                p = &p.times_mono(&Mono::ONE.over(&mono)) * &Poly::constant(coef);
+                // coef is ±1, its own reciprocal.
+                let reciprocal =
+                    self.checked(Mono::ONE.checked_over(&mono).map(|m| Poly::term(m, coef)))?;
+                p = self.checked(p.checked_mul(&reciprocal))?;
             } else if self.starts_factor() {
-                p = &p * &self.power()?;
+                let q = self.power()?;
+                p = self.checked(p.checked_mul(&q))?;
             } else {
                 return Ok(p);
             }
@@ -133,7 +146,12 @@ impl Reader<'_> {
             return Ok(base);
         }
         let n = self.integer()?;
-        Ok((0..n).fold(Poly::constant(1), |acc, _| &acc * &base))
+        if n > 64 {
+            return Err(self.error("exponents above 64 are not supported"));
+        }
+        (0..n).try_fold(Poly::constant(1), |acc, _| {
+            self.checked(acc.checked_mul(&base))
+        })
     }
 
     fn integer(&mut self) -> Result<i64, ParseError> {
@@ -239,5 +257,12 @@ mod tests {
         assert!("S1 +".parse::<Poly>().is_err());
         assert!("S1 ) ".parse::<Poly>().is_err());
         assert!("x".parse::<Poly>().is_err());
+        assert!("31^13".parse::<Poly>().is_err());
+        assert!("S1^65".parse::<Poly>().is_err());
+        assert!("S1^60 S1^60 S1^60".parse::<Poly>().is_err());
+        assert!("-9223372036854775807 - 9".parse::<Poly>().is_err());
+        assert!("S1/(1/C2^64 1/C2^64)".parse::<Poly>().is_err());
+        let min: Poly = "-9223372036854775807 - 1".parse().unwrap();
+        assert_eq!(min.to_string(), "-9223372036854775808");
     }
 }

@@ -109,6 +109,24 @@ impl Mono {
         m
     }
 
+    /// The product, or `None` if an exponent leaves the `i8` range.
+    pub fn checked_times(&self, other: &Mono) -> Option<Mono> {
+        let mut m = *self;
+        for (a, b) in m.0.iter_mut().zip(other.0) {
+            *a = a.checked_add(b)?;
+        }
+        Some(m)
+    }
+
+    /// The quotient, or `None` if an exponent leaves the `i8` range.
+    pub fn checked_over(&self, other: &Mono) -> Option<Mono> {
+        let mut m = *self;
+        for (a, b) in m.0.iter_mut().zip(other.0) {
+            *a = a.checked_sub(b)?;
+        }
+        Some(m)
+    }
+
     /// The quotient of two monomials.
     pub fn over(&self, other: &Mono) -> Mono {
         let mut m = *self;
@@ -222,6 +240,32 @@ impl Poly {
                     .fold(c as f64, |acc, (v, e)| acc * value(v).powi(e as i32))
             })
             .sum()
+    }
+
+    /// `self · rhs`, or `None` if a coefficient or an exponent overflows: for
+    /// readers of untrusted text; the engine's own formulas stay far inside.
+    pub fn checked_mul(&self, rhs: &Poly) -> Option<Poly> {
+        let mut p = Poly::zero();
+        for (a, x) in self.terms() {
+            for (b, y) in rhs.terms() {
+                let c = x.checked_mul(y)?;
+                let m = a.checked_times(b)?;
+                let sum = p.coef(&m).checked_add(c)?;
+                p.add_term(m, sum - p.coef(&m));
+            }
+        }
+        Some(p)
+    }
+
+    /// `self + sign · rhs` (`sign` is ±1), or `None` if a coefficient overflows.
+    pub fn checked_add(&self, rhs: &Poly, sign: i64) -> Option<Poly> {
+        let mut p = self.clone();
+        for (m, c) in rhs.terms() {
+            let c = c.checked_mul(sign)?;
+            let sum = p.coef(m).checked_add(c)?;
+            p.add_term(*m, sum - p.coef(m));
+        }
+        Some(p)
     }
 
     /// The lowest power of `v` over all terms (0 for the zero polynomial).
@@ -343,6 +387,18 @@ mod tests {
         let p: Poly = "C1S2C3 + S1S3".parse().unwrap();
         assert_eq!(p.to_string(), crate::emit::text::poly(&p));
         assert_eq!(format!("{}", Poly::zero()), "0");
+    }
+
+    #[test]
+    fn checked_arithmetic_refuses_overflow() {
+        let big = Poly::constant(i64::MAX / 2 + 1);
+        assert_eq!(big.checked_mul(&Poly::constant(2)), None);
+        assert_eq!(big.checked_add(&big, 1), None);
+        assert_eq!(big.checked_add(&big, -1), Some(Poly::zero()));
+        let s: Poly = "S1".parse().unwrap();
+        let high = Poly::term(Mono::var(Var::Sin(0)).shift(Var::Sin(0), 126), 1);
+        assert_eq!(high.checked_mul(&s), None);
+        assert_eq!(s.checked_mul(&s), Some(&s * &s));
     }
 
     #[test]

@@ -6,7 +6,7 @@
 
 use super::program::{self, Program};
 use super::text;
-use crate::cse::{Id, Node};
+use crate::cse::Node;
 use crate::{Kinematics, Quantity, Var};
 use std::fmt::Write;
 
@@ -14,14 +14,6 @@ use std::fmt::Write;
 pub fn prefix(k: &Kinematics) -> String {
     let [a, b, c] = k.sequence.axes();
     format!("{}_{a}{b}{c}", k.sequence.frame().name())
-}
-
-fn operand(p: &Program, id: Id) -> String {
-    match p.dag.node(id) {
-        Node::Var(v) => program::name(v),
-        Node::Int(k) => format!("{k}.0"),
-        _ => format!("t{}", id.0),
-    }
 }
 
 fn parameters(q: Quantity) -> &'static str {
@@ -87,7 +79,7 @@ pub fn function(q: Quantity, k: &Kinematics) -> String {
         .unwrap();
     }
     for (id, node) in p.steps() {
-        let o = |id| operand(&p, id);
+        let o = |id| p.operand(id);
         let value = match node {
             Node::Recip(a) => format!("1.0 / {}", o(a)),
             Node::Neg(a) => format!("-{}", o(a)),
@@ -99,7 +91,7 @@ pub fn function(q: Quantity, k: &Kinematics) -> String {
         writeln!(s, "    const double t{} = {value};", id.0).unwrap();
     }
     for (i, r) in p.roots.iter().enumerate() {
-        writeln!(s, "    out[{i}] = {};", operand(&p, *r)).unwrap();
+        writeln!(s, "    out[{i}] = {};", p.operand(*r)).unwrap();
     }
     if p.guard.is_some() {
         writeln!(s, "    return 0;").unwrap();

@@ -32,7 +32,14 @@ impl Notation for Latex {
         " "
     }
 
-    fn quotient(&self, front: &str, numerator: &str, _grouped: bool, denominator: &str) -> String {
+    fn quotient(
+        &self,
+        front: &str,
+        numerator: &str,
+        _grouped: bool,
+        denominator: &str,
+        _product: bool,
+    ) -> String {
         let space = if front.is_empty() { "" } else { " " };
         format!("{front}{space}\\frac{{{numerator}}}{{{denominator}}}")
     }
@@ -57,7 +64,9 @@ pub fn matrix_cells(outputs: &[Poly]) -> [[String; 3]; 3] {
     super::layout::matrix(&m, &Latex)
 }
 
-fn lhs(q: Quantity, i: usize) -> String {
+/// The left-hand side of component `i` (0-based) of a vector quantity:
+/// `\omega_1`, `\dot{\theta}_2`, `\dot{\omega}_3`.
+pub fn lhs(q: Quantity, i: usize) -> String {
     let k = i + 1;
     match q {
         Quantity::OmegaBody | Quantity::OmegaBase => format!("\\omega_{k}"),

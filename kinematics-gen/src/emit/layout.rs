@@ -13,8 +13,16 @@ pub trait Notation {
     /// What stands between two factors of a product.
     fn separator(&self) -> &'static str;
     /// `front · (numerator) / denominator`; `grouped` says the numerator is a
-    /// sum, and `front` may be empty.
-    fn quotient(&self, front: &str, numerator: &str, grouped: bool, denominator: &str) -> String;
+    /// sum, `product` that the denominator has more than one factor, and
+    /// `front` may be empty.
+    fn quotient(
+        &self,
+        front: &str,
+        numerator: &str,
+        grouped: bool,
+        denominator: &str,
+        product: bool,
+    ) -> String;
 }
 
 /// The order factors are written in within a term.
@@ -58,7 +66,7 @@ pub fn factors(m: &Mono, n: &impl Notation) -> String {
 /// One term without its sign: `2S1C2`, `θ̇3`, `1`.
 fn magnitude(m: &Mono, c: i64, n: &impl Notation) -> String {
     let body = factors(m, n);
-    match (c.abs(), body.is_empty()) {
+    match (c.unsigned_abs(), body.is_empty()) {
         (k, true) => k.to_string(),
         (1, false) => body,
         (k, false) => format!("{k}{}{body}", n.separator()),
@@ -143,7 +151,10 @@ pub fn layout_in(p: &Poly, n: &impl Notation, order: Order) -> String {
         }
         if let [(m, c)] = g[..] {
             let num = magnitude(&m, c, n);
-            parts.push((c < 0, n.quotient("", &num, false, &factors(&d, n))));
+            parts.push((
+                c < 0,
+                n.quotient("", &num, false, &factors(&d, n), d.degree() > 1),
+            ));
             continue;
         }
         let common = Var::all().fold(Mono::ONE, |acc, v| {
@@ -162,7 +173,7 @@ pub fn layout_in(p: &Poly, n: &impl Notation, order: Order) -> String {
         let front = factors(&common, n);
         parts.push((
             neg,
-            n.quotient(&front, &join(&inner), true, &factors(&d, n)),
+            n.quotient(&front, &join(&inner), true, &factors(&d, n), d.degree() > 1),
         ));
     }
     if let Order::Entry { .. } = order

@@ -7,17 +7,6 @@ use super::text;
 use crate::{Kinematics, Quantity};
 use std::fmt::Write;
 
-fn lhs(q: Quantity, i: usize) -> String {
-    let k = i + 1;
-    match q {
-        Quantity::OmegaBody | Quantity::OmegaBase => format!("\\omega_{k}"),
-        Quantity::RatesFromOmegaBody | Quantity::RatesFromOmegaBase => {
-            format!("\\dot{{\\theta}}_{k}")
-        }
-        _ => format!("\\dot{{\\omega}}_{k}"),
-    }
-}
-
 /// The chosen quantities of one sequence.
 pub fn section(k: &Kinematics, quantities: &[Quantity]) -> String {
     let mut s = String::new();
@@ -41,7 +30,7 @@ pub fn section(k: &Kinematics, quantities: &[Quantity]) -> String {
         if text::lhs(*q).is_some() {
             s.push_str("| component | formula |\n| --- | --- |\n");
             for (i, p) in outputs.iter().enumerate() {
-                writeln!(s, "| ${}$ | ${}$ |", lhs(*q, i), latex::poly(p)).unwrap();
+                writeln!(s, "| ${}$ | ${}$ |", latex::lhs(*q, i), latex::poly(p)).unwrap();
             }
             s.push('\n');
         } else {

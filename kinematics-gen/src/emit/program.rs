@@ -72,6 +72,18 @@ impl Program {
     }
 }
 
+impl Program {
+    /// How the C and Python printers name node `id`: a symbol by [`name`], a
+    /// constant as a float literal, an operation by its temporary `tN`.
+    pub fn operand(&self, id: Id) -> String {
+        match self.dag.node(id) {
+            Node::Var(v) => name(v),
+            Node::Int(k) => format!("{k}.0"),
+            _ => format!("t{}", id.0),
+        }
+    }
+}
+
 /// The conventional name of a symbol in generated code: `s1`, `c2`, `r3`
 /// (rate), `a1` (acceleration), `w2` (ω component).
 pub fn name(v: Var) -> String {

@@ -6,17 +6,9 @@
 use super::c::prefix;
 use super::program::{self, Program};
 use super::text;
-use crate::cse::{Id, Node};
+use crate::cse::Node;
 use crate::{Kinematics, Quantity, Var};
 use std::fmt::Write;
-
-fn operand(p: &Program, id: Id) -> String {
-    match p.dag.node(id) {
-        Node::Var(v) => program::name(v),
-        Node::Int(k) => format!("{k}.0"),
-        _ => format!("t{}", id.0),
-    }
-}
 
 fn parameters(q: Quantity) -> &'static str {
     match q {
@@ -66,7 +58,7 @@ pub fn function(q: Quantity, k: &Kinematics) -> String {
         .unwrap();
     }
     for (id, node) in p.steps() {
-        let o = |id| operand(&p, id);
+        let o = |id| p.operand(id);
         let value = match node {
             Node::Recip(a) => format!("1.0 / {}", o(a)),
             Node::Neg(a) => format!("-{}", o(a)),
@@ -77,7 +69,7 @@ pub fn function(q: Quantity, k: &Kinematics) -> String {
         };
         writeln!(s, "    t{} = {value}", id.0).unwrap();
     }
-    let outs: Vec<String> = p.roots.iter().map(|r| operand(&p, *r)).collect();
+    let outs: Vec<String> = p.roots.iter().map(|r| p.operand(*r)).collect();
     if outs.len() == 9 {
         let rows: Vec<String> = outs
             .chunks(3)

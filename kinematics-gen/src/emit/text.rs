@@ -25,7 +25,19 @@ impl Notation for Text {
         ""
     }
 
-    fn quotient(&self, front: &str, numerator: &str, grouped: bool, denominator: &str) -> String {
+    fn quotient(
+        &self,
+        front: &str,
+        numerator: &str,
+        grouped: bool,
+        denominator: &str,
+        product: bool,
+    ) -> String {
+        let denominator = if product {
+            format!("({denominator})")
+        } else {
+            denominator.to_owned()
+        };
         if grouped {
             format!("{front}({numerator})/{denominator}")
         } else {
@@ -200,6 +212,7 @@ mod tests {
         assert_eq!(round("θ̇3 - S2θ̇1"), "-S2θ̇1 + θ̇3");
         assert_eq!(round("-S1C2S3 + C1C3"), "-S1C2S3 + C1C3");
         assert_eq!(round("-S1 - C1"), "-S1 - C1");
+        assert_eq!(round("1 + C2"), "C2 + 1");
         assert_eq!(round("-2S2^2θ̇1θ̇2"), "-2S2^2θ̇1θ̇2");
         assert_eq!(round("0"), "0");
         assert_eq!(round("-1"), "-1");
@@ -245,6 +258,20 @@ mod tests {
             cells[0],
             ["C2C3", "C1S3 + S1S2C3", "S1S3 - C1S2C3"].map(String::from)
         );
+        // One mixed-sign entry decides, whichever of its terms is stored first.
+        for (mixed, same, expected) in [
+            ("C1S2S3 - S1C3", "C1C3 + S1S2S3", "S1S2S3 + C1C3"),
+            ("S1S2C3 - C1S3", "S1S3 + C1S2C3", "C1S2C3 + S1S3"),
+            ("S1S3 - C1S2C3", "S1S2C3 + C1S3", "C1S3 + S1S2C3"),
+            ("C1C3 - S1S2S3", "C1S2S3 + S1C3", "S1C3 + C1S2S3"),
+        ] {
+            let one = m([[mixed, same, "0"], ["0", "0", "0"], ["0", "0", "0"]]);
+            assert_eq!(
+                super::super::layout::matrix(&one, &Text)[0][1],
+                expected,
+                "{mixed}"
+            );
+        }
         assert_eq!(
             cells[1],
             ["-C2S3", "C1C3 - S1S2S3", "S1C3 + C1S2S3"].map(String::from)
@@ -254,6 +281,8 @@ mod tests {
     #[test]
     fn printing_then_parsing_is_the_identity() {
         for s in [
+            "S122 7 (S32 7 (S3s2C3w3)/C2s2C3w3)/C1",
+            "S1/(C1C2) + C3/S2^2",
             "C1C2 - 3S1",
             "ω1 + (S2S3ω2 + S2C3ω3)/C2",
             "-(S1 + C1)/C2 + ω1",
