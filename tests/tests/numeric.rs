@@ -368,3 +368,57 @@ fn non_finite_input_propagates() {
         }
     }
 }
+
+/// glam's `EulerRot` for each sequence: intrinsic orders are ours body-fixed,
+/// the `Ex` variants space-fixed, named by the axes in order of application.
+fn glam_order(s: Sequence) -> glam::EulerRot {
+    use glam::EulerRot::*;
+    let body = s.frame() == kinematics::Frame::Body;
+    match (s.axes(), body) {
+        ([1, 2, 3], true) => XYZ,
+        ([1, 3, 2], true) => XZY,
+        ([2, 1, 3], true) => YXZ,
+        ([2, 3, 1], true) => YZX,
+        ([3, 1, 2], true) => ZXY,
+        ([3, 2, 1], true) => ZYX,
+        ([1, 2, 1], true) => XYX,
+        ([1, 3, 1], true) => XZX,
+        ([2, 1, 2], true) => YXY,
+        ([2, 3, 2], true) => YZY,
+        ([3, 1, 3], true) => ZXZ,
+        ([3, 2, 3], true) => ZYZ,
+        ([1, 2, 3], false) => XYZEx,
+        ([1, 3, 2], false) => XZYEx,
+        ([2, 1, 3], false) => YXZEx,
+        ([2, 3, 1], false) => YZXEx,
+        ([3, 1, 2], false) => ZXYEx,
+        ([3, 2, 1], false) => ZYXEx,
+        ([1, 2, 1], false) => XYXEx,
+        ([1, 3, 1], false) => XZXEx,
+        ([2, 1, 2], false) => YXYEx,
+        ([2, 3, 2], false) => YZYEx,
+        ([3, 1, 3], false) => ZXZEx,
+        ([3, 2, 3], false) => ZYZEx,
+        _ => unreachable!("24 sequences"),
+    }
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// An independent implementation: glam's `from_euler` builds the active
+    /// rotation for every one of the 24 orders, which is our `body_to_base`.
+    #[test]
+    fn body_to_base_is_glams_from_euler(a in angles()) {
+        for s in Sequence::ALL {
+            let g = glam::DMat3::from_euler(glam_order(s), a[0], a[1], a[2]);
+            let r = s.body_to_base(&a);
+            for i in 0..3 {
+                for j in 0..3 {
+                    // glam is column-major: col(j)[i] is row i, column j.
+                    assert!((g.col(j)[i] - r[(i, j)]).abs() < 1e-14, "{s} ({i},{j})");
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,199 @@
+//! The generated kernels against their floor (the `sin_cos` calls they need)
+//! and against nalgebra and glam, in one run, on 65 536 random inputs (a
+//! smaller table lets the branch predictor learn glibc's range reduction)
+//! and on a smooth trajectory. `python3 kinematics/benches/ratios.py` prints
+//! the ratios from criterion's results.
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use glam::{DMat3, EulerRot};
+use kinematics::Sequence;
+use kinematics::nalgebra::{Rotation3, Vector3};
+use std::f64::consts::PI;
+use std::hint::black_box;
+
+const TABLE: usize = 1 << 16;
+
+struct Inputs {
+    angles: Vec<Vector3<f64>>,
+    vectors: Vec<Vector3<f64>>,
+}
+
+fn inputs(smooth: bool) -> Inputs {
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    };
+    let angles = (0..TABLE)
+        .map(|i| {
+            if smooth {
+                let t = i as f64 * 1e-3;
+                Vector3::new(
+                    0.3 * t.sin() + 0.1,
+                    0.5 * (0.7 * t).cos(),
+                    1.3 * (0.2 * t).sin(),
+                )
+            } else {
+                Vector3::new(next() * PI, next() * 1.4, next() * PI)
+            }
+        })
+        .collect();
+    let vectors = (0..TABLE)
+        .map(|_| Vector3::new(next(), next(), next()))
+        .collect();
+    Inputs { angles, vectors }
+}
+
+/// Runs `f` over the table, one entry per iteration.
+fn over<T>(b: &mut criterion::Bencher, n: usize, mut f: impl FnMut(usize) -> T) {
+    let mut i = 0;
+    b.iter(|| {
+        i = (i + 1) & (n - 1);
+        black_box(f(black_box(i)))
+    });
+}
+
+fn sin_cos(a: f64) -> (f64, f64) {
+    a.sin_cos()
+}
+
+fn matrices(c: &mut Criterion) {
+    for (label, smooth) in [("random", false), ("smooth", true)] {
+        let x = inputs(smooth);
+        let mut g = c.benchmark_group(format!("matrix/{label}"));
+        for s in [Sequence::Body321, Sequence::Body313, Sequence::Space123] {
+            let name = s.name().replace(' ', "_");
+            g.bench_function(BenchmarkId::new("generated", &name), |b| {
+                over(b, TABLE, |i| s.body_to_base(&x.angles[i]))
+            });
+            g.bench_function(BenchmarkId::new("floor", &name), |b| {
+                over(b, TABLE, |i| {
+                    let a = &x.angles[i];
+                    (sin_cos(a[0]), sin_cos(a[1]), sin_cos(a[2]))
+                })
+            });
+            let [p, q, r] = s.axes().map(|k| match k {
+                1 => Vector3::x_axis(),
+                2 => Vector3::y_axis(),
+                _ => Vector3::z_axis(),
+            });
+            let body = s.frame() == kinematics::Frame::Body;
+            g.bench_function(BenchmarkId::new("nalgebra_composition", &name), |b| {
+                over(b, TABLE, |i| {
+                    let a = &x.angles[i];
+                    let (r1, r2, r3) = (
+                        Rotation3::from_axis_angle(&p, a[0]),
+                        Rotation3::from_axis_angle(&q, a[1]),
+                        Rotation3::from_axis_angle(&r, a[2]),
+                    );
+                    if body { r1 * r2 * r3 } else { r3 * r2 * r1 }
+                })
+            });
+            let euler = match s {
+                Sequence::Body321 => Some((2, 1, 0)),
+                Sequence::Space123 => Some((0, 1, 2)),
+                _ => None,
+            };
+            if let Some((roll, pitch, yaw)) = euler {
+                g.bench_function(BenchmarkId::new("nalgebra_from_euler_angles", &name), |b| {
+                    over(b, TABLE, |i| {
+                        let a = &x.angles[i];
+                        Rotation3::from_euler_angles(a[roll], a[pitch], a[yaw])
+                    })
+                });
+                g.bench_function(BenchmarkId::new("nalgebra_quaternion", &name), |b| {
+                    over(b, TABLE, |i| {
+                        let a = &x.angles[i];
+                        kinematics::nalgebra::UnitQuaternion::from_euler_angles(
+                            a[roll], a[pitch], a[yaw],
+                        )
+                        .to_rotation_matrix()
+                    })
+                });
+            }
+            let rot = match s {
+                Sequence::Body321 => EulerRot::ZYX,
+                Sequence::Body313 => EulerRot::ZXZ,
+                _ => EulerRot::XYZEx,
+            };
+            g.bench_function(BenchmarkId::new("glam_from_euler", &name), |b| {
+                over(b, TABLE, |i| {
+                    let a = &x.angles[i];
+                    DMat3::from_euler(rot, a[0], a[1], a[2])
+                })
+            });
+        }
+        g.finish();
+    }
+}
+
+fn rate_maps(c: &mut Criterion) {
+    let x = inputs(false);
+    let mut g = c.benchmark_group("rates_from_omega_body");
+    for s in [Sequence::Body321, Sequence::Body313, Sequence::Space123] {
+        let name = s.name().replace(' ', "_");
+        g.bench_function(BenchmarkId::new("generated", &name), |b| {
+            over(b, TABLE, |i| {
+                s.rates_from_omega_body(&x.angles[i], &x.vectors[i])
+            })
+        });
+        g.bench_function(BenchmarkId::new("floor", &name), |b| {
+            over(b, TABLE, |i| {
+                let a = &x.angles[i];
+                (sin_cos(a[1]), sin_cos(a[2]))
+            })
+        });
+        g.bench_function(BenchmarkId::new("nalgebra_try_inverse", &name), |b| {
+            over(b, TABLE, |i| {
+                s.omega_map_body(&x.angles[i])
+                    .try_inverse()
+                    .map(|m| m * x.vectors[i])
+            })
+        });
+        g.bench_function(BenchmarkId::new("nalgebra_lu_solve", &name), |b| {
+            over(b, TABLE, |i| {
+                s.omega_map_body(&x.angles[i]).lu().solve(&x.vectors[i])
+            })
+        });
+    }
+    g.finish();
+}
+
+fn vectors(c: &mut Criterion) {
+    let x = inputs(false);
+    let s = kinematics::sequences::Body321;
+    let mut g = c.benchmark_group("vectors/body_3-2-1");
+    g.bench_function("omega_body", |b| {
+        over(b, TABLE, |i| s.omega_body(&x.angles[i], &x.vectors[i]))
+    });
+    g.bench_function("omega_base", |b| {
+        over(b, TABLE, |i| s.omega_base(&x.angles[i], &x.vectors[i]))
+    });
+    g.bench_function("omega_dot_body", |b| {
+        over(b, TABLE, |i| {
+            s.omega_dot_body(
+                &x.angles[i],
+                &x.vectors[i],
+                &x.vectors[(i + 1) & (TABLE - 1)],
+            )
+        })
+    });
+    g.bench_function("floor_two_angles", |b| {
+        over(b, TABLE, |i| {
+            let a = &x.angles[i];
+            (sin_cos(a[1]), sin_cos(a[2]))
+        })
+    });
+    g.bench_function("floor_three_angles", |b| {
+        over(b, TABLE, |i| {
+            let a = &x.angles[i];
+            (sin_cos(a[0]), sin_cos(a[1]), sin_cos(a[2]))
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, matrices, rate_maps, vectors);
+criterion_main!(benches);
