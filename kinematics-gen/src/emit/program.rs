@@ -82,6 +82,19 @@ impl Program {
             _ => format!("t{}", id.0),
         }
     }
+
+    /// Node `id` in the infix syntax C and Python share: `a * b`, `1.0 / a`.
+    pub fn infix(&self, id: Id) -> String {
+        let o = |id| self.operand(id);
+        match self.dag.node(id) {
+            Node::Recip(a) => format!("1.0 / {}", o(a)),
+            Node::Neg(a) => format!("-{}", o(a)),
+            Node::Add(a, b) => format!("{} + {}", o(a), o(b)),
+            Node::Sub(a, b) => format!("{} - {}", o(a), o(b)),
+            Node::Mul(a, b) => format!("{} * {}", o(a), o(b)),
+            Node::Var(_) | Node::Int(_) => o(id),
+        }
+    }
 }
 
 /// The conventional name of a symbol in generated code: `s1`, `c2`, `r3`

@@ -6,7 +6,6 @@
 use super::c::prefix;
 use super::program::{self, Program};
 use super::text;
-use crate::cse::Node;
 use crate::{Kinematics, Quantity, Var};
 use std::fmt::Write;
 
@@ -57,16 +56,8 @@ pub fn function(q: Quantity, k: &Kinematics) -> String {
         )
         .unwrap();
     }
-    for (id, node) in p.steps() {
-        let o = |id| p.operand(id);
-        let value = match node {
-            Node::Recip(a) => format!("1.0 / {}", o(a)),
-            Node::Neg(a) => format!("-{}", o(a)),
-            Node::Add(a, b) => format!("{} + {}", o(a), o(b)),
-            Node::Sub(a, b) => format!("{} - {}", o(a), o(b)),
-            Node::Mul(a, b) => format!("{} * {}", o(a), o(b)),
-            Node::Var(_) | Node::Int(_) => unreachable!("steps are operations"),
-        };
+    for (id, _) in p.steps() {
+        let value = p.infix(id);
         writeln!(s, "    t{} = {value}", id.0).unwrap();
     }
     let outs: Vec<String> = p.roots.iter().map(|r| p.operand(*r)).collect();
