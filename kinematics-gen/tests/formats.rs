@@ -117,23 +117,43 @@ fn compare(output: &str, ks: &[Kinematics]) -> usize {
     checked
 }
 
-fn run(cmd: &mut Command, stdin: &str) -> String {
+/// Runs `cmd` with `stdin` as its input and returns what it did.
+fn output(cmd: &mut Command, stdin: &str) -> std::process::Output {
     let mut child = cmd
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
-        .unwrap();
+        .unwrap_or_else(|e| panic!("{cmd:?}: {e}"));
     child
         .stdin
         .take()
         .unwrap()
         .write_all(stdin.as_bytes())
         .unwrap();
-    let out = child.wait_with_output().unwrap();
+    child.wait_with_output().unwrap()
+}
+
+/// Runs `cmd`, which must succeed, and returns its standard output.
+fn run(cmd: &mut Command, stdin: &str) -> String {
+    let out = output(cmd, stdin);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{cmd:?} failed:\n{stderr}");
     String::from_utf8(out.stdout).unwrap()
+}
+
+/// Compiles `main` (with the headers beside it in `dir`) as strict C99.
+fn compile_c(dir: &Path, main: &str) -> PathBuf {
+    let exe = dir.join(main.trim_end_matches(".c"));
+    let status = Command::new("cc")
+        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-o"])
+        .arg(&exe)
+        .arg(dir.join(main))
+        .arg("-lm")
+        .status()
+        .expect("a C compiler `cc`");
+    assert!(status.success(), "cc rejected {main}");
+    exe
 }
 
 #[test]
@@ -169,15 +189,7 @@ fn c_header_compiles_strictly_and_matches_rust() {
     }
     driver.push_str("    return 0;\n}\n");
     std::fs::write(dir.join("driver.c"), driver).unwrap();
-    let exe = dir.join("driver");
-    let status = Command::new("cc")
-        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-o"])
-        .arg(&exe)
-        .arg(dir.join("driver.c"))
-        .arg("-lm")
-        .status()
-        .expect("a C compiler `cc`");
-    assert!(status.success(), "cc rejected the header");
+    let exe = compile_c(&dir, "driver.c");
     let input = std::iter::once(points().len().to_string())
         .chain(
             points()
@@ -206,15 +218,7 @@ fn c_rate_maps_report_the_singularity() {
          printf(\"%d %g\\n\", body_321_rates_from_omega_body(a, w, out), out[0]);\n    return 0;\n}\n",
     )
     .unwrap();
-    let exe = dir.join("main");
-    let status = Command::new("cc")
-        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-o"])
-        .arg(&exe)
-        .arg(dir.join("main.c"))
-        .arg("-lm")
-        .status()
-        .unwrap();
-    assert!(status.success());
+    let exe = compile_c(&dir, "main.c");
     assert_eq!(run(&mut Command::new(&exe), "").trim(), "-1 7");
 }
 
@@ -328,21 +332,12 @@ fn latex_and_markdown_math_render_in_katex() {
 #[test]
 fn katex_rejects_broken_math() {
     let dir = katex_dir();
-    let mut child = Command::new("node")
-        .arg(dir.join("render.js"))
-        .stdin(Stdio::piped())
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(br#"{"display": ["\\frac{1}{"], "inline": []}"#)
-        .unwrap();
+    let out = output(
+        Command::new("node").arg(dir.join("render.js")),
+        r#"{"display": ["\\frac{1}{"], "inline": []}"#,
+    );
     assert!(
-        !child.wait().unwrap().success(),
+        !out.status.success(),
         "the render check must be able to fail"
     );
 }
