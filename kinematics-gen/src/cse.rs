@@ -351,6 +351,7 @@ mod tests {
             Var::Rate(_) => 1.5 - k,
             Var::Accel(_) => 0.25 * k,
             Var::Omega(_) => 2.0 - 0.5 * k,
+            Var::OmegaDot(_) => 0.5 + 0.125 * k,
         }
     }
 

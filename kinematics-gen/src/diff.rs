@@ -1,6 +1,7 @@
-//! Exact time differentiation. Angles depend on time, so `d/dt Sk = Ck θ̇k`,
+//! Exact differentiation. Angles depend on time, so `d/dt Sk = Ck θ̇k`,
 //! `d/dt Ck = −Sk θ̇k` and `d/dt θ̇k = θ̈k`; the product (and, for negative
-//! exponents, quotient) rule does the rest.
+//! exponents, quotient) rule does the rest. Partial derivatives with respect
+//! to one angle, for the Jacobians, follow the same rules with `∂Sk/∂θk = Ck`.
 
 use crate::poly::{Mono, Poly, Var};
 
@@ -13,7 +14,7 @@ fn derivative_of(v: Var) -> Option<Poly> {
         Var::Sin(_) => Some(Poly::term(Mono::var(Var::Cos(k)).times(&rate), 1)),
         Var::Cos(_) => Some(Poly::term(Mono::var(Var::Sin(k)).times(&rate), -1)),
         Var::Rate(_) => Some(Poly::var(Var::Accel(k))),
-        Var::Accel(_) | Var::Omega(_) => None,
+        Var::Accel(_) | Var::Omega(_) | Var::OmegaDot(_) => None,
     }
 }
 
@@ -28,6 +29,28 @@ pub fn time_derivative(p: &Poly) -> Poly {
         for (v, e) in m.factors() {
             let dv = derivative_of(v)
                 .unwrap_or_else(|| panic!("{v:?} is an input, not a function of time"));
+            let rest = Poly::term(m.shift(v, -1), c * i64::from(e));
+            out = &out + &(&rest * &dv);
+        }
+    }
+    out
+}
+
+/// `∂p/∂θk` (0-based `k`), treating every other symbol as a constant.
+///
+/// # Panics
+/// If `p` contains rates, accelerations or ω components: a partial derivative
+/// with respect to an angle is only asked of functions of the angles.
+pub fn angle_partial(p: &Poly, k: u8) -> Poly {
+    let mut out = Poly::zero();
+    for (m, c) in p.terms() {
+        for (v, e) in m.factors() {
+            let dv = match v {
+                Var::Sin(j) if j == k => Poly::var(Var::Cos(k)),
+                Var::Cos(j) if j == k => Poly::term(Mono::var(Var::Sin(k)), -1),
+                Var::Sin(_) | Var::Cos(_) => continue,
+                _ => panic!("{v:?} is not a function of the angles"),
+            };
             let rest = Poly::term(m.shift(v, -1), c * i64::from(e));
             out = &out + &(&rest * &dv);
         }
@@ -59,6 +82,20 @@ mod tests {
         );
         assert_eq!(time_derivative(&p("S1^2")), p("2S1C1θ̇1"));
         assert_eq!(time_derivative(&p("1/C2")), p("S2θ̇2/C2^2"));
+    }
+
+    #[test]
+    fn partials_hold_the_other_angles_fixed() {
+        assert_eq!(angle_partial(&p("S1C2"), 0), p("C1C2"));
+        assert_eq!(angle_partial(&p("S1C2"), 1), p("-S1S2"));
+        assert_eq!(angle_partial(&p("S1C2"), 2), p("0"));
+        assert_eq!(angle_partial(&p("C3^2 - 4"), 2), p("-2S3C3"));
+    }
+
+    #[test]
+    #[should_panic(expected = "not a function of the angles")]
+    fn partials_refuse_rates() {
+        angle_partial(&p("S1θ̇1"), 0);
     }
 
     #[test]

@@ -34,6 +34,7 @@ pub mod cli;
 pub mod cse;
 pub mod diff;
 pub mod emit;
+pub mod extract;
 mod fallback;
 pub mod input;
 pub mod inverse;
@@ -80,12 +81,27 @@ pub struct Kinematics {
     pub omega_dot_body: PolyVector,
     /// dω_base/dt in θ, θ̇, θ̈: the angular acceleration in base components.
     pub omega_dot_base: PolyVector,
+    /// The Euler parameters `(q0, q1, q2, q3)` of `[R]ᵀ`, in the half-angle
+    /// symbols `Sk = sin(θk/2)`, `Ck = cos(θk/2)`.
+    pub quaternion: [Poly; 4],
+    /// `d/dt [R]ᵀ` in θ and θ̇.
+    pub body_to_base_dot: PolyMatrix,
+    /// `∂[R]ᵀ/∂θk`, k = 1, 2, 3.
+    pub body_to_base_partials: [PolyMatrix; 3],
+    /// θ̈ from θ, θ̇ and the body components ω̇k.
+    pub accels_body: PolyVector,
+    /// θ̈ from θ, θ̇ and the base components ω̇k.
+    pub accels_base: PolyVector,
+    /// Which entries of `[R]` give each angle back.
+    pub extraction: extract::Recipe,
 }
 
 impl Sequence {
     /// Derives every quantity: the matrix from simple rotations, ω from
     /// `[ω×] = −Ṙ Rᵀ`, the rate maps by exact inversion, ω̇ by exact time
-    /// differentiation, each simplified.
+    /// differentiation, the Euler parameters from half-angle quaternions, the
+    /// matrix rate and Jacobians by differentiation, θ̈ from ω̇ through the
+    /// rate maps, and the extraction recipe; each simplified.
     pub fn derive(&self) -> Kinematics {
         let r = model::base_to_body(self);
         let omega_body = model::omega_body(&r);
@@ -106,12 +122,20 @@ impl Sequence {
             w.clone()
                 .map(|e| simplify::simplify(&diff::time_derivative(&e)))
         };
+        let omega_dot_body = omega_dot(&omega_body);
+        let omega_dot_base = omega_dot(&omega_base);
         Kinematics {
             sequence: *self,
             rates_body: rates(&rates_map_body),
             rates_base: rates(&rates_map_base),
-            omega_dot_body: omega_dot(&omega_body),
-            omega_dot_base: omega_dot(&omega_base),
+            accels_body: model::accels_from_omega_dot(&rates_map_body, &omega_dot_body),
+            accels_base: model::accels_from_omega_dot(&rates_map_base, &omega_dot_base),
+            omega_dot_body,
+            omega_dot_base,
+            quaternion: model::euler_parameters(self),
+            body_to_base_dot: model::body_to_base_dot(&r),
+            body_to_base_partials: model::body_to_base_partials(&r),
+            extraction: extract::Recipe::new(self),
             base_to_body: r.map(|row| row.map(|e| simplify::simplify(&e))),
             omega_map_body,
             omega_map_base,

@@ -1,5 +1,6 @@
-//! The rotation model: the base-to-body matrix built from simple rotations and
-//! the angular velocity read off its time derivative.
+//! The rotation model: the base-to-body matrix built from simple rotations,
+//! the angular velocity read off its time derivative, and the Euler
+//! parameters built from half-angle quaternions.
 //!
 //! Conventions (Kamman, reference 000): `[R]` maps base components to body
 //! components, `{v}_body = [R] {v}_base`. A simple rotation by θ about axis 1
@@ -7,8 +8,8 @@
 //! For body A-B-C, `[R] = R_C(θ3) R_B(θ2) R_A(θ1)`; for space A-B-C,
 //! `[R] = R_A(θ1) R_B(θ2) R_C(θ3)`.
 
-use crate::diff::time_derivative;
-use crate::poly::{Poly, PolyMatrix, PolyVector, Var, matmul, matvec, transpose};
+use crate::diff::{angle_partial, time_derivative};
+use crate::poly::{Poly, PolyMatrix, PolyVector, Var, matmul, matvec, symbols, transpose};
 use crate::sequence::{Frame, Sequence};
 use crate::simplify::simplify;
 
@@ -62,10 +63,90 @@ pub fn omega_map(omega: &PolyVector) -> PolyMatrix {
     })
 }
 
+/// A quaternion `(w, x, y, z)` with polynomial components.
+pub type PolyQuaternion = [Poly; 4];
+
+/// The Hamilton product `p q`.
+pub fn quaternion_product(p: &PolyQuaternion, q: &PolyQuaternion) -> PolyQuaternion {
+    let [w1, x1, y1, z1] = p;
+    let [w2, x2, y2, z2] = q;
+    let sum = |terms: [(&Poly, &Poly, i64); 4]| {
+        terms.iter().fold(Poly::zero(), |acc, (a, b, sign)| {
+            let t = &(*a * *b) * &Poly::constant(*sign);
+            &acc + &t
+        })
+    };
+    [
+        sum([(w1, w2, 1), (x1, x2, -1), (y1, y2, -1), (z1, z2, -1)]),
+        sum([(w1, x2, 1), (x1, w2, 1), (y1, z2, 1), (z1, y2, -1)]),
+        sum([(w1, y2, 1), (y1, w2, 1), (z1, x2, 1), (x1, z2, -1)]),
+        sum([(w1, z2, 1), (z1, w2, 1), (x1, y2, 1), (y1, x2, -1)]),
+    ]
+}
+
+/// The Euler parameters of the active rotation by angle number `k` about
+/// `axis`, where `Sk`, `Ck` stand for the sine and cosine of *half* the angle.
+pub fn half_angle_rotation(axis: u8, k: u8) -> PolyQuaternion {
+    let mut q: PolyQuaternion = Default::default();
+    q[0] = Poly::var(Var::Cos(k));
+    q[usize::from(axis)] = Poly::var(Var::Sin(k));
+    q
+}
+
+/// The Euler parameters `(q0, q1, q2, q3)` of the body-to-base rotation
+/// `[R]ᵀ`, in the half-angle symbols `Sk = sin(θk/2)`, `Ck = cos(θk/2)`.
+///
+/// `[R]ᵀ` is the product of the active simple rotations: for body A-B-C it
+/// is `Rot_A(θ1) Rot_B(θ2) Rot_C(θ3)`, for space A-B-C `Rot_C(θ3) Rot_B(θ2)
+/// Rot_A(θ1)`; the quaternions multiply in the same order.
+pub fn euler_parameters(seq: &Sequence) -> PolyQuaternion {
+    let [a, b, c] = seq.axes();
+    let (qa, qb, qc) = (
+        half_angle_rotation(a, 0),
+        half_angle_rotation(b, 1),
+        half_angle_rotation(c, 2),
+    );
+    let q = match seq.frame() {
+        Frame::Body => quaternion_product(&quaternion_product(&qa, &qb), &qc),
+        Frame::Space => quaternion_product(&quaternion_product(&qc, &qb), &qa),
+    };
+    q.map(|e| simplify(&e))
+}
+
+/// `d/dt [R]ᵀ`, the body-to-base matrix rate, each entry simplified.
+pub fn body_to_base_dot(r: &PolyMatrix) -> PolyMatrix {
+    transpose(r).map(|row| row.map(|e| simplify(&time_derivative(&e))))
+}
+
+/// `∂[R]ᵀ/∂θk` for k = 1, 2, 3, each entry simplified.
+pub fn body_to_base_partials(r: &PolyMatrix) -> [PolyMatrix; 3] {
+    let q = transpose(r);
+    std::array::from_fn(|k| {
+        q.clone()
+            .map(|row| row.map(|e| simplify(&angle_partial(&e, k as u8))))
+    })
+}
+
+/// The second-order inverse `θ̈ = W⁻¹ (ω̇ − Ẇ θ̇)`, where `ω̇` is the input
+/// (symbols ω̇k) and `Ẇ θ̇` is the part of `omega_dot` free of θ̈.
+pub fn accels_from_omega_dot(rates_map: &PolyMatrix, omega_dot: &PolyVector) -> PolyVector {
+    let centripetal: PolyVector = omega_dot.clone().map(|e| {
+        let mut free = Poly::zero();
+        for (m, c) in e.terms() {
+            if (0..3).all(|k| m.exp(Var::Accel(k)) == 0) {
+                free.add_term(*m, c);
+            }
+        }
+        free
+    });
+    let inputs = symbols(Var::OmegaDot);
+    let rhs: PolyVector = std::array::from_fn(|i| &inputs[i] - &centripetal[i]);
+    matvec(rates_map, &rhs).map(|e| simplify(&e))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::poly::symbols;
     use crate::simplify::equivalent;
 
     fn p(s: &str) -> Poly {

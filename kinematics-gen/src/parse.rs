@@ -6,7 +6,7 @@
 //! side by side or joined by `*` and `/`; a factor is an integer, a symbol, or a
 //! parenthesised sum, optionally raised to `^n`. Symbols are `S1`..`S3`,
 //! `C1`..`C3` (either case), `θ̇1` or `d1` (rates), `θ̈1` or `dd1`
-//! (accelerations), and `ω1` or `w1`. Division is by products of symbols only.
+//! (accelerations), `ω1` or `w1`, and `ω̇1` or `wd1`. Division is by products of symbols only.
 
 use crate::poly::{Mono, Poly, Var};
 use std::str::FromStr;
@@ -184,7 +184,9 @@ impl Reader<'_> {
             return Ok(Poly::constant(self.integer()?));
         }
         type Symbol = (&'static str, fn(u8) -> Var);
-        const SYMBOLS: [Symbol; 10] = [
+        const SYMBOLS: [Symbol; 12] = [
+            ("ω\u{307}", Var::OmegaDot),
+            ("wd", Var::OmegaDot),
             ("θ\u{308}", Var::Accel),
             ("θ\u{307}", Var::Rate),
             ("dd", Var::Accel),

@@ -26,9 +26,12 @@ pub enum Var {
     /// The component ωk+1 of the angular velocity, in whichever frame the
     /// quantity says.
     Omega(u8),
+    /// The component ω̇k+1 of the angular acceleration, an input of the
+    /// second-order inverse maps.
+    OmegaDot(u8),
 }
 
-const VARS: usize = 15;
+const VARS: usize = 18;
 
 impl Var {
     fn slot(self) -> usize {
@@ -38,6 +41,7 @@ impl Var {
             Var::Rate(k) => 6 + k as usize,
             Var::Accel(k) => 9 + k as usize,
             Var::Omega(k) => 12 + k as usize,
+            Var::OmegaDot(k) => 15 + k as usize,
         }
     }
 
@@ -48,7 +52,8 @@ impl Var {
             1 => Var::Cos(k),
             2 => Var::Rate(k),
             3 => Var::Accel(k),
-            _ => Var::Omega(k),
+            4 => Var::Omega(k),
+            _ => Var::OmegaDot(k),
         }
     }
 
@@ -60,7 +65,12 @@ impl Var {
     /// The 0-based index of the angle (or component) this symbol belongs to.
     pub fn index(self) -> u8 {
         match self {
-            Var::Sin(k) | Var::Cos(k) | Var::Rate(k) | Var::Accel(k) | Var::Omega(k) => k,
+            Var::Sin(k)
+            | Var::Cos(k)
+            | Var::Rate(k)
+            | Var::Accel(k)
+            | Var::Omega(k)
+            | Var::OmegaDot(k) => k,
         }
     }
 }

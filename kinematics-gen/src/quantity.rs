@@ -28,10 +28,21 @@ pub enum Quantity {
     OmegaDotBody,
     /// `omega_dot_base(&angles, &rates, &accels) -> Vector3<T>`.
     OmegaDotBase,
+    /// `quaternion(&angles) -> UnitQuaternion<T>`, from half angles.
+    Quaternion,
+    /// `body_to_base_dot(&angles, &rates) -> Matrix3<T>`.
+    BodyToBaseDot,
+    /// `body_to_base_partials(&angles) -> [Matrix3<T>; 3]`.
+    BodyToBasePartials,
+    /// `accels_from_omega_dot_body(&angles, &rates, &omega_dot) -> Result<Vector3<T>, Singularity>`.
+    AccelsFromOmegaDotBody,
+    /// `accels_from_omega_dot_base(&angles, &rates, &omega_dot) -> Result<Vector3<T>, Singularity>`.
+    AccelsFromOmegaDotBase,
 }
 
 impl Quantity {
-    /// Every quantity, in the order of the runtime API.
+    /// The kinematic maps, in the order of the runtime API: what every output
+    /// format prints.
     pub const ALL: [Quantity; 10] = [
         Quantity::BaseToBody,
         Quantity::BodyToBase,
@@ -44,6 +55,21 @@ impl Quantity {
         Quantity::OmegaDotBody,
         Quantity::OmegaDotBase,
     ];
+
+    /// The closed forms of the orientation toolkit, which the Rust printer
+    /// generates and the text table shows after the kinematic maps.
+    pub const TOOLKIT: [Quantity; 5] = [
+        Quantity::Quaternion,
+        Quantity::BodyToBaseDot,
+        Quantity::BodyToBasePartials,
+        Quantity::AccelsFromOmegaDotBody,
+        Quantity::AccelsFromOmegaDotBase,
+    ];
+
+    /// [`Quantity::ALL`] then [`Quantity::TOOLKIT`]: every generated method.
+    pub fn generated() -> impl Iterator<Item = Quantity> {
+        Quantity::ALL.into_iter().chain(Quantity::TOOLKIT)
+    }
 
     /// The method name, e.g. `"rates_from_omega_body"`.
     pub fn name(self) -> &'static str {
@@ -58,7 +84,37 @@ impl Quantity {
             Quantity::RatesFromOmegaBase => "rates_from_omega_base",
             Quantity::OmegaDotBody => "omega_dot_body",
             Quantity::OmegaDotBase => "omega_dot_base",
+            Quantity::Quaternion => "quaternion",
+            Quantity::BodyToBaseDot => "body_to_base_dot",
+            Quantity::BodyToBasePartials => "body_to_base_partials",
+            Quantity::AccelsFromOmegaDotBody => "accels_from_omega_dot_body",
+            Quantity::AccelsFromOmegaDotBase => "accels_from_omega_dot_base",
         }
+    }
+
+    /// The input arrays the method reads, in parameter order.
+    pub fn inputs(self) -> &'static [&'static str] {
+        match self {
+            Quantity::BaseToBody
+            | Quantity::BodyToBase
+            | Quantity::OmegaMapBody
+            | Quantity::OmegaMapBase
+            | Quantity::Quaternion
+            | Quantity::BodyToBasePartials => &["angles"],
+            Quantity::OmegaBody | Quantity::OmegaBase | Quantity::BodyToBaseDot => {
+                &["angles", "rates"]
+            }
+            Quantity::RatesFromOmegaBody | Quantity::RatesFromOmegaBase => &["angles", "omega"],
+            Quantity::OmegaDotBody | Quantity::OmegaDotBase => &["angles", "rates", "accels"],
+            Quantity::AccelsFromOmegaDotBody | Quantity::AccelsFromOmegaDotBase => {
+                &["angles", "rates", "omega_dot"]
+            }
+        }
+    }
+
+    /// Whether `Sk`, `Ck` stand for the sine and cosine of half the angle.
+    pub fn half_angles(self) -> bool {
+        self == Quantity::Quaternion
     }
 
     /// The output expressions, row-major for matrices.
@@ -75,6 +131,11 @@ impl Quantity {
             Quantity::RatesFromOmegaBase => k.rates_base.to_vec(),
             Quantity::OmegaDotBody => k.omega_dot_body.to_vec(),
             Quantity::OmegaDotBase => k.omega_dot_base.to_vec(),
+            Quantity::Quaternion => k.quaternion.to_vec(),
+            Quantity::BodyToBaseDot => flat(&k.body_to_base_dot),
+            Quantity::BodyToBasePartials => k.body_to_base_partials.iter().flat_map(flat).collect(),
+            Quantity::AccelsFromOmegaDotBody => k.accels_body.to_vec(),
+            Quantity::AccelsFromOmegaDotBase => k.accels_base.to_vec(),
         }
     }
 
@@ -82,7 +143,10 @@ impl Quantity {
     pub fn is_fallible(self) -> bool {
         matches!(
             self,
-            Quantity::RatesFromOmegaBody | Quantity::RatesFromOmegaBase
+            Quantity::RatesFromOmegaBody
+                | Quantity::RatesFromOmegaBase
+                | Quantity::AccelsFromOmegaDotBody
+                | Quantity::AccelsFromOmegaDotBase
         )
     }
 

@@ -59,6 +59,7 @@ fn value(v: Var, p: &[f64; 12]) -> f64 {
         Var::Rate(_) => p[3 + k],
         Var::Accel(_) => p[6 + k],
         Var::Omega(_) => p[9 + k],
+        Var::OmegaDot(_) => unreachable!("the printed kinematic maps do not read ω̇"),
     }
 }
 
@@ -72,16 +73,21 @@ fn exact(k: &Kinematics, q: Quantity, p: &[f64; 12]) -> Vec<f64> {
         .collect()
 }
 
-fn arguments(q: Quantity) -> &'static str {
-    match q {
-        Quantity::BaseToBody
-        | Quantity::BodyToBase
-        | Quantity::OmegaMapBody
-        | Quantity::OmegaMapBase => "a",
-        Quantity::OmegaBody | Quantity::OmegaBase => "a, d",
-        Quantity::RatesFromOmegaBody | Quantity::RatesFromOmegaBase => "a, w",
-        Quantity::OmegaDotBody | Quantity::OmegaDotBase => "a, d, dd",
-    }
+/// The call's arguments as short names: `a` angles, `d` rates, `dd`
+/// accelerations, `w` ω.
+fn arguments(q: Quantity) -> String {
+    let short: Vec<&str> = q
+        .inputs()
+        .iter()
+        .map(|n| match *n {
+            "angles" => "a",
+            "rates" => "d",
+            "accels" => "dd",
+            "omega" => "w",
+            other => unreachable!("the kinematic maps do not read {other}"),
+        })
+        .collect();
+    short.join(", ")
 }
 
 /// Compares lines of numbers printed by a foreign program with the formulas,

@@ -4,13 +4,13 @@
 //! those of the static types.
 
 use crate::sequences::*;
-use crate::{Frame, Singularity};
+use crate::{Frame, NotARotation, Singularity};
 use alloc::format;
 use alloc::string::String;
 use alloc::vec::Vec;
 use core::fmt;
 use core::str::FromStr;
-use nalgebra::{Matrix3, RealField, Rotation3, Vector3};
+use nalgebra::{Isometry3, Matrix3, RealField, Rotation3, UnitQuaternion, Vector3};
 
 macro_rules! dispatch {
     ($($name:ident),* $(,)?) => {
@@ -128,6 +128,74 @@ macro_rules! dispatch {
             ) -> Vector3<T> {
                 match self { $(Sequence::$name => $name.omega_dot_base(angles, rates, accels)),* }
             }
+
+            /// The Euler parameters of `body_to_base`, in closed form.
+            pub fn quaternion<T: RealField + Copy>(self, angles: &Vector3<T>) -> UnitQuaternion<T> {
+                match self { $(Sequence::$name => $name.quaternion(angles)),* }
+            }
+
+            /// `d/dt body_to_base`.
+            pub fn body_to_base_dot<T: RealField + Copy>(self, angles: &Vector3<T>, rates: &Vector3<T>) -> Matrix3<T> {
+                match self { $(Sequence::$name => $name.body_to_base_dot(angles, rates)),* }
+            }
+
+            /// `[∂R/∂θ1, ∂R/∂θ2, ∂R/∂θ3]` of `body_to_base`.
+            pub fn body_to_base_partials<T: RealField + Copy>(self, angles: &Vector3<T>) -> [Matrix3<T>; 3] {
+                match self { $(Sequence::$name => $name.body_to_base_partials(angles)),* }
+            }
+
+            /// θ̈ from θ, θ̇ and ω̇ along body axes, or [`Singularity`].
+            pub fn accels_from_omega_dot_body<T: RealField + Copy>(
+                self,
+                angles: &Vector3<T>,
+                rates: &Vector3<T>,
+                omega_dot: &Vector3<T>,
+            ) -> Result<Vector3<T>, Singularity> {
+                match self { $(Sequence::$name => $name.accels_from_omega_dot_body(angles, rates, omega_dot)),* }
+            }
+
+            /// θ̈ from θ, θ̇ and ω̇ along base axes, or [`Singularity`].
+            pub fn accels_from_omega_dot_base<T: RealField + Copy>(
+                self,
+                angles: &Vector3<T>,
+                rates: &Vector3<T>,
+                omega_dot: &Vector3<T>,
+            ) -> Result<Vector3<T>, Singularity> {
+                match self { $(Sequence::$name => $name.accels_from_omega_dot_base(angles, rates, omega_dot)),* }
+            }
+
+            /// The angles of a base-to-body matrix `[R]`; θ3 = 0 at gimbal lock.
+            pub fn angles_from_base_to_body<T: RealField + Copy>(self, r: &Matrix3<T>) -> Vector3<T> {
+                match self { $(Sequence::$name => $name.angles_from_base_to_body(r)),* }
+            }
+
+            /// The angles of a body-to-base rotation.
+            pub fn angles_from_body_to_base<T: RealField + Copy>(self, rotation: &Rotation3<T>) -> Vector3<T> {
+                match self { $(Sequence::$name => $name.angles_from_body_to_base(rotation)),* }
+            }
+
+            /// The angles of `[R]`, or [`NotARotation`].
+            pub fn try_angles_from_base_to_body<T: RealField + Copy>(
+                self,
+                r: &Matrix3<T>,
+            ) -> Result<Vector3<T>, NotARotation> {
+                match self { $(Sequence::$name => $name.try_angles_from_base_to_body(r)),* }
+            }
+
+            /// The angles of a body-to-base unit quaternion.
+            pub fn angles_from_quaternion<T: RealField + Copy>(self, q: &UnitQuaternion<T>) -> Vector3<T> {
+                match self { $(Sequence::$name => $name.angles_from_quaternion(q)),* }
+            }
+
+            /// Whether the rate maps are singular at these angles.
+            pub fn is_singular<T: RealField + Copy>(self, angles: &Vector3<T>) -> bool {
+                match self { $(Sequence::$name => $name.is_singular(angles)),* }
+            }
+
+            /// The body-to-base rigid transform with the body origin at `origin`.
+            pub fn transform<T: RealField + Copy>(self, angles: &Vector3<T>, origin: &Vector3<T>) -> Isometry3<T> {
+                match self { $(Sequence::$name => $name.transform(angles, origin)),* }
+            }
         }
 
         $(
@@ -156,6 +224,30 @@ impl Sequence {
             Frame::Space => Frame::Body,
         };
         Sequence::find([c, b, a], frame).expect("the mirror of a valid sequence is valid")
+    }
+
+    /// The angles of sequence `to` that give the same orientation as
+    /// `angles` of sequence `from`: the usual way to leave a sequence near its
+    /// singularity for one that is regular there (reference 002 describes the
+    /// practice). It goes through the closed-form quaternion and reads the
+    /// angles straight from it, so the ranges and the gimbal-lock convention
+    /// are those of `angles_from_quaternion`.
+    ///
+    /// ```
+    /// use kinematics::{Sequence, nalgebra::Vector3};
+    /// // Pitched up 89.9°: near the body 3-2-1 singularity, regular in body 3-1-3.
+    /// let a = Vector3::new(0.3, 89.9f64.to_radians(), -0.2);
+    /// let b = Sequence::convert(Sequence::Body321, &a, Sequence::Body313);
+    /// assert!(!Sequence::Body313.is_singular(&b));
+    /// let (ra, rb) = (Sequence::Body321.body_to_base(&a), Sequence::Body313.body_to_base(&b));
+    /// assert!((ra.matrix() - rb.matrix()).norm() < 1e-14);
+    /// ```
+    pub fn convert<T: RealField + Copy>(
+        from: Sequence,
+        angles: &Vector3<T>,
+        to: Sequence,
+    ) -> Vector3<T> {
+        to.angles_from_quaternion(&from.quaternion(angles))
     }
 
     fn find(axes: [u8; 3], frame: Frame) -> Option<Sequence> {

@@ -1,7 +1,8 @@
-//! The one way a kinematic map fails: a singular configuration.
+//! The ways a kinematic map fails: a singular configuration, or a matrix
+//! that is not a rotation; and the thresholds that decide both.
 
 use core::fmt;
-use nalgebra::RealField;
+use nalgebra::{Matrix3, RealField};
 
 /// The magnitude below which the singular factor of a rate map (cos θ2 or
 /// sin θ2) counts as zero: `√ε` of `T`, 1.49e-8 for `f64` and 3.45e-4 for
@@ -15,6 +16,115 @@ use nalgebra::RealField;
 pub fn singularity_threshold<T: RealField + Copy>() -> T {
     T::default_epsilon().sqrt()
 }
+
+/// The value of the factor `F` (cos θ2, or sin θ2 for symmetric sequences)
+/// at or below which angle extraction treats the matrix as gimbal-locked and
+/// sets θ3 = 0: `4ε` of `T`, 8.9e-16 for `f64` and 4.8e-7 for `f32`.
+///
+/// It is much smaller than [`singularity_threshold`] on purpose. Setting
+/// θ3 = 0 changes the rebuilt matrix by up to `F`, so a threshold of √ε would
+/// rebuild matrices near the singularity only to 1.5e-8; below 4ε the two
+/// outer angles are not separable within rounding anyway, and the rebuilt
+/// matrix stays within a few ε. Between the two thresholds the rate maps are
+/// singular ([`RotationSequence::is_singular`](crate::RotationSequence::is_singular)
+/// is true) while extraction still returns both outer angles.
+pub fn gimbal_lock_threshold<T: RealField + Copy>() -> T {
+    nalgebra::convert::<f64, T>(4.0) * T::default_epsilon()
+}
+
+/// The largest entry of `|R Rᵀ − I|` that `try_angles_from_base_to_body`
+/// accepts: `√ε` of `T`, 1.49e-8 for `f64` and 3.45e-4 for `f32`, so that
+/// a rotation computed or stored in the same precision passes and a matrix
+/// that is visibly not orthogonal does not.
+pub fn rotation_tolerance<T: RealField + Copy>() -> T {
+    T::default_epsilon().sqrt()
+}
+
+/// A matrix given as a rotation is not one: an entry is not finite, it is not
+/// orthogonal within [`rotation_tolerance`], or its determinant is not
+/// positive (a reflection).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NotARotation {
+    orthogonality_error: f64,
+    determinant: f64,
+    tolerance: f64,
+}
+
+impl NotARotation {
+    /// Checks `r`: `Ok` if it is a rotation within [`rotation_tolerance`].
+    ///
+    /// ```
+    /// use kinematics::{NotARotation, nalgebra::Matrix3};
+    /// assert!(NotARotation::check(&Matrix3::<f64>::identity()).is_ok());
+    /// let mirror = Matrix3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, -1.0);
+    /// let err = NotARotation::check(&mirror).unwrap_err();
+    /// assert_eq!(err.determinant(), -1.0);
+    /// ```
+    ///
+    /// # Errors
+    /// [`NotARotation`] with the measured orthogonality error and determinant.
+    pub fn check<T: RealField + Copy>(r: &Matrix3<T>) -> Result<(), NotARotation> {
+        let f64_of = |x: T| nalgebra::try_convert::<T, f64>(x).unwrap_or(f64::NAN);
+        let gram = r * r.transpose() - Matrix3::identity();
+        let error = gram.iter().fold(T::zero(), |m, e| {
+            let a = e.abs();
+            if a > m || !a.is_finite() { a } else { m }
+        });
+        let det = r.determinant();
+        let tolerance = rotation_tolerance::<T>();
+        // Written so that NaN fails every comparison into an error.
+        let ok = error <= tolerance && det > T::zero() && r.iter().all(|e| e.is_finite());
+        if ok {
+            Ok(())
+        } else {
+            Err(NotARotation {
+                orthogonality_error: f64_of(error),
+                determinant: f64_of(det),
+                tolerance: f64_of(tolerance),
+            })
+        }
+    }
+
+    /// The largest entry of `|R Rᵀ − I|` (NaN for non-finite input).
+    pub fn orthogonality_error(&self) -> f64 {
+        self.orthogonality_error
+    }
+
+    /// The determinant of the matrix.
+    pub fn determinant(&self) -> f64 {
+        self.determinant
+    }
+
+    /// The tolerance it was checked against ([`rotation_tolerance`]).
+    pub fn tolerance(&self) -> f64 {
+        self.tolerance
+    }
+}
+
+impl fmt::Display for NotARotation {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.orthogonality_error.is_nan() || self.determinant.is_nan() {
+            write!(
+                f,
+                "not a rotation matrix: it has an entry that is not finite"
+            )
+        } else if self.orthogonality_error > self.tolerance {
+            write!(
+                f,
+                "not a rotation matrix: R Rᵀ differs from the identity by {:e}, above the tolerance {:e}",
+                self.orthogonality_error, self.tolerance
+            )
+        } else {
+            write!(
+                f,
+                "not a rotation matrix: its determinant is {}, so it includes a reflection",
+                self.determinant
+            )
+        }
+    }
+}
+
+impl core::error::Error for NotARotation {}
 
 /// A rate map was asked for rates at a singular configuration (gimbal lock).
 ///
@@ -90,6 +200,40 @@ mod tests {
         assert_eq!(singularity_threshold::<f32>(), f32::EPSILON.sqrt());
         assert!(singularity_threshold::<f64>() < 1e-7);
         assert!(singularity_threshold::<f64>() > 1e-15);
+    }
+
+    #[test]
+    fn extraction_threshold_is_a_few_ulps() {
+        assert_eq!(gimbal_lock_threshold::<f64>(), 4.0 * f64::EPSILON);
+        assert_eq!(gimbal_lock_threshold::<f32>(), 4.0 * f32::EPSILON);
+        assert!(
+            gimbal_lock_threshold::<f64>() > 6.2e-17,
+            "cos(FRAC_PI_2) counts as locked"
+        );
+    }
+
+    #[test]
+    fn not_a_rotation_says_why() {
+        let scaled = Matrix3::<f64>::identity() * 1.001;
+        let e = NotARotation::check(&scaled).unwrap_err();
+        assert!((e.orthogonality_error() - 0.002001).abs() < 1e-12);
+        assert!(e.to_string().contains("differs from the identity"), "{e}");
+        let mirror = Matrix3::new(-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0);
+        let e = NotARotation::check(&mirror).unwrap_err();
+        assert!(e.to_string().contains("determinant is -1"), "{e}");
+        let mut nan = Matrix3::<f32>::identity();
+        nan[(1, 2)] = f32::NAN;
+        let e = NotARotation::check(&nan).unwrap_err();
+        assert!(e.to_string().contains("not finite"), "{e}");
+        let mut inf = Matrix3::<f64>::identity();
+        inf[(0, 0)] = f64::INFINITY;
+        assert!(NotARotation::check(&inf).is_err());
+        let tilted = nalgebra::Rotation3::from_euler_angles(0.1f32, -0.2, 0.3);
+        assert!(NotARotation::check(tilted.matrix()).is_ok());
+        let just_off = Matrix3::<f64>::identity() * (1.0 + 0.4e-8);
+        assert!(NotARotation::check(&just_off).is_ok());
+        let past = Matrix3::<f64>::identity() * (1.0 + 1e-8);
+        assert!(NotARotation::check(&past).is_err());
     }
 
     #[test]

@@ -9,12 +9,18 @@ extern crate std;
 
 mod dynamic;
 mod error;
+mod euler;
 mod frame;
+pub mod motion;
+pub mod propagate;
+pub mod quaternion;
 mod rotation_sequence;
 pub mod sequences;
 
 pub use dynamic::{ParseSequenceError, Sequence};
-pub use error::{Singularity, singularity_threshold};
+pub use error::{
+    NotARotation, Singularity, gimbal_lock_threshold, rotation_tolerance, singularity_threshold,
+};
 pub use frame::Frame;
 pub use nalgebra;
 pub use rotation_sequence::RotationSequence;
@@ -71,5 +77,6 @@ pub use kinematics_macros::seq;
 
 #[doc(hidden)]
 pub mod __private {
+    pub use crate::euler::angles_from_quaternion;
     pub use nalgebra;
 }

@@ -1,8 +1,8 @@
 //! The trait every generated sequence type implements, for code generic over
 //! the sequence.
 
-use crate::{Frame, Singularity};
-use nalgebra::{Matrix3, RealField, Rotation3, Vector3};
+use crate::{Frame, NotARotation, Singularity};
+use nalgebra::{Isometry3, Matrix3, RealField, Rotation3, UnitQuaternion, Vector3};
 
 /// A rotation sequence with closed-form kinematics. Implemented by the types
 /// `kinematics::seq!` generates; see [`crate::sequences`] for the conventions.
@@ -77,6 +77,61 @@ pub trait RotationSequence: Copy {
         rates: &Vector3<T>,
         accels: &Vector3<T>,
     ) -> Vector3<T>
+    where
+        T: RealField + Copy;
+    /// The Euler parameters of `body_to_base`, in closed form from half angles.
+    fn quaternion<T>(&self, angles: &Vector3<T>) -> UnitQuaternion<T>
+    where
+        T: RealField + Copy;
+    /// `d/dt body_to_base = S(ω_base) body_to_base`, in closed form.
+    fn body_to_base_dot<T>(&self, angles: &Vector3<T>, rates: &Vector3<T>) -> Matrix3<T>
+    where
+        T: RealField + Copy;
+    /// `[∂R/∂θ1, ∂R/∂θ2, ∂R/∂θ3]` of `body_to_base`, in closed form.
+    fn body_to_base_partials<T>(&self, angles: &Vector3<T>) -> [Matrix3<T>; 3]
+    where
+        T: RealField + Copy;
+    /// θ̈ from θ, θ̇ and ω̇ along body axes, or [`Singularity`].
+    fn accels_from_omega_dot_body<T>(
+        &self,
+        angles: &Vector3<T>,
+        rates: &Vector3<T>,
+        omega_dot: &Vector3<T>,
+    ) -> Result<Vector3<T>, Singularity>
+    where
+        T: RealField + Copy;
+    /// θ̈ from θ, θ̇ and ω̇ along base axes, or [`Singularity`].
+    fn accels_from_omega_dot_base<T>(
+        &self,
+        angles: &Vector3<T>,
+        rates: &Vector3<T>,
+        omega_dot: &Vector3<T>,
+    ) -> Result<Vector3<T>, Singularity>
+    where
+        T: RealField + Copy;
+    /// The angles of a base-to-body matrix `[R]`, by `atan2` only; θ3 = 0 at
+    /// gimbal lock (see [`crate::gimbal_lock_threshold`]).
+    fn angles_from_base_to_body<T>(&self, r: &Matrix3<T>) -> Vector3<T>
+    where
+        T: RealField + Copy;
+    /// The angles of a body-to-base rotation `[R]ᵀ`.
+    fn angles_from_body_to_base<T>(&self, rotation: &Rotation3<T>) -> Vector3<T>
+    where
+        T: RealField + Copy;
+    /// The angles of `[R]`, or [`NotARotation`] if it is not a rotation.
+    fn try_angles_from_base_to_body<T>(&self, r: &Matrix3<T>) -> Result<Vector3<T>, NotARotation>
+    where
+        T: RealField + Copy;
+    /// The angles of a body-to-base unit quaternion, read from its components.
+    fn angles_from_quaternion<T>(&self, q: &UnitQuaternion<T>) -> Vector3<T>
+    where
+        T: RealField + Copy;
+    /// Whether the rate maps are singular at these angles.
+    fn is_singular<T>(&self, angles: &Vector3<T>) -> bool
+    where
+        T: RealField + Copy;
+    /// The body-to-base rigid transform with the body origin at `origin`.
+    fn transform<T>(&self, angles: &Vector3<T>, origin: &Vector3<T>) -> Isometry3<T>
     where
         T: RealField + Copy;
 }

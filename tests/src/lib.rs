@@ -6,6 +6,18 @@
 use kinematics::{Frame, Sequence};
 use nalgebra::{Matrix3, RealField, Rotation3, Unit, Vector3};
 
+/// The property-test configuration: 64 cases per property unless
+/// `PROPTEST_CASES` says otherwise (see TESTING.md for the long runs).
+pub fn proptest_config() -> proptest::test_runner::Config {
+    proptest::test_runner::Config {
+        cases: std::env::var("PROPTEST_CASES")
+            .ok()
+            .and_then(|c| c.parse().ok())
+            .unwrap_or(64),
+        ..proptest::test_runner::Config::default()
+    }
+}
+
 /// The unit vector of axis 1, 2 or 3.
 pub fn axis<T: RealField + Copy>(a: u8) -> Unit<Vector3<T>> {
     match a {

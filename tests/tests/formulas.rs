@@ -25,6 +25,19 @@ fn formula_tables() {
     }
 }
 
+/// The toolkit tables: extraction recipes, Euler parameters, the matrix rate
+/// and Jacobians, and the second-order inverse.
+#[test]
+fn toolkit_tables() {
+    for s in Sequence::all() {
+        let mut settings = insta::Settings::clone_current();
+        settings.set_snapshot_suffix(suffix(&s));
+        settings.set_description(format!("{s}: {}", text::description(&s)));
+        settings.set_omit_expression(true);
+        settings.bind(|| insta::assert_snapshot!("toolkit", text::toolkit(&s.derive())));
+    }
+}
+
 /// Every formula printed in a table reads back as exactly the polynomial the
 /// engine derived (and the numeric tests check): the snapshot text cannot
 /// drift from the code it documents.

@@ -22,16 +22,6 @@ fn rates() -> impl Strategy<Value = Vector3<f64>> {
     vec3(-2.0..2.0)
 }
 
-fn config() -> ProptestConfig {
-    ProptestConfig {
-        cases: std::env::var("PROPTEST_CASES")
-            .ok()
-            .and_then(|c| c.parse().ok())
-            .unwrap_or(64),
-        ..ProptestConfig::default()
-    }
-}
-
 /// Away from the singularity by a margin, so rates stay well conditioned.
 fn regular(s: Sequence, a: &Vector3<f64>) -> bool {
     singular_factor(s, a[1]).abs() > 0.1
@@ -42,7 +32,7 @@ fn reversed(v: &Vector3<f64>) -> Vector3<f64> {
 }
 
 proptest! {
-    #![proptest_config(config())]
+    #![proptest_config(kinematics_tests::proptest_config())]
 
     #[test]
     fn matrix_is_a_rotation_composed_of_simple_rotations(a in angles()) {
@@ -404,7 +394,7 @@ fn glam_order(s: Sequence) -> glam::EulerRot {
 }
 
 proptest! {
-    #![proptest_config(config())]
+    #![proptest_config(kinematics_tests::proptest_config())]
 
     /// An independent implementation: glam's `from_euler` builds the active
     /// rotation for every one of the 24 orders, which is our `body_to_base`.

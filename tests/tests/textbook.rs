@@ -34,6 +34,7 @@ impl Point {
             Var::Rate(_) => self.d[k],
             Var::Accel(_) => self.dd[k],
             Var::Omega(_) => self.w[k],
+            Var::OmegaDot(_) => unreachable!("no textbook table reads ω̇"),
         }
     }
 }

@@ -15,22 +15,15 @@ pub fn prefix(k: &Kinematics) -> String {
     format!("{}_{a}{b}{c}", k.sequence.frame().name())
 }
 
-fn parameters(q: Quantity) -> &'static str {
-    match q {
-        Quantity::BaseToBody
-        | Quantity::BodyToBase
-        | Quantity::OmegaMapBody
-        | Quantity::OmegaMapBase => "const double angles[3], double out[9]",
-        Quantity::OmegaBody | Quantity::OmegaBase => {
-            "const double angles[3], const double rates[3], double out[3]"
-        }
-        Quantity::RatesFromOmegaBody | Quantity::RatesFromOmegaBase => {
-            "const double angles[3], const double omega[3], double out[3]"
-        }
-        Quantity::OmegaDotBody | Quantity::OmegaDotBase => {
-            "const double angles[3], const double rates[3], const double accels[3], double out[3]"
-        }
-    }
+/// `const double angles[3], …, double out[n]`.
+fn parameters(q: Quantity, outputs: usize) -> String {
+    let mut p: Vec<String> = q
+        .inputs()
+        .iter()
+        .map(|n| format!("const double {n}[3]"))
+        .collect();
+    p.push(format!("double out[{outputs}]"));
+    p.join(", ")
 }
 
 /// One function.
@@ -49,15 +42,16 @@ pub fn function(q: Quantity, k: &Kinematics) -> String {
         "static inline {ret} {}_{}({})\n{{",
         prefix(k),
         q.name(),
-        parameters(q)
+        parameters(q, p.roots.len())
     )
     .unwrap();
+    let half = if q.half_angles() { "0.5 * " } else { "" };
     for a in 0..3u8 {
         for (v, f) in [(Var::Sin(a), "sin"), (Var::Cos(a), "cos")] {
             if p.uses(v) {
                 writeln!(
                     s,
-                    "    const double {} = {f}(angles[{a}]);",
+                    "    const double {} = {f}({half}angles[{a}]);",
                     program::name(v)
                 )
                 .unwrap();

@@ -25,6 +25,7 @@ impl Notation for Latex {
             Var::Rate(_) => format!("\\dot{{\\theta}}_{k}{power}"),
             Var::Accel(_) => format!("\\ddot{{\\theta}}_{k}{power}"),
             Var::Omega(_) => format!("\\omega_{k}{power}"),
+            Var::OmegaDot(_) => format!("\\dot{{\\omega}}_{k}{power}"),
         }
     }
 

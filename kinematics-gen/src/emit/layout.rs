@@ -34,6 +34,7 @@ fn written_order(m: &Mono) -> Vec<(Var, i8)> {
             Var::Rate(_) => 1,
             Var::Accel(_) => 2,
             Var::Omega(_) => 3,
+            Var::OmegaDot(_) => 4,
         };
         (group, v.index(), matches!(v, Var::Cos(_)))
     });
@@ -44,7 +45,7 @@ fn written_order(m: &Mono) -> Vec<(Var, i8)> {
 /// the trigonometric factors in angle order.
 fn term_key(m: &Mono) -> Vec<i8> {
     let mut key = Vec::new();
-    for family in [Var::Omega, Var::Accel, Var::Rate] {
+    for family in [Var::OmegaDot, Var::Omega, Var::Accel, Var::Rate] {
         key.extend((0..3).map(|k| -m.exp(family(k))));
     }
     for k in 0..3 {

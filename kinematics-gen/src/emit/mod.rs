@@ -16,3 +16,4 @@ pub mod program;
 pub mod python;
 pub mod rust;
 pub mod text;
+pub mod toolkit;

@@ -50,13 +50,18 @@ impl Program {
             || self.guard == Some(v)
     }
 
-    /// The rates, accelerations and ω components read, in order.
+    /// The rates, accelerations, ω and ω̇ components read, in order.
     pub fn inputs(&self) -> Vec<Var> {
-        [Var::Rate as fn(u8) -> Var, Var::Accel, Var::Omega]
-            .into_iter()
-            .flat_map(|f| (0..3).map(f))
-            .filter(|v| self.uses(*v))
-            .collect()
+        [
+            Var::Rate as fn(u8) -> Var,
+            Var::Accel,
+            Var::Omega,
+            Var::OmegaDot,
+        ]
+        .into_iter()
+        .flat_map(|f| (0..3).map(f))
+        .filter(|v| self.uses(*v))
+        .collect()
     }
 
     /// The operations to bind, children first: every live node that is not a
@@ -107,6 +112,7 @@ pub fn name(v: Var) -> String {
         Var::Rate(_) => format!("r{k}"),
         Var::Accel(_) => format!("a{k}"),
         Var::Omega(_) => format!("w{k}"),
+        Var::OmegaDot(_) => format!("wd{k}"),
     }
 }
 
@@ -117,6 +123,7 @@ pub fn source(v: Var) -> (&'static str, usize) {
         Var::Rate(_) => "rates",
         Var::Accel(_) => "accels",
         Var::Omega(_) => "omega",
+        Var::OmegaDot(_) => "omega_dot",
     };
     (array, usize::from(v.index()))
 }

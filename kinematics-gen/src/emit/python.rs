@@ -9,23 +9,18 @@ use super::text;
 use crate::{Kinematics, Quantity, Var};
 use std::fmt::Write;
 
-fn parameters(q: Quantity) -> &'static str {
-    match q {
-        Quantity::BaseToBody
-        | Quantity::BodyToBase
-        | Quantity::OmegaMapBody
-        | Quantity::OmegaMapBase => "angles",
-        Quantity::OmegaBody | Quantity::OmegaBase => "angles, rates",
-        Quantity::RatesFromOmegaBody | Quantity::RatesFromOmegaBase => "angles, omega",
-        Quantity::OmegaDotBody | Quantity::OmegaDotBase => "angles, rates, accels",
-    }
-}
-
 /// One function.
 pub fn function(q: Quantity, k: &Kinematics) -> String {
     let p = Program::new(q, k);
     let mut s = String::new();
-    writeln!(s, "def {}_{}({}):", prefix(k), q.name(), parameters(q)).unwrap();
+    writeln!(
+        s,
+        "def {}_{}({}):",
+        prefix(k),
+        q.name(),
+        q.inputs().join(", ")
+    )
+    .unwrap();
     writeln!(
         s,
         "    \"\"\"{}. {}",
@@ -34,10 +29,11 @@ pub fn function(q: Quantity, k: &Kinematics) -> String {
     )
     .unwrap();
     writeln!(s, "    \"\"\"").unwrap();
+    let half = if q.half_angles() { "0.5 * " } else { "" };
     for a in 0..3u8 {
         for (v, f) in [(Var::Sin(a), "sin"), (Var::Cos(a), "cos")] {
             if p.uses(v) {
-                writeln!(s, "    {} = math.{f}(angles[{a}])", program::name(v)).unwrap();
+                writeln!(s, "    {} = math.{f}({half}angles[{a}])", program::name(v)).unwrap();
             }
         }
     }

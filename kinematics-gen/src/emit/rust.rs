@@ -10,6 +10,7 @@
 use crate::cse::{Dag, Id, Node};
 use crate::emit::program::{self, Program};
 use crate::emit::text;
+use crate::emit::toolkit;
 use crate::input::ItemHead;
 use crate::quantity::Quantity;
 use crate::{Frame, Kinematics, Sequence, Var};
@@ -41,8 +42,10 @@ pub fn item(head: &ItemHead, k: &Kinematics) -> TokenStream {
          where {singularity}.\n\n```text\n{formulas}```",
         text::description(seq)
     );
-    let methods = Quantity::ALL.map(|q| method(q, k));
-    let forwards = Quantity::ALL.map(forward);
+    let methods = Quantity::generated().map(|q| method(q, k));
+    let forwards = Quantity::generated().map(forward);
+    let toolkit = toolkit::methods(k);
+    let toolkit_forwards = toolkit::forwards();
     quote! {
         #(#attrs)*
         #[doc = #struct_doc]
@@ -69,6 +72,7 @@ pub fn item(head: &ItemHead, k: &Kinematics) -> TokenStream {
             /// Every formula, as a textbook table.
             pub const FORMULAS: &'static str = #formulas;
             #(#methods)*
+            #toolkit
         }
 
         impl ::kinematics::RotationSequence for #name {
@@ -78,6 +82,7 @@ pub fn item(head: &ItemHead, k: &Kinematics) -> TokenStream {
             const SINGULARITY: &'static str = #name::SINGULARITY;
             const FORMULAS: &'static str = #name::FORMULAS;
             #(#forwards)*
+            #toolkit_forwards
         }
     }
 }
@@ -89,38 +94,34 @@ fn nalgebra() -> TokenStream {
 /// The parameters after `&self`, and the return type.
 fn signature(q: Quantity) -> (TokenStream, TokenStream) {
     let na = nalgebra();
-    let v = quote!(&#na::Vector3<T>);
-    match q {
-        Quantity::BaseToBody | Quantity::OmegaMapBody | Quantity::OmegaMapBase => {
-            (quote!(angles: #v), quote!(#na::Matrix3<T>))
+    let names = q.inputs().iter().map(|n| format_ident!("{n}"));
+    let params = quote!(#(#names: &#na::Vector3<T>),*);
+    let vector = quote!(#na::Vector3<T>);
+    let ret = match q {
+        Quantity::BaseToBody
+        | Quantity::OmegaMapBody
+        | Quantity::OmegaMapBase
+        | Quantity::BodyToBaseDot => quote!(#na::Matrix3<T>),
+        Quantity::BodyToBase => quote!(#na::Rotation3<T>),
+        Quantity::Quaternion => quote!(#na::UnitQuaternion<T>),
+        Quantity::BodyToBasePartials => quote!([#na::Matrix3<T>; 3]),
+        Quantity::OmegaBody
+        | Quantity::OmegaBase
+        | Quantity::OmegaDotBody
+        | Quantity::OmegaDotBase => vector,
+        Quantity::RatesFromOmegaBody
+        | Quantity::RatesFromOmegaBase
+        | Quantity::AccelsFromOmegaDotBody
+        | Quantity::AccelsFromOmegaDotBase => {
+            quote!(::core::result::Result<#vector, ::kinematics::Singularity>)
         }
-        Quantity::BodyToBase => (quote!(angles: #v), quote!(#na::Rotation3<T>)),
-        Quantity::OmegaBody | Quantity::OmegaBase => {
-            (quote!(angles: #v, rates: #v), quote!(#na::Vector3<T>))
-        }
-        Quantity::RatesFromOmegaBody | Quantity::RatesFromOmegaBase => (
-            quote!(angles: #v, omega: #v),
-            quote!(::core::result::Result<#na::Vector3<T>, ::kinematics::Singularity>),
-        ),
-        Quantity::OmegaDotBody | Quantity::OmegaDotBase => (
-            quote!(angles: #v, rates: #v, accels: #v),
-            quote!(#na::Vector3<T>),
-        ),
-    }
+    };
+    (params, ret)
 }
 
 fn arguments(q: Quantity) -> TokenStream {
-    match q {
-        Quantity::BaseToBody
-        | Quantity::BodyToBase
-        | Quantity::OmegaMapBody
-        | Quantity::OmegaMapBase => {
-            quote!(angles)
-        }
-        Quantity::OmegaBody | Quantity::OmegaBase => quote!(angles, rates),
-        Quantity::RatesFromOmegaBody | Quantity::RatesFromOmegaBase => quote!(angles, omega),
-        Quantity::OmegaDotBody | Quantity::OmegaDotBase => quote!(angles, rates, accels),
-    }
+    let names = q.inputs().iter().map(|n| format_ident!("{n}"));
+    quote!(#(#names),*)
 }
 
 fn bound() -> TokenStream {
@@ -204,8 +205,50 @@ pub fn doc(q: Quantity, k: &Kinematics) -> String {
                 .to_owned(),
             text::equations("ω\u{307}", &k.omega_dot_base),
         ),
+        Quantity::Quaternion => (
+            "The Euler parameters of the body-to-base rotation `[R]ᵀ` (reference 002, \
+             7.57), in closed form from half angles: `q0 + q1 i + q2 j + q3 k`, the product \
+             of the three simple rotations' quaternions. Its rotation matrix is \
+             `body_to_base`; the sign is the one the product gives (q0 may be negative)."
+                .to_owned(),
+            text::section(q, k),
+        ),
+        Quantity::BodyToBaseDot => (
+            "The rate of the body-to-base matrix, `d[R]ᵀ/dt = S(ω_base) [R]ᵀ` (reference \
+             002, 7.38), in closed form from the angles and their rates."
+                .to_owned(),
+            text::section(q, k),
+        ),
+        Quantity::BodyToBasePartials => (
+            "The Jacobians of the body-to-base matrix: `[∂[R]ᵀ/∂θ1, ∂[R]ᵀ/∂θ2, \
+             ∂[R]ᵀ/∂θ3]`, in closed form, for optimisers and Kalman filters."
+                .to_owned(),
+            text::section(q, k),
+        ),
+        Quantity::AccelsFromOmegaDotBody | Quantity::AccelsFromOmegaDotBase => {
+            let (frame, accels) = if q == Quantity::AccelsFromOmegaDotBody {
+                ("body", &k.accels_body)
+            } else {
+                ("base", &k.accels_base)
+            };
+            (
+                format!(
+                    "The angle accelerations θ̈ from the rates θ̇ and the angular acceleration ω̇ \
+                     given along {frame} axes: `θ̈ = W⁻¹ (ω̇ − Ẇ θ̇)`, the inverse of \
+                     `omega_dot_{frame}`, simplified in closed form.\n\n# Errors\n\n\
+                     [`Singularity`](::kinematics::Singularity) where {d}, exactly as \
+                     `rates_from_omega_{frame}`.",
+                ),
+                text::equations("θ\u{308}", accels),
+            )
+        }
     };
-    format!("{what}\n\n```text\n{formulas}```\n\nSk = sin θk, Ck = cos θk.")
+    let notation = if q.half_angles() {
+        "Sk = sin(θk/2), Ck = cos(θk/2)."
+    } else {
+        "Sk = sin θk, Ck = cos θk."
+    };
+    format!("{what}\n\n```text\n{formulas}```\n\n{notation}")
 }
 
 /// One inherent method.
@@ -258,13 +301,22 @@ fn body(q: Quantity, k: &Kinematics) -> TokenStream {
     let program = Program::new(q, k);
     let dag = &program.dag;
     let mut stmts = Vec::new();
+    let half = q
+        .half_angles()
+        .then(|| quote!(let half: T = #na::convert::<f64, T>(0.5f64);));
+    stmts.extend(half);
     for a in 0..3u8 {
         let i = usize::from(a);
         let (s, c) = (symbol(Var::Sin(a)), symbol(Var::Cos(a)));
+        let angle = if q.half_angles() {
+            quote!(angles[#i] * half)
+        } else {
+            quote!(angles[#i])
+        };
         match (program.uses(Var::Sin(a)), program.uses(Var::Cos(a))) {
-            (true, true) => stmts.push(quote!(let (#s, #c) = #complex::sin_cos(angles[#i]);)),
-            (true, false) => stmts.push(quote!(let #s = #complex::sin(angles[#i]);)),
-            (false, true) => stmts.push(quote!(let #c = #complex::cos(angles[#i]);)),
+            (true, true) => stmts.push(quote!(let (#s, #c) = #complex::sin_cos(#angle);)),
+            (true, false) => stmts.push(quote!(let #s = #complex::sin(#angle);)),
+            (false, true) => stmts.push(quote!(let #c = #complex::cos(#angle);)),
             (false, false) => {}
         }
     }
@@ -313,13 +365,29 @@ fn body(q: Quantity, k: &Kinematics) -> TokenStream {
     }
     let outs: Vec<TokenStream> = program.roots.iter().map(|r| operand(dag, *r)).collect();
     let value = match q {
-        Quantity::BaseToBody | Quantity::OmegaMapBody | Quantity::OmegaMapBase => {
+        Quantity::BaseToBody
+        | Quantity::OmegaMapBody
+        | Quantity::OmegaMapBase
+        | Quantity::BodyToBaseDot => {
             quote!(#na::Matrix3::new(#(#outs),*))
         }
         Quantity::BodyToBase => {
             quote!(#na::Rotation3::from_matrix_unchecked(#na::Matrix3::new(#(#outs),*)))
         }
-        Quantity::RatesFromOmegaBody | Quantity::RatesFromOmegaBase => {
+        Quantity::Quaternion => {
+            quote!(#na::UnitQuaternion::new_unchecked(#na::Quaternion::new(#(#outs),*)))
+        }
+        Quantity::BodyToBasePartials => {
+            let [a, b, c] = [0, 1, 2].map(|i| {
+                let m = &outs[9 * i..9 * i + 9];
+                quote!(#na::Matrix3::new(#(#m),*))
+            });
+            quote!([#a, #b, #c])
+        }
+        Quantity::RatesFromOmegaBody
+        | Quantity::RatesFromOmegaBase
+        | Quantity::AccelsFromOmegaDotBody
+        | Quantity::AccelsFromOmegaDotBase => {
             quote!(::core::result::Result::Ok(#na::Vector3::new(#(#outs),*)))
         }
         Quantity::OmegaBody

@@ -5,6 +5,7 @@
 //! it. [`crate::parse`] reads this notation back.
 
 use super::layout::{Notation, layout};
+use crate::extract::{Entry, Term};
 use crate::poly::{Poly, Var};
 use crate::{Kinematics, Quantity, Sequence};
 use std::fmt::Write;
@@ -66,6 +67,7 @@ pub fn symbol(v: Var) -> String {
         Var::Rate(_) => format!("θ\u{307}{k}"),
         Var::Accel(_) => format!("θ\u{308}{k}"),
         Var::Omega(_) => format!("ω{k}"),
+        Var::OmegaDot(_) => format!("ω\u{307}{k}"),
     }
 }
 
@@ -100,9 +102,14 @@ pub fn matrix(m: &[[Poly; 3]; 3]) -> String {
 
 /// Component equations `lhs1 = …`, one line each.
 pub fn equations(lhs: &str, v: &[Poly; 3]) -> String {
+    numbered(lhs, v, 1)
+}
+
+/// Component equations numbered from `first`: `q0 = …` for Euler parameters.
+fn numbered(lhs: &str, v: &[Poly], first: usize) -> String {
     let mut out = String::new();
     for (k, e) in v.iter().enumerate() {
-        writeln!(out, "  {lhs}{} = {}", k + 1, poly(e)).expect("writing to a String");
+        writeln!(out, "  {lhs}{} = {}", k + first, poly(e)).expect("writing to a String");
     }
     out
 }
@@ -145,6 +152,13 @@ pub fn heading(q: Quantity) -> &'static str {
         Quantity::RatesFromOmegaBase => "rates_from_omega_base, ωk along base axes",
         Quantity::OmegaDotBody => "omega_dot_body, ω̇ along body axes",
         Quantity::OmegaDotBase => "omega_dot_base, ω̇ along base axes",
+        Quantity::Quaternion => {
+            "quaternion, Euler parameters of [R]ᵀ (here Sk = sin(θk/2), Ck = cos(θk/2))"
+        }
+        Quantity::BodyToBaseDot => "body_to_base_dot, d[R]ᵀ/dt",
+        Quantity::BodyToBasePartials => "body_to_base_partials, ∂[R]ᵀ/∂θk",
+        Quantity::AccelsFromOmegaDotBody => "accels_from_omega_dot_body, ω̇k along body axes",
+        Quantity::AccelsFromOmegaDotBase => "accels_from_omega_dot_base, ω̇k along base axes",
     }
 }
 
@@ -154,6 +168,7 @@ pub fn lhs(q: Quantity) -> Option<&'static str> {
         Quantity::OmegaBody | Quantity::OmegaBase => Some("ω"),
         Quantity::RatesFromOmegaBody | Quantity::RatesFromOmegaBase => Some("θ\u{307}"),
         Quantity::OmegaDotBody | Quantity::OmegaDotBase => Some("ω\u{307}"),
+        Quantity::AccelsFromOmegaDotBody | Quantity::AccelsFromOmegaDotBase => Some("θ\u{308}"),
         _ => None,
     }
 }
@@ -161,16 +176,82 @@ pub fn lhs(q: Quantity) -> Option<&'static str> {
 /// One section of a table: the heading, then the matrix or the equations.
 pub fn section(q: Quantity, k: &Kinematics) -> String {
     let outputs = q.outputs(k);
-    let body = match lhs(q) {
-        Some(lhs) => equations(
-            lhs,
-            &[outputs[0].clone(), outputs[1].clone(), outputs[2].clone()],
-        ),
-        None => matrix(&std::array::from_fn(|i| {
-            std::array::from_fn(|j| outputs[3 * i + j].clone())
-        })),
+    let block = |o: &[Poly]| {
+        matrix(&std::array::from_fn(|i| {
+            std::array::from_fn(|j| o[3 * i + j].clone())
+        }))
+    };
+    let body = match (q, lhs(q)) {
+        (Quantity::Quaternion, _) => numbered("q", &outputs, 0),
+        (Quantity::BodyToBasePartials, _) => (0..3)
+            .map(|i| format!("  ∂/∂θ{}:\n{}", i + 1, block(&outputs[9 * i..9 * i + 9])))
+            .collect(),
+        (_, Some(lhs)) => numbered(lhs, &outputs, 1),
+        (_, None) => block(&outputs),
     };
     format!("{}:\n{body}", heading(q))
+}
+
+/// The extraction recipe in words and formulas, on the entries `Rij` of `[R]`.
+pub fn extraction(k: &Kinematics) -> String {
+    let r = &k.extraction;
+    let entry = |e: Entry| {
+        let name = format!("R{}{}", e.row + 1, e.col + 1);
+        if e.sign < 0 { format!("-{name}") } else { name }
+    };
+    let combination = |terms: &[Term]| {
+        let mut out = String::new();
+        for (i, t) in terms.iter().enumerate() {
+            let (mono, c) = t
+                .coefficient
+                .terms()
+                .next()
+                .expect("a coefficient is a single term");
+            let factor = poly(&Poly::term(*mono, 1));
+            let factor = if factor == "1" { String::new() } else { factor };
+            let e = format!("{factor}{}", entry(Entry { sign: 1, ..t.entry }));
+            let negative = (c < 0) != (t.entry.sign < 0);
+            out.push_str(match (i, negative) {
+                (0, true) => "-",
+                (0, false) => "",
+                (_, true) => " - ",
+                (_, false) => " + ",
+            });
+            out.push_str(&e);
+        }
+        out
+    };
+    let [y3, x3] = r.last.map(|e| entry(Entry { sign: 1, ..e }));
+    let f = format!("√({y3}² + {x3}²)");
+    let middle = entry(r.middle);
+    let theta2 = if k.sequence.is_symmetric() {
+        format!("atan2(F, {middle})")
+    } else {
+        format!("atan2({middle}, F)")
+    };
+    format!(
+        "angles_from_base_to_body, from the entries Rij of [R] (at gimbal lock, F ≤ 4ε: θ3 = 0, S3 = 0, C3 = 1):\n  \
+         F = {f}\n  θ3 = atan2({}, {})\n  θ2 = {theta2}\n  θ1 = atan2({}, {}), with S3 = {}/F, C3 = {}/F\n",
+        entry(r.last[0]),
+        entry(r.last[1]),
+        combination(&r.first[0]),
+        combination(&r.first[1]),
+        entry(r.last[0]),
+        entry(r.last[1]),
+    )
+}
+
+/// The toolkit table of a sequence: extraction, then the
+/// [`Quantity::TOOLKIT`] closed forms.
+pub fn toolkit(k: &Kinematics) -> String {
+    let mut s = header(&k.sequence);
+    s.push('\n');
+    s.push_str(&extraction(k));
+    for q in Quantity::TOOLKIT {
+        s.push('\n');
+        s.push_str(&section(q, k));
+    }
+    s
 }
 
 /// The two header lines of a table: the sequence in words and the notation.

@@ -1,0 +1,119 @@
+//! Angles straight from a quaternion, without forming the matrix: the
+//! half-angle sums and differences of Bernardes & Viollet (2022), derived
+//! here for this crate's conventions and shared by all 24 sequences (the
+//! generated methods pass their axes and frame).
+//!
+//! Write the body-to-base quaternion as `q = q_i(α) q_j(β) q_k(γ)`: for body
+//! A-B-C `(i, j, k) = (A, B, C)` and `(α, γ) = (θ1, θ3)`; for space A-B-C
+//! `(i, j, k) = (C, B, A)` and `(α, γ) = (θ3, θ1)`. With half angles
+//! `a, b, g` and ε the sign of the permutation:
+//!
+//! - symmetric (`k = i`, `l` the third axis, ε of `(i, j, l)`):
+//!   `(w, q_i) = cos b (cos, sin)((α+γ)/2)` and
+//!   `(q_j, ε q_l) = sin b (cos, sin)((α−γ)/2)`;
+//! - asymmetric (ε of `(i, j, k)`):
+//!   `(w + q_j, q_i + ε q_k) = (cos b + sin b)(cos, sin)((α+εγ)/2)` and
+//!   `(w − q_j, ε q_k − q_i) = (cos b − sin b)(cos, sin)((εγ−α)/2)`.
+//!
+//! Each pair gives a half-angle combination by `atan2` and its magnitude;
+//! the magnitudes give β. At gimbal lock one magnitude vanishes, only one
+//! combination is defined, and θ3 = 0 puts all of it into θ1.
+
+use crate::{Frame, gimbal_lock_threshold};
+use nalgebra::{RealField, UnitQuaternion, Vector3};
+
+/// `x` moved into (−π, π] by a multiple of 2π, for `x` in (−3π, 3π].
+fn wrap<T: RealField + Copy>(x: T) -> T {
+    let (pi, two_pi) = (T::pi(), T::two_pi());
+    if x > pi {
+        x - two_pi
+    } else if x <= -pi {
+        x + two_pi
+    } else {
+        x
+    }
+}
+
+/// The angles of sequence `axes`/`frame` whose body-to-base rotation is `q`.
+#[doc(hidden)]
+pub fn angles_from_quaternion<T: RealField + Copy>(
+    axes: [u8; 3],
+    frame: Frame,
+    q: &UnitQuaternion<T>,
+) -> Vector3<T> {
+    let [a, b, c] = axes.map(usize::from);
+    let (i, j, k) = match frame {
+        Frame::Body => (a, b, c),
+        Frame::Space => (c, b, a),
+    };
+    let coords = q.quaternion().coords;
+    let w = coords[3];
+    let comp = |axis: usize| coords[axis - 1];
+    let two = T::one() + T::one();
+    let cyclic = |x: usize, y: usize| (y + 3 - x) % 3 == 1;
+    // (first pair, second pair, whether β is measured from the first pair)
+    let (sum, diff, symmetric, eps) = if i == k {
+        let l = 6 - i - j;
+        let eps = if cyclic(i, j) { T::one() } else { -T::one() };
+        ((w, comp(i)), (comp(j), eps * comp(l)), true, eps)
+    } else {
+        let eps = if cyclic(i, j) { T::one() } else { -T::one() };
+        (
+            (w + comp(j), comp(i) + eps * comp(k)),
+            (w - comp(j), eps * comp(k) - comp(i)),
+            false,
+            eps,
+        )
+    };
+    let zero = T::zero();
+    let (m_sum, m_diff) = (sum.0.hypot(sum.1), diff.0.hypot(diff.1));
+    // Adding +0 turns −0 into +0, so atan2 returns π rather than −π.
+    let h_sum = (sum.1 + zero).atan2(sum.0);
+    let h_diff = (diff.1 + zero).atan2(diff.0);
+    let beta = if symmetric {
+        two * m_diff.atan2(m_sum)
+    } else {
+        T::frac_pi_2() - two * m_diff.atan2(m_sum)
+    };
+    // F = sin β (symmetric) or cos β (asymmetric), from the two magnitudes.
+    let f = two * m_sum * m_diff / (m_sum * m_sum + m_diff * m_diff);
+    let (alpha, gamma) = if f > gimbal_lock_threshold::<T>() {
+        if symmetric {
+            (h_sum + h_diff, h_sum - h_diff)
+        } else {
+            (h_sum - h_diff, eps * (h_sum + h_diff))
+        }
+    } else {
+        // Only the combination with the larger magnitude is defined; θ3 = 0.
+        let sum_known = m_sum >= m_diff;
+        match (frame, symmetric, sum_known) {
+            (Frame::Body, _, true) => (two * h_sum, zero),
+            (Frame::Body, true, false) => (two * h_diff, zero),
+            (Frame::Body, false, false) => (-two * h_diff, zero),
+            (Frame::Space, true, true) => (zero, two * h_sum),
+            (Frame::Space, true, false) => (zero, -two * h_diff),
+            (Frame::Space, false, true) => (zero, two * eps * h_sum),
+            (Frame::Space, false, false) => (zero, two * eps * h_diff),
+        }
+    };
+    let (theta1, theta3) = match frame {
+        Frame::Body => (alpha, gamma),
+        Frame::Space => (gamma, alpha),
+    };
+    Vector3::new(wrap(theta1), beta, wrap(theta3))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wrap_lands_in_the_half_open_range() {
+        let pi = core::f64::consts::PI;
+        assert_eq!(wrap(pi), pi);
+        assert_eq!(wrap(-pi), pi);
+        assert!((wrap(1.5 * pi) + 0.5 * pi).abs() < 1e-15);
+        assert!((wrap(-1.5 * pi) - 0.5 * pi).abs() < 1e-15);
+        assert_eq!(wrap(0.25), 0.25);
+    }
+}
