@@ -17,6 +17,12 @@ pub mod quaternion;
 mod rotation_sequence;
 pub mod sequences;
 
+/// The equation map: every numbered equation and worked example of the three
+/// references, with the API item that implements it and runnable examples
+/// (the repository's `REFERENCES.md`).
+#[doc = include_str!("../../REFERENCES.md")]
+pub mod references {}
+
 pub use dynamic::{ParseSequenceError, Sequence};
 pub use error::{
     NotARotation, Singularity, gimbal_lock_threshold, rotation_tolerance, singularity_threshold,
