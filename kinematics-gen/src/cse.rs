@@ -3,9 +3,15 @@
 //! arena in the manner of egg: a node is stored once, children always precede
 //! their parents, so equal subexpressions across all outputs of a function are
 //! one node and the temporaries come out in a deterministic topological order.
+//!
+//! The products the factoring leaves are then planned together ([`Dag::shared`]):
+//! a product is built on a product that is needed anyway where one divides it
+//! (`S1S2S3 = S2 · S1S3` when `S1S3` is itself an entry), and otherwise on the
+//! pair of factors most of the remaining products share (`C2θ̇1` in both
+//! `C2S3θ̇1` and `C2C3θ̇1`), so each product costs one multiplication.
 
 use crate::poly::{Mono, Poly, Var};
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 
 /// Index of a node in a [`Dag`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -58,6 +64,13 @@ impl OpCount {
 pub struct Dag {
     nodes: Vec<Node>,
     index: BTreeMap<Node, Id>,
+    /// How to split a product of positive powers into two products.
+    plan: BTreeMap<Mono, (Mono, Mono)>,
+    /// The products of positive powers asked for, when recording.
+    wanted: Option<BTreeSet<Mono>>,
+    /// Whether a negated output stays a negation rather than being rewritten
+    /// without one (`−(a − b) = b − a`).
+    keep_negations: bool,
 }
 
 /// A node that stands for `−node` when `neg` is set.
@@ -94,16 +107,61 @@ impl Dag {
         id
     }
 
+    /// The outputs `ps` as one DAG with their roots: factored, then built
+    /// again with the products planned over everything the factoring asked
+    /// for. Which outputs are built first, and whether a negated output is
+    /// rewritten (`−(a − b) = b − a`) or negated, decide what later outputs
+    /// can reuse, so the six combinations are built and the cheapest is kept
+    /// (ties to the first: outputs in order, rewritten).
+    pub fn shared(ps: &[Poly]) -> (Dag, Vec<Id>) {
+        let mut dry = Dag {
+            wanted: Some(BTreeSet::new()),
+            ..Dag::default()
+        };
+        for p in ps {
+            dry.poly(p);
+        }
+        let plan = plan(&dry.wanted.unwrap_or_default());
+        let in_order: Vec<usize> = (0..ps.len()).collect();
+        let mut shortest_first = in_order.clone();
+        shortest_first.sort_by_key(|&i| (ps[i].len(), i));
+        let mut longest_first = in_order.clone();
+        longest_first.sort_by_key(|&i| (std::cmp::Reverse(ps[i].len()), i));
+        let mut best: Option<(usize, Dag, Vec<Id>)> = None;
+        for order in [&in_order, &shortest_first, &longest_first] {
+            for keep_negations in [false, true] {
+                let mut dag = Dag {
+                    plan: plan.clone(),
+                    keep_negations,
+                    ..Dag::default()
+                };
+                let mut roots = vec![Id(0); ps.len()];
+                for &i in order {
+                    roots[i] = dag.poly(&ps[i]);
+                }
+                let n = dag.count(&roots);
+                let cost = n.arithmetic() + n.div;
+                if best.as_ref().is_none_or(|(b, _, _)| cost < *b) {
+                    best = Some((cost, dag, roots));
+                }
+            }
+        }
+        let (_, dag, roots) = best.expect("at least one candidate");
+        (dag, roots)
+    }
+
     /// Adds `p`, factored, and returns the node computing it.
     pub fn poly(&mut self, p: &Poly) -> Id {
         let s = self.signed(p);
         if !s.neg {
             return s.id;
         }
-        match self.negated(s.id) {
-            Some(id) => id,
-            None => self.add(Node::Neg(s.id)),
-        }
+        let rewritten = if self.keep_negations {
+            None
+        } else {
+            self.negated(s.id)
+        };
+        rewritten.unwrap_or_else(|| self.add(Node::Neg(s.id)))
     }
 
     /// A node equal to `−id` built without a negation, where one exists:
@@ -178,8 +236,29 @@ impl Dag {
     fn times(&mut self, a: Signed, b: Signed) -> Signed {
         Signed {
             neg: a.neg != b.neg,
-            id: self.add(Node::Mul(a.id, b.id)),
+            id: self.product_of(a.id, b.id),
         }
+    }
+
+    /// `a · b`, reassociated onto an existing product where one of the
+    /// factors of `b` (or `a`) already multiplies the other side:
+    /// `a · (c · d) = c · (a · d)` when `a · d` is a node.
+    fn product_of(&mut self, a: Id, b: Id) -> Id {
+        for (x, y) in [(a, b), (b, a)] {
+            if let Node::Mul(c, d) = self.node(y) {
+                for (keep, other) in [(c, d), (d, c)] {
+                    let pair = if other < x {
+                        Node::Mul(other, x)
+                    } else {
+                        Node::Mul(x, other)
+                    };
+                    if let Some(&e) = self.index.get(&pair) {
+                        return self.add(Node::Mul(keep, e));
+                    }
+                }
+            }
+        }
+        self.add(Node::Mul(a, b))
     }
 
     fn plus(&mut self, a: Signed, b: Signed) -> Signed {
@@ -194,26 +273,47 @@ impl Dag {
         }
     }
 
-    /// A product of symbols: positive powers first, in symbol order, then the
-    /// reciprocals.
+    /// A product of symbols: the positive powers as planned (or in symbol
+    /// order), then the reciprocals.
     fn mono(&mut self, m: &Mono) -> Signed {
-        let mut factors = Vec::new();
+        let mut positive = Mono::ONE;
+        let mut recips = Vec::new();
         for (v, e) in m.factors() {
-            let leaf = self.add(Node::Var(v));
-            let f = if e > 0 {
-                leaf
+            if e > 0 {
+                positive = positive.shift(v, e);
             } else {
-                self.add(Node::Recip(leaf))
-            };
-            factors.extend(std::iter::repeat_n(f, e.unsigned_abs() as usize));
+                let leaf = self.add(Node::Var(v));
+                let r = self.add(Node::Recip(leaf));
+                recips.extend(std::iter::repeat_n(r, e.unsigned_abs() as usize));
+            }
         }
-        factors.sort_by_key(|f| matches!(self.node(*f), Node::Recip(_)));
-        let mut it = factors.into_iter();
+        if let Some(w) = &mut self.wanted
+            && positive.degree() >= 2
+        {
+            w.insert(positive);
+        }
+        let mut it = self.product(&positive).into_iter().chain(recips);
         let Some(first) = it.next() else {
             return self.plain(Node::Int(1));
         };
         let id = it.fold(first, |acc, f| self.add(Node::Mul(acc, f)));
         Signed { neg: false, id }
+    }
+
+    /// The node of a product of positive powers, `None` for the empty one.
+    fn product(&mut self, m: &Mono) -> Option<Id> {
+        if let Some((a, b)) = self.plan.get(m).copied() {
+            let (a, b) = (self.product(&a)?, self.product(&b)?);
+            return Some(self.add(Node::Mul(a, b)));
+        }
+        let mut leaves = Vec::new();
+        for (v, e) in m.factors() {
+            let leaf = self.add(Node::Var(v));
+            leaves.extend(std::iter::repeat_n(leaf, e.unsigned_abs() as usize));
+        }
+        let mut it = leaves.into_iter();
+        let first = it.next()?;
+        Some(it.fold(first, |acc, f| self.add(Node::Mul(acc, f))))
     }
 
     /// The cost of computing `roots`.
@@ -272,6 +372,64 @@ impl Dag {
             Node::Mul(a, b) => self.eval(a, value) * self.eval(b, value),
         }
     }
+}
+
+/// Whether `d` divides `m` (both of positive powers).
+fn divides(d: &Mono, m: &Mono) -> bool {
+    d.factors().all(|(v, e)| m.exp(v) >= e)
+}
+
+/// The products of two symbols dividing `m`.
+fn pairs(m: &Mono) -> Vec<Mono> {
+    let f: Vec<(Var, i8)> = m.factors().collect();
+    let mut out = Vec::new();
+    for (i, (a, ea)) in f.iter().enumerate() {
+        if *ea >= 2 {
+            out.push(Mono::var(*a).shift(*a, 1));
+        }
+        for (b, _) in &f[i + 1..] {
+            out.push(Mono::var(*a).times(&Mono::var(*b)));
+        }
+    }
+    out
+}
+
+/// Splits every product of three or more factors into two, lowest degree
+/// first: on the largest product already needed that divides it, else on the
+/// pair of symbols dividing the most products still to split (ties to the
+/// first in order), which then is needed too.
+fn plan(wanted: &BTreeSet<Mono>) -> BTreeMap<Mono, (Mono, Mono)> {
+    let mut have: BTreeSet<Mono> = wanted.clone();
+    let mut todo: BTreeSet<(u32, Mono)> = wanted
+        .iter()
+        .filter(|m| m.degree() >= 3)
+        .map(|m| (m.degree(), *m))
+        .collect();
+    let mut plan = BTreeMap::new();
+    while let Some((_, m)) = todo.pop_first() {
+        let reuse = have
+            .iter()
+            .filter(|d| **d != m && d.degree() >= 2 && divides(d, &m))
+            .max_by_key(|d| d.degree())
+            .copied();
+        let part = reuse.unwrap_or_else(|| {
+            pairs(&m)
+                .into_iter()
+                .max_by_key(|p| {
+                    let n = todo.iter().filter(|(_, t)| divides(p, t)).count();
+                    (n, std::cmp::Reverse(*p))
+                })
+                .expect("a product of three factors has a pair")
+        });
+        let rest = m.over(&part);
+        for piece in [part, rest] {
+            if piece.degree() >= 2 && have.insert(piece) && piece.degree() >= 3 {
+                todo.insert((piece.degree(), piece));
+            }
+        }
+        plan.insert(m, (part, rest));
+    }
+    plan
 }
 
 fn gcd(a: i64, b: i64) -> i64 {
@@ -353,6 +511,57 @@ mod tests {
             Var::Omega(_) => 2.0 - 0.5 * k,
             Var::OmegaDot(_) => 0.5 + 0.125 * k,
         }
+    }
+
+    /// Kamman's body 3-2-1 matrix: each triple product reuses the pair
+    /// product that is an entry of its own (`S1S2S3 = S2 · S1S3`), so the
+    /// twelve products cost twelve multiplications.
+    #[test]
+    fn triple_products_reuse_needed_pairs() {
+        let entries = [
+            "C1C2",
+            "S1C2",
+            "-S2",
+            "C1S2S3 - S1C3",
+            "S1S2S3 + C1C3",
+            "C2S3",
+            "C1S2C3 + S1S3",
+            "S1S2C3 - C1S3",
+            "C2C3",
+        ]
+        .map(p);
+        let (dag, roots) = Dag::shared(&entries);
+        let n = dag.count(&roots);
+        assert_eq!((n.mul, n.add, n.neg), (12, 4, 1));
+        for (r, e) in roots.iter().zip(&entries) {
+            assert!((dag.eval(*r, &value) - e.eval(value)).abs() < 1e-12);
+        }
+        let plan = plan(&BTreeSet::from(
+            ["S1S3", "S1S2S3"].map(|s| *p(s).terms().next().unwrap().0),
+        ));
+        assert_eq!(
+            plan.values().next().map(|(a, _)| text(a)),
+            Some("S1S3".to_owned())
+        );
+    }
+
+    /// Without a needed divisor, the pair most products share: `C2θ̇1`.
+    #[test]
+    fn shared_pairs_are_the_most_frequent() {
+        let omega = ["-S2θ̇1 + θ̇3", "C2S3θ̇1 + C3θ̇2", "C2C3θ̇1 - S3θ̇2"].map(p);
+        let (dag, roots) = Dag::shared(&omega);
+        let n = dag.count(&roots);
+        assert_eq!(n.arithmetic(), 9);
+        let (single, single_roots) = {
+            let mut d = Dag::default();
+            let r: Vec<Id> = omega.iter().map(|e| d.poly(e)).collect();
+            (d, r)
+        };
+        assert_eq!(single.count(&single_roots).arithmetic(), 10);
+    }
+
+    fn text(m: &Mono) -> String {
+        crate::emit::text::poly(&Poly::term(*m, 1))
     }
 
     #[test]

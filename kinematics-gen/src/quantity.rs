@@ -152,9 +152,7 @@ impl Quantity {
 
     /// The outputs as one shared DAG, with their root nodes.
     pub fn dag(self, k: &Kinematics) -> (Dag, Vec<crate::cse::Id>) {
-        let mut dag = Dag::default();
-        let roots = self.outputs(k).iter().map(|p| dag.poly(p)).collect();
-        (dag, roots)
+        Dag::shared(&self.outputs(k))
     }
 
     /// The operation count of the emitted code, after sharing.

@@ -46,14 +46,15 @@ fn a_malformed_spec_gives_one_error_and_a_stand_in() {
 }
 
 /// Operation counts after sharing, for body 3-2-1, as reported in the closing
-/// note of the core issue; they can only change with a deliberate change to
-/// simplification or sharing.
+/// notes; they can only change with a deliberate change to simplification or
+/// sharing.
 #[test]
 fn body_321_operation_counts() {
     let k = Sequence::new([3, 2, 1], kinematics_gen::Frame::Body)
         .unwrap()
         .derive();
-    let counts: String = Quantity::ALL
+    let counts: String = Quantity::generated()
+        .collect::<Vec<_>>()
         .iter()
         .map(|q| {
             let n = q.op_count(&k);
@@ -70,4 +71,52 @@ fn body_321_operation_counts() {
         })
         .collect();
     insta::assert_snapshot!(counts);
+}
+
+/// SymPy's counts (simplify, then `cse`, then `count_ops`, trigonometric
+/// calls not counted) for every sequence, recorded by
+/// `kinematics/benches/sympy_ops.py` in `sympy_ops.txt`: the engine's code
+/// costs no more, per sequence and quantity and in total over the 24. SymPy
+/// counts a division as an operation, so the rate maps' reciprocal is added.
+#[test]
+fn operation_counts_are_at_most_sympys() {
+    let table = include_str!("../../kinematics/benches/sympy_ops.txt");
+    let quantity = |name: &str| match name {
+        "matrix" => Quantity::BaseToBody,
+        "omega_body" => Quantity::OmegaBody,
+        "omega_base" => Quantity::OmegaBase,
+        "rates_body" => Quantity::RatesFromOmegaBody,
+        "rates_base" => Quantity::RatesFromOmegaBase,
+        "omega_dot_body" => Quantity::OmegaDotBody,
+        "omega_dot_base" => Quantity::OmegaDotBase,
+        other => panic!("unknown quantity {other} in sympy_ops.txt"),
+    };
+    let cost = |q: Quantity, k: &kinematics_gen::Kinematics| {
+        let n = q.op_count(k);
+        n.arithmetic() + n.div
+    };
+    let kinematics: Vec<_> = Sequence::all().map(|s| s.derive()).collect();
+    let mut rows = 0;
+    for line in table.lines() {
+        let words: Vec<&str> = line.split_whitespace().collect();
+        match words[..] {
+            ["total", name, sympy] => {
+                let q = quantity(name);
+                let ours: usize = kinematics.iter().map(|k| cost(q, k)).sum();
+                let sympy: usize = sympy.parse().unwrap();
+                assert!(ours <= sympy, "{name} over 24: {ours} > SymPy's {sympy}");
+                println!("{name:<16} ours {ours:>4}  SymPy {sympy:>4}");
+            }
+            [frame, axes, name, sympy] => {
+                let s: Sequence = format!("{frame} {axes}").parse().unwrap();
+                let k = &kinematics[Sequence::all().position(|x| x == s).unwrap()];
+                let ours = cost(quantity(name), k);
+                let sympy: usize = sympy.parse().unwrap();
+                assert!(ours <= sympy, "{s} {name}: {ours} > SymPy's {sympy}");
+                rows += 1;
+            }
+            _ => panic!("unexpected line `{line}` in sympy_ops.txt"),
+        }
+    }
+    assert_eq!(rows, 24 * 7);
 }
