@@ -11,7 +11,7 @@
 //! `C2S3θ̇1` and `C2C3θ̇1`), so each product costs one multiplication.
 
 use crate::poly::{Mono, Poly, Var};
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 /// Index of a node in a [`Dag`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -63,7 +63,7 @@ impl OpCount {
 #[derive(Clone, Debug, Default)]
 pub struct Dag {
     nodes: Vec<Node>,
-    index: BTreeMap<Node, Id>,
+    index: HashMap<Node, Id>,
     /// How to split a product of positive powers into two products.
     plan: BTreeMap<Mono, (Mono, Mono)>,
     /// The products of positive powers asked for, when recording.
@@ -111,8 +111,10 @@ impl Dag {
     /// again with the products planned over everything the factoring asked
     /// for. Which outputs are built first, and whether a negated output is
     /// rewritten (`−(a − b) = b − a`) or negated, decide what later outputs
-    /// can reuse, so the six combinations are built and the cheapest is kept
-    /// (ties to the first: outputs in order, rewritten).
+    /// can reuse, so four combinations (outputs in order or shortest first,
+    /// each way with negations) are built and the cheapest is kept, ties to
+    /// the first. Over the 24 sequences these four reach the best of the six
+    /// orders tried (longest first never did better).
     pub fn shared(ps: &[Poly]) -> (Dag, Vec<Id>) {
         let mut dry = Dag {
             wanted: Some(BTreeSet::new()),
@@ -125,10 +127,8 @@ impl Dag {
         let in_order: Vec<usize> = (0..ps.len()).collect();
         let mut shortest_first = in_order.clone();
         shortest_first.sort_by_key(|&i| (ps[i].len(), i));
-        let mut longest_first = in_order.clone();
-        longest_first.sort_by_key(|&i| (std::cmp::Reverse(ps[i].len()), i));
         let mut best: Option<(usize, Dag, Vec<Id>)> = None;
-        for order in [&in_order, &shortest_first, &longest_first] {
+        for order in [&in_order, &shortest_first] {
             for keep_negations in [false, true] {
                 let mut dag = Dag {
                     plan: plan.clone(),

@@ -7,6 +7,7 @@ extern crate self as kinematics;
 #[cfg(feature = "std")]
 extern crate std;
 
+pub mod batch;
 mod dynamic;
 mod error;
 mod euler;

@@ -1,11 +1,37 @@
 //! The trait every generated sequence type implements, for code generic over
 //! the sequence.
 
+use crate::batch::Lanes;
 use crate::{Frame, NotARotation, Singularity};
-use nalgebra::{Isometry3, Matrix3, RealField, Rotation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Matrix3, RealField, Rotation3, SimdRealField, UnitQuaternion, Vector3};
+
+/// A `*_batch` method: the kernel over plain slices, in SIMD lanes.
+macro_rules! batch {
+    ($(#[$doc:meta])* $name:ident => $kernel:ident($($arg:ident),+) -> $out:ty) => {
+        $(#[$doc])*
+        ///
+        /// # Panics
+        /// If an input slice and `out` differ in length.
+        fn $name<T: Lanes>(&self, $($arg: &[Vector3<T>],)+ out: &mut [$out]) {
+            crate::batch::run(
+                [$($arg),+],
+                out,
+                |[$($arg),+]| self.$kernel($($arg),+),
+                |[$($arg),+]| self.$kernel($($arg),+),
+            )
+        }
+    };
+}
 
 /// A rotation sequence with closed-form kinematics. Implemented by the types
 /// `kinematics::seq!` generates; see [`crate::sequences`] for the conventions.
+///
+/// The closed forms that are straight arithmetic are generic over
+/// `SimdRealField`, so they run on `f32`, `f64` and equally on nalgebra's
+/// SIMD lanes (`simba::simd::WideF32x8`, `WideF64x4`, re-exported in
+/// [`crate::batch`]): a `Vector3<WideF32x8>` of angles is eight orientations at
+/// once. The rate maps, which branch on the singularity, and extraction
+/// need `RealField`.
 ///
 /// Angles are `(θ1, θ2, θ3)` in order of application, rates `θ̇`, accelerations
 /// `θ̈`; ω is the angular velocity of the body relative to the base.
@@ -24,27 +50,27 @@ pub trait RotationSequence: Copy {
     /// Kamman's `[R]`: body components = `[R]` · base components.
     fn base_to_body<T>(&self, angles: &Vector3<T>) -> Matrix3<T>
     where
-        T: RealField + Copy;
+        T: SimdRealField + Copy;
     /// `[R]ᵀ`: base components = `[R]ᵀ` · body components (columns: body axes).
     fn body_to_base<T>(&self, angles: &Vector3<T>) -> Rotation3<T>
     where
-        T: RealField + Copy;
+        T: SimdRealField + Copy;
     /// `W_body` with ω along body axes = `W_body` θ̇.
     fn omega_map_body<T>(&self, angles: &Vector3<T>) -> Matrix3<T>
     where
-        T: RealField + Copy;
+        T: SimdRealField + Copy;
     /// `W_base` with ω along base axes = `W_base` θ̇.
     fn omega_map_base<T>(&self, angles: &Vector3<T>) -> Matrix3<T>
     where
-        T: RealField + Copy;
+        T: SimdRealField + Copy;
     /// ω along body axes.
     fn omega_body<T>(&self, angles: &Vector3<T>, rates: &Vector3<T>) -> Vector3<T>
     where
-        T: RealField + Copy;
+        T: SimdRealField + Copy;
     /// ω along base axes.
     fn omega_base<T>(&self, angles: &Vector3<T>, rates: &Vector3<T>) -> Vector3<T>
     where
-        T: RealField + Copy;
+        T: SimdRealField + Copy;
     /// θ̇ from ω along body axes, or [`Singularity`].
     fn rates_from_omega_body<T>(
         &self,
@@ -69,7 +95,7 @@ pub trait RotationSequence: Copy {
         accels: &Vector3<T>,
     ) -> Vector3<T>
     where
-        T: RealField + Copy;
+        T: SimdRealField + Copy;
     /// dω/dt along base axes.
     fn omega_dot_base<T>(
         &self,
@@ -78,19 +104,19 @@ pub trait RotationSequence: Copy {
         accels: &Vector3<T>,
     ) -> Vector3<T>
     where
-        T: RealField + Copy;
+        T: SimdRealField + Copy;
     /// The Euler parameters of `body_to_base`, in closed form from half angles.
     fn quaternion<T>(&self, angles: &Vector3<T>) -> UnitQuaternion<T>
     where
-        T: RealField + Copy;
+        T: SimdRealField + Copy;
     /// `d/dt body_to_base = S(ω_base) body_to_base`, in closed form.
     fn body_to_base_dot<T>(&self, angles: &Vector3<T>, rates: &Vector3<T>) -> Matrix3<T>
     where
-        T: RealField + Copy;
+        T: SimdRealField + Copy;
     /// `[∂R/∂θ1, ∂R/∂θ2, ∂R/∂θ3]` of `body_to_base`, in closed form.
     fn body_to_base_partials<T>(&self, angles: &Vector3<T>) -> [Matrix3<T>; 3]
     where
-        T: RealField + Copy;
+        T: SimdRealField + Copy;
     /// θ̈ from θ, θ̇ and ω̇ along body axes, or [`Singularity`].
     fn accels_from_omega_dot_body<T>(
         &self,
@@ -134,4 +160,49 @@ pub trait RotationSequence: Copy {
     fn transform<T>(&self, angles: &Vector3<T>, origin: &Vector3<T>) -> Isometry3<T>
     where
         T: RealField + Copy;
+
+    batch! {
+        /// [`base_to_body`](Self::base_to_body) of every element, in SIMD lanes.
+        base_to_body_batch => base_to_body(angles) -> Matrix3<T>
+    }
+    batch! {
+        /// [`body_to_base`](Self::body_to_base) of every element, in SIMD lanes.
+        body_to_base_batch => body_to_base(angles) -> Rotation3<T>
+    }
+    batch! {
+        /// [`omega_map_body`](Self::omega_map_body) of every element, in SIMD lanes.
+        omega_map_body_batch => omega_map_body(angles) -> Matrix3<T>
+    }
+    batch! {
+        /// [`omega_map_base`](Self::omega_map_base) of every element, in SIMD lanes.
+        omega_map_base_batch => omega_map_base(angles) -> Matrix3<T>
+    }
+    batch! {
+        /// [`omega_body`](Self::omega_body) of every element, in SIMD lanes.
+        omega_body_batch => omega_body(angles, rates) -> Vector3<T>
+    }
+    batch! {
+        /// [`omega_base`](Self::omega_base) of every element, in SIMD lanes.
+        omega_base_batch => omega_base(angles, rates) -> Vector3<T>
+    }
+    batch! {
+        /// [`omega_dot_body`](Self::omega_dot_body) of every element, in SIMD lanes.
+        omega_dot_body_batch => omega_dot_body(angles, rates, accels) -> Vector3<T>
+    }
+    batch! {
+        /// [`omega_dot_base`](Self::omega_dot_base) of every element, in SIMD lanes.
+        omega_dot_base_batch => omega_dot_base(angles, rates, accels) -> Vector3<T>
+    }
+    batch! {
+        /// [`quaternion`](Self::quaternion) of every element, in SIMD lanes.
+        quaternion_batch => quaternion(angles) -> UnitQuaternion<T>
+    }
+    batch! {
+        /// [`body_to_base_dot`](Self::body_to_base_dot) of every element, in SIMD lanes.
+        body_to_base_dot_batch => body_to_base_dot(angles, rates) -> Matrix3<T>
+    }
+    batch! {
+        /// [`body_to_base_partials`](Self::body_to_base_partials) of every element, in SIMD lanes.
+        body_to_base_partials_batch => body_to_base_partials(angles) -> [Matrix3<T>; 3]
+    }
 }

@@ -124,9 +124,17 @@ fn arguments(q: Quantity) -> TokenStream {
     quote!(#(#names),*)
 }
 
-fn bound() -> TokenStream {
+/// The scalar bound of a method: `SimdRealField` where the code is straight
+/// arithmetic, so it runs on nalgebra's SIMD lanes (`WideF32x8`, …) as well
+/// as on `f32`/`f64`; `RealField` for the rate maps, which branch on the
+/// singularity.
+fn bound(q: Quantity) -> TokenStream {
     let na = nalgebra();
-    quote!(T: #na::RealField + ::core::marker::Copy)
+    if q.is_fallible() {
+        quote!(T: #na::RealField + ::core::marker::Copy)
+    } else {
+        quote!(T: #na::SimdRealField + ::core::marker::Copy)
+    }
 }
 
 /// The trait method, forwarding to the inherent one.
@@ -134,7 +142,7 @@ fn forward(q: Quantity) -> TokenStream {
     let name = format_ident!("{}", q.name());
     let (params, ret) = signature(q);
     let args = arguments(q);
-    let bound = bound();
+    let bound = bound(q);
     quote! {
         #[inline]
         fn #name<T>(&self, #params) -> #ret where #bound {
@@ -255,7 +263,7 @@ pub fn doc(q: Quantity, k: &Kinematics) -> String {
 fn method(q: Quantity, k: &Kinematics) -> TokenStream {
     let name = format_ident!("{}", q.name());
     let (params, ret) = signature(q);
-    let bound = bound();
+    let bound = bound(q);
     let doc = doc(q, k);
     let body = body(q, k);
     let must_use = (!q.is_fallible()).then(|| quote!(#[must_use]));
@@ -298,6 +306,7 @@ fn operand(dag: &Dag, id: Id) -> TokenStream {
 fn body(q: Quantity, k: &Kinematics) -> TokenStream {
     let na = nalgebra();
     let complex = quote!(<T as #na::ComplexField>);
+    let simd = quote!(<T as #na::SimdComplexField>);
     let program = Program::new(q, k);
     let dag = &program.dag;
     let mut stmts = Vec::new();
@@ -314,9 +323,9 @@ fn body(q: Quantity, k: &Kinematics) -> TokenStream {
             quote!(angles[#i])
         };
         match (program.uses(Var::Sin(a)), program.uses(Var::Cos(a))) {
-            (true, true) => stmts.push(quote!(let (#s, #c) = #complex::sin_cos(#angle);)),
-            (true, false) => stmts.push(quote!(let #s = #complex::sin(#angle);)),
-            (false, true) => stmts.push(quote!(let #c = #complex::cos(#angle);)),
+            (true, true) => stmts.push(quote!(let (#s, #c) = #simd::simd_sin_cos(#angle);)),
+            (true, false) => stmts.push(quote!(let #s = #simd::simd_sin(#angle);)),
+            (false, true) => stmts.push(quote!(let #c = #simd::simd_cos(#angle);)),
             (false, false) => {}
         }
     }

@@ -1,0 +1,55 @@
+//! What the engine costs: deriving every quantity of all 24 sequences, and
+//! expanding `seq!` (derive, share, emit tokens) once and for all 24.
+//!
+//! `cargo bench -p kinematics-gen --bench derive` runs it in release mode;
+//! the proc macro itself runs unoptimised in a dev build, which `--stats`
+//! of the dev-built CLI shows.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use kinematics_gen::{Sequence, quantity::Quantity};
+use proc_macro2::TokenStream;
+use std::hint::black_box;
+
+fn item(s: &Sequence) -> TokenStream {
+    let [a, b, c] = s.axes();
+    let spec = format!("pub {} = {a}-{b}-{c}, {}", s.type_name(), s.frame().name());
+    spec.parse().expect("a valid item")
+}
+
+fn derivation(c: &mut Criterion) {
+    let all: Vec<Sequence> = Sequence::all().collect();
+    let items: Vec<TokenStream> = all.iter().map(item).collect();
+    let mut g = c.benchmark_group("derive");
+    g.bench_function("derive all 24", |b| {
+        b.iter(|| {
+            for s in &all {
+                black_box(s.derive());
+            }
+        })
+    });
+    g.bench_function("derive and share all 24", |b| {
+        b.iter(|| {
+            for s in &all {
+                let k = s.derive();
+                for q in Quantity::generated() {
+                    black_box(q.dag(&k));
+                }
+            }
+        })
+    });
+    g.bench_function("expand seq! body 3-2-1", |b| {
+        let body_321 = item(&"3-2-1 body".parse().unwrap());
+        b.iter(|| black_box(kinematics_gen::seq(body_321.clone())))
+    });
+    g.bench_function("expand seq! all 24", |b| {
+        b.iter(|| {
+            for t in &items {
+                black_box(kinematics_gen::seq(t.clone()));
+            }
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, derivation);
+criterion_main!(benches);

@@ -1,0 +1,125 @@
+//! The batch API against the scalar kernel looped over the same slice, for
+//! body 3-2-1 matrices over 2^20 random orientations, in f64 and f32: the
+//! plain-slice entry point (`generated`, gathering into lanes and scattering
+//! back), the lane layout used directly (`lanes`), glam's `from_euler` (f32),
+//! and the memory floor (only storing the outputs). Build with and without
+//! `RUSTFLAGS="-C target-cpu=native"` to compare targets;
+//! `python3 kinematics/benches/ratios.py` prints the ratios.
+
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use glam::{EulerRot, Mat3};
+use kinematics::batch::{Lanes, WideF32x8, WideF64x4};
+use kinematics::nalgebra::{Matrix3, SimdComplexField, Vector3};
+use kinematics::{RotationSequence, sequences::Body321};
+use std::hint::black_box;
+
+const N: usize = 1 << 20;
+
+fn angles<T: Lanes>() -> Vec<Vector3<T>> {
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    };
+    (0..N)
+        .map(|_| {
+            Vector3::new(next() * 3.1, next() * 1.5, next() * 3.1)
+                .map(kinematics::nalgebra::convert)
+        })
+        .collect()
+}
+
+fn lanes<T: Lanes>(a: &[Vector3<T>]) -> Vec<Vector3<T::Simd>> {
+    let n = <T as Lanes>::LANES;
+    a.chunks_exact(n)
+        .map(|c| {
+            Vector3::new(
+                T::gather(|l| c[l][0]),
+                T::gather(|l| c[l][1]),
+                T::gather(|l| c[l][2]),
+            )
+        })
+        .collect()
+}
+
+macro_rules! group {
+    ($c:expr, $t:ty, $simd:ty, $name:literal, $extra:expr) => {{
+        let a = angles::<$t>();
+        let a_lanes = lanes(&a);
+        let mut out = vec![Matrix3::<$t>::zeros(); N];
+        let mut out_lanes = vec![Matrix3::<$simd>::zeros(); a_lanes.len()];
+        let mut g = $c.benchmark_group($name);
+        g.throughput(Throughput::Elements(N as u64));
+        g.sample_size(10);
+        let case = "body 3-2-1";
+        g.bench_function(BenchmarkId::new("generated", case), |b| {
+            b.iter(|| Body321.base_to_body_batch(black_box(&a), &mut out))
+        });
+        g.bench_function(BenchmarkId::new("scalar_loop", case), |b| {
+            b.iter(|| {
+                for (o, x) in out.iter_mut().zip(black_box(&a)) {
+                    *o = Body321.base_to_body(x);
+                }
+            })
+        });
+        g.bench_function(BenchmarkId::new("lanes", case), |b| {
+            b.iter(|| {
+                for (o, x) in out_lanes.iter_mut().zip(black_box(&a_lanes)) {
+                    *o = Body321.base_to_body(x);
+                }
+            })
+        });
+        g.bench_function(BenchmarkId::new("lanes_sin_cos_floor", case), |b| {
+            b.iter(|| {
+                for (o, x) in out_lanes.iter_mut().zip(black_box(&a_lanes)) {
+                    let (s1, c1) = x[0].simd_sin_cos();
+                    let (s2, c2) = x[1].simd_sin_cos();
+                    let (s3, c3) = x[2].simd_sin_cos();
+                    *o = Matrix3::new(s1, c1, s2, c2, s3, c3, s1, s2, s3);
+                }
+            })
+        });
+        g.bench_function(BenchmarkId::new("memory_floor", case), |b| {
+            b.iter(|| {
+                for (o, x) in out.iter_mut().zip(black_box(&a)) {
+                    *o = Matrix3::from_diagonal_element(x[0]);
+                }
+            })
+        });
+        $extra(&mut g, &a);
+        g.finish();
+        black_box((&out, &out_lanes));
+    }};
+}
+
+fn batches(c: &mut Criterion) {
+    group!(
+        c,
+        f64,
+        WideF64x4,
+        "batch f64",
+        |_: &mut criterion::BenchmarkGroup<_>, _: &Vec<Vector3<f64>>| {}
+    );
+    group!(
+        c,
+        f32,
+        WideF32x8,
+        "batch f32",
+        |g: &mut criterion::BenchmarkGroup<_>, a: &Vec<Vector3<f32>>| {
+            let mut out = vec![Mat3::ZERO; N];
+            g.bench_function(BenchmarkId::new("glam_loop", "body 3-2-1"), |b| {
+                b.iter(|| {
+                    for (o, x) in out.iter_mut().zip(black_box(a)) {
+                        *o = Mat3::from_euler(EulerRot::ZYX, x[0], x[1], x[2]);
+                    }
+                })
+            });
+            black_box(&out);
+        }
+    );
+}
+
+criterion_group!(benches, batches);
+criterion_main!(benches);

@@ -1,0 +1,176 @@
+//! Many orientations at once: the generated closed forms run on SIMD lanes,
+//! with a vectorised `sin_cos`, which is where the time of a scalar kernel
+//! goes.
+//!
+//! Two layouts:
+//!
+//! - **Lanes (AoSoA), the fast one.** Every straight-arithmetic method of a
+//!   sequence is generic over `SimdRealField`, so a `Vector3<WideF32x8>` of
+//!   angles is eight orientations and `base_to_body` of it is eight matrices,
+//!   with no gathering or scattering. Keep your state as slices of
+//!   `Vector3<WideF32x8>` (or `WideF64x4`) and call the methods directly.
+//! - **Plain slices (AoS), the convenient one.** The `*_batch` methods of
+//!   [`RotationSequence`](crate::RotationSequence) take `&[Vector3<f32>]` (or
+//!   `f64`) and write `&mut [Matrix3<f32>]`: they gather each chunk of 8 (or
+//!   4) inputs into lanes, run the same kernel, and scatter the results; the
+//!   remainder runs the scalar kernel.
+//!
+//! The lanes compute `sin_cos` with the `wide` crate's polynomial (through
+//! simba), not the platform's libm, so results can differ from the scalar
+//! path by a few ULPs; `tests/tests/batch.rs` bounds the difference.
+//!
+//! ```
+//! use kinematics::batch::WideF32x8;
+//! use kinematics::nalgebra::{Matrix3, SimdValue, Vector3};
+//! use kinematics::{RotationSequence, sequences::Body321};
+//!
+//! // Plain slices.
+//! let angles: Vec<Vector3<f32>> = (0..100).map(|i| Vector3::new(0.01 * i as f32, 0.2, -0.3)).collect();
+//! let mut out = vec![Matrix3::zeros(); angles.len()];
+//! Body321.base_to_body_batch(&angles, &mut out);
+//! assert!((out[42] - Body321.base_to_body(&angles[42])).abs().max() < 1e-6);
+//!
+//! // Lanes: eight orientations in one call.
+//! let lanes = Vector3::new(WideF32x8::splat(0.1), WideF32x8::splat(0.2), WideF32x8::splat(-0.3));
+//! let m = Body321.base_to_body(&lanes);
+//! assert!((m[(0, 2)].0.to_array()[5] + 0.2f32.sin()).abs() < 1e-6);
+//! ```
+
+use nalgebra::{Matrix3, RealField, Rotation3, SimdRealField, UnitQuaternion, Vector3};
+pub use simba::simd::{WideF32x8, WideF64x4};
+
+/// A scalar type with a SIMD lane type: `f32` runs 8 lanes
+/// ([`WideF32x8`]), `f64` 4 ([`WideF64x4`]).
+pub trait Lanes: RealField + Copy {
+    /// The lane type.
+    type Simd: SimdRealField<Element = Self> + Copy;
+    /// How many scalars one lane value holds.
+    const LANES: usize;
+    /// The lane value of `LANES` scalars, `f(0)` to `f(LANES − 1)`.
+    fn gather(f: impl FnMut(usize) -> Self) -> Self::Simd;
+    /// Calls `f(i, lane i)` for every lane of `v`, unpacking it once.
+    fn spread(v: Self::Simd, f: impl FnMut(usize, Self));
+}
+
+macro_rules! lanes {
+    ($t:ty, $simd:ty, $n:literal) => {
+        impl Lanes for $t {
+            type Simd = $simd;
+            const LANES: usize = $n;
+            #[inline]
+            fn gather(f: impl FnMut(usize) -> $t) -> $simd {
+                <$simd>::from(core::array::from_fn::<$t, $n, _>(f))
+            }
+            #[inline]
+            fn spread(v: $simd, mut f: impl FnMut(usize, $t)) {
+                let lanes: [$t; $n] = v.into();
+                for (i, x) in lanes.into_iter().enumerate() {
+                    f(i, x);
+                }
+            }
+        }
+    };
+}
+
+lanes!(f32, WideF32x8, 8);
+lanes!(f64, WideF64x4, 4);
+
+/// An output whose lane form can be written out element by element.
+pub trait Scatter<T: Lanes>: Sized {
+    /// The same output over lanes.
+    type Simd;
+    /// Writes lane `i` of `v` to `out[i]`, for `out.len()` = `LANES`.
+    fn scatter(v: &Self::Simd, out: &mut [Self]);
+}
+
+impl<T: Lanes> Scatter<T> for Vector3<T> {
+    type Simd = Vector3<T::Simd>;
+    #[inline]
+    fn scatter(v: &Vector3<T::Simd>, out: &mut [Self]) {
+        for (k, x) in v.iter().enumerate() {
+            T::spread(*x, |i, y| out[i][k] = y);
+        }
+    }
+}
+
+impl<T: Lanes> Scatter<T> for Matrix3<T> {
+    type Simd = Matrix3<T::Simd>;
+    #[inline]
+    fn scatter(m: &Matrix3<T::Simd>, out: &mut [Self]) {
+        for (k, x) in m.iter().enumerate() {
+            T::spread(*x, |i, y| out[i][k] = y);
+        }
+    }
+}
+
+impl<T: Lanes> Scatter<T> for Rotation3<T> {
+    type Simd = Rotation3<T::Simd>;
+    #[inline]
+    fn scatter(r: &Rotation3<T::Simd>, out: &mut [Self]) {
+        for (k, x) in r.matrix().iter().enumerate() {
+            T::spread(*x, |i, y| out[i].matrix_mut_unchecked()[k] = y);
+        }
+    }
+}
+
+impl<T: Lanes> Scatter<T> for UnitQuaternion<T> {
+    type Simd = UnitQuaternion<T::Simd>;
+    #[inline]
+    fn scatter(q: &UnitQuaternion<T::Simd>, out: &mut [Self]) {
+        for (k, x) in q.coords.iter().enumerate() {
+            T::spread(*x, |i, y| out[i].as_mut_unchecked().coords[k] = y);
+        }
+    }
+}
+
+impl<T: Lanes> Scatter<T> for [Matrix3<T>; 3] {
+    type Simd = [Matrix3<T::Simd>; 3];
+    #[inline]
+    fn scatter(m: &[Matrix3<T::Simd>; 3], out: &mut [Self]) {
+        for (j, m) in m.iter().enumerate() {
+            for (k, x) in m.iter().enumerate() {
+                T::spread(*x, |i, y| out[i][j][k] = y);
+            }
+        }
+    }
+}
+
+/// Runs `simd` on each full chunk of lanes of the `K` input slices and
+/// `scalar` on the rest, writing `out`.
+///
+/// # Panics
+/// If an input slice and `out` differ in length.
+#[inline]
+pub(crate) fn run<T, O, const K: usize>(
+    inputs: [&[Vector3<T>]; K],
+    out: &mut [O],
+    simd: impl Fn(&[Vector3<T::Simd>; K]) -> O::Simd,
+    scalar: impl Fn(&[Vector3<T>; K]) -> O,
+) where
+    T: Lanes,
+    O: Scatter<T>,
+{
+    for input in &inputs {
+        assert_eq!(
+            input.len(),
+            out.len(),
+            "every input slice must be as long as the output"
+        );
+    }
+    let n = <T as Lanes>::LANES;
+    let full = out.len() / n * n;
+    for (c, chunk) in out[..full].chunks_exact_mut(n).enumerate() {
+        let lanes: [Vector3<T::Simd>; K] = core::array::from_fn(|k| {
+            let xs = &inputs[k][c * n..c * n + n];
+            Vector3::new(
+                T::gather(|l| xs[l][0]),
+                T::gather(|l| xs[l][1]),
+                T::gather(|l| xs[l][2]),
+            )
+        });
+        O::scatter(&simd(&lanes), chunk);
+    }
+    for (i, o) in out.iter_mut().enumerate().skip(full) {
+        *o = scalar(&core::array::from_fn(|k| inputs[k][i]));
+    }
+}

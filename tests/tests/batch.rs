@@ -1,0 +1,185 @@
+//! The batch API against the scalar kernels: every `*_batch` method, for all
+//! 24 sequences, in f32 and f64, element by element within 4 ULPs of the
+//! output's scale (the lanes' `sin_cos` is `wide`'s polynomial, the scalar
+//! one the platform's libm), with lengths that leave a scalar remainder.
+
+use kinematics::batch::{Lanes, WideF32x8};
+use kinematics::nalgebra::{Matrix3, RealField, Rotation3, UnitQuaternion, Vector3};
+use kinematics::{RotationSequence, sequences::*};
+
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+}
+
+fn inputs<T: RealField + Copy>(n: usize, scale: f64, seed: u64) -> Vec<Vector3<T>> {
+    let mut rng = Rng(seed);
+    (0..n)
+        .map(|_| {
+            Vector3::new(rng.next(), rng.next(), rng.next())
+                .map(|x| nalgebra_convert::<T>(x * scale))
+        })
+        .collect()
+}
+
+fn nalgebra_convert<T: RealField + Copy>(x: f64) -> T {
+    kinematics::nalgebra::convert(x)
+}
+
+/// The largest difference between two sequences of numbers, in ULPs of
+/// their scale (the largest magnitude in either, at least 1).
+fn ulps<T: RealField + Copy>(a: &[T], b: &[T], eps: T) -> T {
+    let scale = a.iter().chain(b).fold(T::one(), |m, x| m.max(x.abs()));
+    a.iter().zip(b).fold(T::zero(), |m, (x, y)| {
+        m.max((*x - *y).abs() / (scale * eps))
+    })
+}
+
+fn check<S: RotationSequence, T: Lanes>(s: &S, eps: T) -> T {
+    let n = 8 * 37 + 5;
+    let (a, d, dd) = (
+        inputs::<T>(n, 3.1, 1),
+        inputs::<T>(n, 2.0, 2),
+        inputs::<T>(n, 2.0, 3),
+    );
+    let mut worst = T::zero();
+    let mut note = |x: T| worst = worst.max(x);
+    let flat = |m: &Matrix3<T>| m.as_slice().to_vec();
+    macro_rules! compare {
+        ($batch:ident, $kernel:ident, $zero:expr, $flat:expr, $($arg:ident),+) => {{
+            let mut out = vec![$zero; n];
+            s.$batch($(&$arg),+, &mut out);
+            for i in 0..n {
+                let scalar = s.$kernel($(&$arg[i]),+);
+                note(ulps(&$flat(&out[i]), &$flat(&scalar), eps));
+            }
+        }};
+    }
+    let v = |v: &Vector3<T>| v.as_slice().to_vec();
+    compare!(base_to_body_batch, base_to_body, Matrix3::zeros(), flat, a);
+    compare!(
+        body_to_base_batch,
+        body_to_base,
+        Rotation3::identity(),
+        |r: &Rotation3<T>| flat(r.matrix()),
+        a
+    );
+    compare!(
+        omega_map_body_batch,
+        omega_map_body,
+        Matrix3::zeros(),
+        flat,
+        a
+    );
+    compare!(
+        omega_map_base_batch,
+        omega_map_base,
+        Matrix3::zeros(),
+        flat,
+        a
+    );
+    compare!(omega_body_batch, omega_body, Vector3::zeros(), v, a, d);
+    compare!(omega_base_batch, omega_base, Vector3::zeros(), v, a, d);
+    compare!(
+        omega_dot_body_batch,
+        omega_dot_body,
+        Vector3::zeros(),
+        v,
+        a,
+        d,
+        dd
+    );
+    compare!(
+        omega_dot_base_batch,
+        omega_dot_base,
+        Vector3::zeros(),
+        v,
+        a,
+        d,
+        dd
+    );
+    compare!(
+        quaternion_batch,
+        quaternion,
+        UnitQuaternion::identity(),
+        |q: &UnitQuaternion<T>| q.coords.as_slice().to_vec(),
+        a
+    );
+    compare!(
+        body_to_base_dot_batch,
+        body_to_base_dot,
+        Matrix3::zeros(),
+        flat,
+        a,
+        d
+    );
+    compare!(
+        body_to_base_partials_batch,
+        body_to_base_partials,
+        [Matrix3::zeros(); 3],
+        |m: &[Matrix3<T>; 3]| m
+            .iter()
+            .flat_map(|m| m.as_slice().to_vec())
+            .collect::<Vec<_>>(),
+        a
+    );
+    worst
+}
+
+#[test]
+fn batches_match_the_scalar_kernels_within_4_ulps() {
+    let mut worst32 = 0.0f32;
+    let mut worst64 = 0.0f64;
+    macro_rules! each {
+        ($($s:ident),*) => {
+            $(
+                let w32 = check(&$s, f32::EPSILON);
+                let w64 = check(&$s, f64::EPSILON);
+                assert!(w32 <= 4.0, "{} f32: {w32} ULPs", stringify!($s));
+                assert!(w64 <= 4.0, "{} f64: {w64} ULPs", stringify!($s));
+                worst32 = worst32.max(w32);
+                worst64 = worst64.max(w64);
+            )*
+        };
+    }
+    each!(
+        Body123, Body132, Body213, Body231, Body312, Body321, Body121, Body131, Body212, Body232,
+        Body313, Body323, Space123, Space132, Space213, Space231, Space312, Space321, Space121,
+        Space131, Space212, Space232, Space313, Space323
+    );
+    println!(
+        "batch vs scalar, worst over 24 sequences and 11 quantities: f32 {worst32:.2} ULPs, f64 {worst64:.2} ULPs"
+    );
+}
+
+#[test]
+#[should_panic(expected = "as long as the output")]
+fn mismatched_lengths_panic() {
+    let angles = vec![Vector3::<f32>::zeros(); 9];
+    let mut out = vec![Matrix3::zeros(); 8];
+    Body321.base_to_body_batch(&angles, &mut out);
+}
+
+/// The lane layout: the methods themselves on `Vector3<WideF32x8>`.
+#[test]
+fn lanes_are_eight_orientations() {
+    let a: Vec<Vector3<f32>> = inputs(8, 3.0, 9);
+    let lanes = Vector3::new(
+        WideF32x8::from(std::array::from_fn::<f32, 8, _>(|l| a[l][0])),
+        WideF32x8::from(std::array::from_fn::<f32, 8, _>(|l| a[l][1])),
+        WideF32x8::from(std::array::from_fn::<f32, 8, _>(|l| a[l][2])),
+    );
+    let m = Body313.base_to_body(&lanes);
+    for (l, angles) in a.iter().enumerate() {
+        let want = Body313.base_to_body(angles);
+        for (x, y) in m.iter().zip(want.iter()) {
+            assert!((x.0.to_array()[l] - y).abs() <= 4.0 * f32::EPSILON);
+        }
+    }
+}
