@@ -1,7 +1,8 @@
 //! The generated kernels against their floor (the `sin_cos` calls they need)
 //! and against nalgebra and glam, in one run, on 65 536 random inputs (a
 //! smaller table lets the branch predictor learn glibc's range reduction)
-//! and on a smooth trajectory. `python3 kinematics/benches/ratios.py` prints
+//! and on a smooth trajectory. The matrix is also built by the half-angle
+//! route (the closed-form quaternion, then nalgebra's quaternion-to-matrix). `python3 kinematics/benches/ratios.py` prints
 //! the ratios from criterion's results.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
@@ -71,6 +72,17 @@ fn matrices(c: &mut Criterion) {
             g.bench_function(BenchmarkId::new("floor", &name), |b| {
                 over(b, TABLE, |i| {
                     let a = &x.angles[i];
+                    (sin_cos(a[0]), sin_cos(a[1]), sin_cos(a[2]))
+                })
+            });
+            g.bench_function(BenchmarkId::new("half_angle_route", &name), |b| {
+                over(b, TABLE, |i| {
+                    s.quaternion(&x.angles[i]).to_rotation_matrix()
+                })
+            });
+            g.bench_function(BenchmarkId::new("half_angle_floor", &name), |b| {
+                over(b, TABLE, |i| {
+                    let a = &x.angles[i] * 0.5;
                     (sin_cos(a[0]), sin_cos(a[1]), sin_cos(a[2]))
                 })
             });

@@ -105,19 +105,59 @@ pub trait RotationSequence: Copy {
     ) -> Vector3<T>
     where
         T: SimdRealField + Copy;
-    /// The Euler parameters of `body_to_base`, in closed form from half angles.
+    /// The Euler parameters `(q0, q1, q2, q3)` of `body_to_base` (reference 002,
+    /// 7.57), in closed form: the product of the three simple rotations'
+    /// half-angle quaternions, in the order of `body_to_base`.
+    ///
+    /// ```
+    /// use kinematics::{RotationSequence, sequences::Body321, nalgebra::Vector3};
+    /// let a = Vector3::new(0.3, -0.2, 0.1);
+    /// let q = Body321.quaternion(&a);
+    /// assert!((q.to_rotation_matrix().matrix() - Body321.body_to_base(&a).matrix()).norm() < 1e-15);
+    /// ```
     fn quaternion<T>(&self, angles: &Vector3<T>) -> UnitQuaternion<T>
     where
         T: SimdRealField + Copy;
-    /// `d/dt body_to_base = S(ω_base) body_to_base`, in closed form.
+    /// `d/dt body_to_base = S(ω_base) body_to_base` (reference 002, 7.38), in
+    /// closed form from the angles and their rates.
+    ///
+    /// ```
+    /// use kinematics::{RotationSequence, sequences::Body313, nalgebra::Vector3};
+    /// let (a, d) = (Vector3::new(0.3, 0.7, 0.1), Vector3::new(0.2, -0.4, 0.6));
+    /// let r = *Body313.body_to_base(&a).matrix();
+    /// let s = Body313.body_to_base_dot(&a, &d) * r.transpose(); // S(ω_base)
+    /// let w = Body313.omega_base(&a, &d);
+    /// assert!((Vector3::new(s[(2, 1)], s[(0, 2)], s[(1, 0)]) - w).norm() < 1e-15);
+    /// ```
     fn body_to_base_dot<T>(&self, angles: &Vector3<T>, rates: &Vector3<T>) -> Matrix3<T>
     where
         T: SimdRealField + Copy;
-    /// `[∂R/∂θ1, ∂R/∂θ2, ∂R/∂θ3]` of `body_to_base`, in closed form.
+    /// `[∂R/∂θ1, ∂R/∂θ2, ∂R/∂θ3]` of `body_to_base`, in closed form: the
+    /// Jacobians an optimiser or a Kalman filter needs.
+    ///
+    /// ```
+    /// use kinematics::{RotationSequence, sequences::Space123, nalgebra::Vector3};
+    /// let a = Vector3::new(0.3, -0.2, 0.1);
+    /// let h = 1e-6;
+    /// let step = Space123.body_to_base(&(a + Vector3::new(0.0, h, 0.0))).matrix()
+    ///     - Space123.body_to_base(&(a - Vector3::new(0.0, h, 0.0))).matrix();
+    /// assert!((Space123.body_to_base_partials(&a)[1] - step / (2.0 * h)).norm() < 1e-9);
+    /// ```
     fn body_to_base_partials<T>(&self, angles: &Vector3<T>) -> [Matrix3<T>; 3]
     where
         T: SimdRealField + Copy;
-    /// θ̈ from θ, θ̇ and ω̇ along body axes, or [`Singularity`].
+    /// θ̈ = W⁻¹(ω̇ − Ẇθ̇) from θ, θ̇ and ω̇ along body axes, in closed form: the
+    /// inverse of `omega_dot_body`.
+    ///
+    /// ```
+    /// use kinematics::{RotationSequence, sequences::Body321, nalgebra::Vector3};
+    /// let (a, d, dd) = (Vector3::new(0.3, -0.2, 0.1), Vector3::new(0.5, 0.1, -0.2), Vector3::new(1.0, 2.0, 3.0));
+    /// let wd = Body321.omega_dot_body(&a, &d, &dd);
+    /// assert!((Body321.accels_from_omega_dot_body(&a, &d, &wd).unwrap() - dd).norm() < 1e-14);
+    /// ```
+    ///
+    /// # Errors
+    /// [`Singularity`] where the rate maps are singular.
     fn accels_from_omega_dot_body<T>(
         &self,
         angles: &Vector3<T>,
@@ -126,7 +166,11 @@ pub trait RotationSequence: Copy {
     ) -> Result<Vector3<T>, Singularity>
     where
         T: RealField + Copy;
-    /// θ̈ from θ, θ̇ and ω̇ along base axes, or [`Singularity`].
+    /// θ̈ = W⁻¹(ω̇ − Ẇθ̇) from θ, θ̇ and ω̇ along base axes, in closed form: the
+    /// inverse of `omega_dot_base`.
+    ///
+    /// # Errors
+    /// [`Singularity`] where the rate maps are singular.
     fn accels_from_omega_dot_base<T>(
         &self,
         angles: &Vector3<T>,
@@ -135,28 +179,83 @@ pub trait RotationSequence: Copy {
     ) -> Result<Vector3<T>, Singularity>
     where
         T: RealField + Copy;
-    /// The angles of a base-to-body matrix `[R]`, by `atan2` only; θ3 = 0 at
-    /// gimbal lock (see [`crate::gimbal_lock_threshold`]).
+    /// The angles of a base-to-body matrix `[R]` (reference 001, 2.66 and 2.74,
+    /// generated for each sequence), by `atan2` only: θ2 in [−π/2, π/2]
+    /// (asymmetric sequences) or [0, π] (symmetric), θ1 and θ3 in (−π, π];
+    /// θ3 = 0 at gimbal lock (see [`crate::gimbal_lock_threshold`]).
+    ///
+    /// ```
+    /// use kinematics::{RotationSequence, sequences::Body321, nalgebra::Vector3};
+    /// let a = Vector3::new(0.7, std::f64::consts::FRAC_PI_2, 0.2); // gimbal lock
+    /// let back = Body321.angles_from_base_to_body(&Body321.base_to_body(&a));
+    /// assert_eq!(back[2], 0.0);
+    /// assert!((back[0] - 0.5).abs() < 1e-15); // θ1 − θ3 carries the rotation
+    /// ```
     fn angles_from_base_to_body<T>(&self, r: &Matrix3<T>) -> Vector3<T>
     where
         T: RealField + Copy;
-    /// The angles of a body-to-base rotation `[R]ᵀ`.
+    /// The angles of a body-to-base rotation `[R]ᵀ` (the robotics texts' ᴬ_B R),
+    /// with the ranges and gimbal-lock convention of `angles_from_base_to_body`.
+    ///
+    /// ```
+    /// use kinematics::{RotationSequence, sequences::Body323, nalgebra::{Rotation3, Vector3}};
+    /// // Craig's Z-Y-Z Euler angles of a rotation built some other way.
+    /// let r = Rotation3::from_axis_angle(&Vector3::z_axis(), 0.4)
+    ///     * Rotation3::from_axis_angle(&Vector3::y_axis(), 0.5)
+    ///     * Rotation3::from_axis_angle(&Vector3::z_axis(), -0.6);
+    /// assert!((Body323.angles_from_body_to_base(&r) - Vector3::new(0.4, 0.5, -0.6)).norm() < 1e-15);
+    /// ```
     fn angles_from_body_to_base<T>(&self, rotation: &Rotation3<T>) -> Vector3<T>
     where
         T: RealField + Copy;
-    /// The angles of `[R]`, or [`NotARotation`] if it is not a rotation.
+    /// The angles of `[R]`, or [`NotARotation`] if it is not a rotation within
+    /// [`crate::rotation_tolerance`] (or is a reflection, or not finite).
+    ///
+    /// ```
+    /// use kinematics::{RotationSequence, sequences::Body321, nalgebra::{Matrix3, Vector3}};
+    /// assert!(Body321.try_angles_from_base_to_body(&Matrix3::<f64>::identity()).is_ok());
+    /// assert!(Body321.try_angles_from_base_to_body(&(Matrix3::<f64>::identity() * 1.1)).is_err());
+    /// ```
+    ///
+    /// # Errors
+    /// [`NotARotation`], saying which check failed.
     fn try_angles_from_base_to_body<T>(&self, r: &Matrix3<T>) -> Result<Vector3<T>, NotARotation>
     where
         T: RealField + Copy;
-    /// The angles of a body-to-base unit quaternion, read from its components.
+    /// The angles of a body-to-base unit quaternion, read from its components
+    /// without forming the matrix (Bernardes & Viollet 2022), with the ranges
+    /// and gimbal-lock convention of `angles_from_base_to_body`.
+    ///
+    /// ```
+    /// use kinematics::{RotationSequence, sequences::Body313, nalgebra::Vector3};
+    /// let a = Vector3::new(0.3, 2.0, -1.1);
+    /// assert!((Body313.angles_from_quaternion(&Body313.quaternion(&a)) - a).norm() < 1e-14);
+    /// ```
     fn angles_from_quaternion<T>(&self, q: &UnitQuaternion<T>) -> Vector3<T>
     where
         T: RealField + Copy;
-    /// Whether the rate maps are singular at these angles.
+    /// Whether the rate maps are singular at these angles: |cos θ2| (or
+    /// |sin θ2|) below [`crate::singularity_threshold`], the test the rate maps
+    /// apply.
+    ///
+    /// ```
+    /// use kinematics::{RotationSequence, sequences::Body321, nalgebra::Vector3};
+    /// assert!(Body321.is_singular(&Vector3::new(0.0, std::f64::consts::FRAC_PI_2, 0.0)));
+    /// assert!(!Body321.is_singular(&Vector3::new(0.0, 1.57, 0.0)));
+    /// ```
     fn is_singular<T>(&self, angles: &Vector3<T>) -> bool
     where
         T: RealField + Copy;
-    /// The body-to-base rigid transform with the body origin at `origin`.
+    /// The body-to-base rigid transform (reference 001, 2.18–2.19): rotation
+    /// `body_to_base`, translation `origin` (the body origin in base
+    /// components). Points map with the translation, free vectors without.
+    ///
+    /// ```
+    /// use kinematics::{RotationSequence, sequences::Body321, nalgebra::{Point3, Vector3}};
+    /// let iso = Body321.transform(&Vector3::new(30f64.to_radians(), 0.0, 0.0), &Vector3::new(1.0, 3.0, 4.0));
+    /// assert!((iso * Point3::new(1.0, 2.0, 3.0) - Point3::new(0.866, 5.232, 7.0)).norm() < 1e-3);
+    /// assert!((iso * Vector3::z() - Vector3::z()).norm() < 1e-15);
+    /// ```
     fn transform<T>(&self, angles: &Vector3<T>, origin: &Vector3<T>) -> Isometry3<T>
     where
         T: RealField + Copy;
