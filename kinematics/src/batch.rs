@@ -39,6 +39,8 @@
 use nalgebra::{Matrix3, RealField, Rotation3, SimdRealField, UnitQuaternion, Vector3};
 pub use simba::simd::{WideF32x8, WideF64x4};
 
+use crate::{Singularity, singularity_threshold};
+
 /// A scalar type with a SIMD lane type: `f32` runs 8 lanes
 /// ([`WideF32x8`]), `f64` 4 ([`WideF64x4`]).
 pub trait Lanes: RealField + Copy {
@@ -135,6 +137,22 @@ impl<T: Lanes> Scatter<T> for [Matrix3<T>; 3] {
     }
 }
 
+/// The lanes of the `LANES` elements from `start` of each input.
+#[inline]
+fn gather<T: Lanes, const K: usize>(
+    inputs: &[&[Vector3<T>]; K],
+    start: usize,
+) -> [Vector3<T::Simd>; K] {
+    core::array::from_fn(|k| {
+        let xs = &inputs[k][start..start + <T as Lanes>::LANES];
+        Vector3::new(
+            T::gather(|l| xs[l][0]),
+            T::gather(|l| xs[l][1]),
+            T::gather(|l| xs[l][2]),
+        )
+    })
+}
+
 /// Runs `simd` on each full chunk of lanes of the `K` input slices and
 /// `scalar` on the rest, writing `out`.
 ///
@@ -160,17 +178,55 @@ pub(crate) fn run<T, O, const K: usize>(
     let n = <T as Lanes>::LANES;
     let full = out.len() / n * n;
     for (c, chunk) in out[..full].chunks_exact_mut(n).enumerate() {
-        let lanes: [Vector3<T::Simd>; K] = core::array::from_fn(|k| {
-            let xs = &inputs[k][c * n..c * n + n];
-            Vector3::new(
-                T::gather(|l| xs[l][0]),
-                T::gather(|l| xs[l][1]),
-                T::gather(|l| xs[l][2]),
-            )
-        });
-        O::scatter(&simd(&lanes), chunk);
+        O::scatter(&simd(&gather(&inputs, c * n)), chunk);
     }
     for (i, o) in out.iter_mut().enumerate().skip(full) {
         *o = scalar(&core::array::from_fn(|k| inputs[k][i]));
     }
+}
+
+/// [`run`] for a rate map: `simd` gives the outputs and the singular factor
+/// of each lane, `scalar` the checked result. Stops at the first element whose
+/// factor is below the threshold, as the scalar method would.
+///
+/// # Panics
+/// If an input slice and `out` differ in length.
+#[inline]
+pub(crate) fn run_checked<T, const K: usize>(
+    inputs: [&[Vector3<T>]; K],
+    out: &mut [Vector3<T>],
+    simd: impl Fn(&[Vector3<T::Simd>; K]) -> (Vector3<T::Simd>, T::Simd),
+    scalar: impl Fn(&[Vector3<T>; K]) -> Result<Vector3<T>, Singularity>,
+    (sequence, condition): (&'static str, &'static str),
+) -> Result<(), Singularity>
+where
+    T: Lanes,
+{
+    for input in &inputs {
+        assert_eq!(
+            input.len(),
+            out.len(),
+            "every input slice must be as long as the output"
+        );
+    }
+    let n = <T as Lanes>::LANES;
+    let full = out.len() / n * n;
+    let threshold = singularity_threshold::<T>();
+    for (c, chunk) in out[..full].chunks_exact_mut(n).enumerate() {
+        let (values, factor) = simd(&gather(&inputs, c * n));
+        let mut singular = None;
+        T::spread(factor, |_, f| {
+            if singular.is_none() && f.abs() < threshold {
+                singular = Some(f);
+            }
+        });
+        if let Some(f) = singular {
+            return Err(Singularity::new(sequence, condition, f));
+        }
+        Vector3::<T>::scatter(&values, chunk);
+    }
+    for (i, o) in out.iter_mut().enumerate().skip(full) {
+        *o = scalar(&core::array::from_fn(|k| inputs[k][i]))?;
+    }
+    Ok(())
 }

@@ -23,6 +23,35 @@ macro_rules! batch {
     };
 }
 
+/// A `*_batch` method of a rate map: the lanes form over plain slices,
+/// stopping at the first singular element.
+macro_rules! checked_batch {
+    ($(#[$doc:meta])* $name:ident => $lanes:ident, $kernel:ident($($arg:ident),+)) => {
+        $(#[$doc])*
+        ///
+        /// # Errors
+        /// [`Singularity`] for the first element (in order) where the rate map is
+        /// singular, exactly as the scalar method decides; `out` then holds the
+        /// results of the chunks before it.
+        ///
+        /// # Panics
+        /// If an input slice and `out` differ in length.
+        fn $name<T: Lanes>(
+            &self,
+            $($arg: &[Vector3<T>],)+
+            out: &mut [Vector3<T>],
+        ) -> Result<(), Singularity> {
+            crate::batch::run_checked(
+                [$($arg),+],
+                out,
+                |[$($arg),+]| self.$lanes($($arg),+),
+                |[$($arg),+]| self.$kernel($($arg),+),
+                (Self::NAME, Self::SINGULARITY),
+            )
+        }
+    };
+}
+
 /// A rotation sequence with closed-form kinematics. Implemented by the types
 /// `kinematics::seq!` generates; see [`crate::sequences`] for the conventions.
 ///
@@ -303,5 +332,56 @@ pub trait RotationSequence: Copy {
     batch! {
         /// [`body_to_base_partials`](Self::body_to_base_partials) of every element, in SIMD lanes.
         body_to_base_partials_batch => body_to_base_partials(angles) -> [Matrix3<T>; 3]
+    }
+    /// `rates_from_omega_body` without the singularity test, for SIMD lanes:
+    /// the rates and each lane's singular factor.
+    fn rates_from_omega_body_lanes<T>(
+        &self,
+        angles: &Vector3<T>,
+        omega: &Vector3<T>,
+    ) -> (Vector3<T>, T)
+    where
+        T: SimdRealField + Copy;
+    /// `rates_from_omega_base` without the singularity test, for SIMD lanes.
+    fn rates_from_omega_base_lanes<T>(
+        &self,
+        angles: &Vector3<T>,
+        omega: &Vector3<T>,
+    ) -> (Vector3<T>, T)
+    where
+        T: SimdRealField + Copy;
+    /// `accels_from_omega_dot_body` without the singularity test, for SIMD lanes.
+    fn accels_from_omega_dot_body_lanes<T>(
+        &self,
+        angles: &Vector3<T>,
+        rates: &Vector3<T>,
+        omega_dot: &Vector3<T>,
+    ) -> (Vector3<T>, T)
+    where
+        T: SimdRealField + Copy;
+    /// `accels_from_omega_dot_base` without the singularity test, for SIMD lanes.
+    fn accels_from_omega_dot_base_lanes<T>(
+        &self,
+        angles: &Vector3<T>,
+        rates: &Vector3<T>,
+        omega_dot: &Vector3<T>,
+    ) -> (Vector3<T>, T)
+    where
+        T: SimdRealField + Copy;
+    checked_batch! {
+        /// [`rates_from_omega_body`](Self::rates_from_omega_body) of every element, in SIMD lanes.
+        rates_from_omega_body_batch => rates_from_omega_body_lanes, rates_from_omega_body(angles, omega)
+    }
+    checked_batch! {
+        /// [`rates_from_omega_base`](Self::rates_from_omega_base) of every element, in SIMD lanes.
+        rates_from_omega_base_batch => rates_from_omega_base_lanes, rates_from_omega_base(angles, omega)
+    }
+    checked_batch! {
+        /// [`accels_from_omega_dot_body`](Self::accels_from_omega_dot_body) of every element, in SIMD lanes.
+        accels_from_omega_dot_body_batch => accels_from_omega_dot_body_lanes, accels_from_omega_dot_body(angles, rates, omega_dot)
+    }
+    checked_batch! {
+        /// [`accels_from_omega_dot_base`](Self::accels_from_omega_dot_base) of every element, in SIMD lanes.
+        accels_from_omega_dot_base_batch => accels_from_omega_dot_base_lanes, accels_from_omega_dot_base(angles, rates, omega_dot)
     }
 }

@@ -1,6 +1,7 @@
 //! The batch API against the scalar kernels: every `*_batch` method, for all
 //! 24 sequences, in f32 and f64, element by element within 4 ULPs of the
-//! output's scale (the lanes' `sin_cos` is `wide`'s polynomial, the scalar
+//! output's scale (for the rate maps, where |F| = |cos θ2| or |sin θ2| ≥ 0.1,
+//! of their size |inputs| / |F|) (the lanes' `sin_cos` is `wide`'s polynomial, the scalar
 //! one the platform's libm), with lengths that leave a scalar remainder.
 
 use kinematics::batch::{Lanes, WideF32x8};
@@ -39,6 +40,20 @@ fn ulps<T: RealField + Copy>(a: &[T], b: &[T], eps: T) -> T {
     a.iter().zip(b).fold(T::zero(), |m, (x, y)| {
         m.max((*x - *y).abs() / (scale * eps))
     })
+}
+
+/// The singular factor F of the rate maps: cos θ2, or sin θ2 (symmetric).
+fn factor<S: RotationSequence, T: Lanes>(_: &S, a: &Vector3<T>) -> T {
+    if S::AXES[0] == S::AXES[2] {
+        a[1].sin()
+    } else {
+        a[1].cos()
+    }
+}
+
+/// |F| < 0.1, where the rate maps lose digits to their conditioning.
+fn near_singular<S: RotationSequence, T: Lanes>(s: &S, a: &Vector3<T>) -> bool {
+    factor(s, a).abs() < nalgebra_convert(0.1)
 }
 
 fn check<S: RotationSequence, T: Lanes>(s: &S, eps: T) -> T {
@@ -119,6 +134,44 @@ fn check<S: RotationSequence, T: Lanes>(s: &S, eps: T) -> T {
         a,
         d
     );
+    // The rate maps where they are regular (|F| ≥ 0.1).
+    let regular: Vec<usize> = (0..n).filter(|&i| !near_singular(s, &a[i])).collect();
+    let pick = |v: &[Vector3<T>]| regular.iter().map(|&i| v[i]).collect::<Vec<_>>();
+    let (ra, rd, rdd) = (pick(&a), pick(&d), pick(&dd));
+    macro_rules! compare_checked {
+        ($batch:ident, $kernel:ident, $($arg:ident),+) => {{
+            let mut out = vec![Vector3::zeros(); ra.len()];
+            s.$batch($(&$arg),+, &mut out).unwrap();
+            for i in 0..ra.len() {
+                let scalar = s.$kernel($(&$arg[i]),+).unwrap();
+                // The map's own size, |inputs| / |F|, which its terms reach
+                // before they cancel.
+                let size = [$($arg[i].norm()),+][1..].iter().fold(T::zero(), |m, x| m.max(*x))
+                    / factor(s, &ra[i]).abs();
+                let mut padded = out[i].as_slice().to_vec();
+                padded.push(size);
+                let mut reference = scalar.as_slice().to_vec();
+                reference.push(size);
+                note(ulps(&padded, &reference, eps));
+            }
+        }};
+    }
+    compare_checked!(rates_from_omega_body_batch, rates_from_omega_body, ra, rd);
+    compare_checked!(rates_from_omega_base_batch, rates_from_omega_base, ra, rd);
+    compare_checked!(
+        accels_from_omega_dot_body_batch,
+        accels_from_omega_dot_body,
+        ra,
+        rd,
+        rdd
+    );
+    compare_checked!(
+        accels_from_omega_dot_base_batch,
+        accels_from_omega_dot_base,
+        ra,
+        rd,
+        rdd
+    );
     compare!(
         body_to_base_partials_batch,
         body_to_base_partials,
@@ -154,7 +207,7 @@ fn batches_match_the_scalar_kernels_within_4_ulps() {
         Space131, Space212, Space232, Space313, Space323
     );
     println!(
-        "batch vs scalar, worst over 24 sequences and 11 quantities: f32 {worst32:.2} ULPs, f64 {worst64:.2} ULPs"
+        "batch vs scalar, worst over 24 sequences and 15 quantities: f32 {worst32:.2} ULPs, f64 {worst64:.2} ULPs"
     );
 }
 
@@ -182,4 +235,46 @@ fn lanes_are_eight_orientations() {
             assert!((x.0.to_array()[l] - y).abs() <= 4.0 * f32::EPSILON);
         }
     }
+}
+
+/// A singular element stops the batch with the scalar method's error, in a
+/// full chunk and in the remainder.
+#[test]
+fn rate_batches_stop_at_the_singularity() {
+    let n = 8 * 3 + 3;
+    let mut a: Vec<Vector3<f32>> = inputs(n, 1.0, 4);
+    let w: Vec<Vector3<f32>> = inputs(n, 1.0, 5);
+    let mut out = vec![Vector3::zeros(); n];
+    assert!(
+        Body321
+            .rates_from_omega_body_batch(&a, &w, &mut out)
+            .is_ok()
+    );
+    for (i, o) in out.iter().enumerate() {
+        assert!((o - Body321.rates_from_omega_body(&a[i], &w[i]).unwrap()).norm() < 1e-5);
+    }
+    for at in [11, n - 1] {
+        let mut locked = a.clone();
+        locked[at][1] = std::f32::consts::FRAC_PI_2;
+        let err = Body321
+            .rates_from_omega_body_batch(&locked, &w, &mut out)
+            .unwrap_err();
+        assert_eq!(
+            err,
+            Body321
+                .rates_from_omega_body(&locked[at], &w[at])
+                .unwrap_err()
+        );
+        assert!(
+            Body321
+                .accels_from_omega_dot_base_batch(&locked, &w, &w, &mut out)
+                .is_err()
+        );
+    }
+    a[3][1] = 0.0;
+    assert!(
+        Body313
+            .rates_from_omega_base_batch(&a, &w, &mut out)
+            .is_err()
+    );
 }

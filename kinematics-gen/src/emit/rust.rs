@@ -137,17 +137,30 @@ fn bound(q: Quantity) -> TokenStream {
     }
 }
 
-/// The trait method, forwarding to the inherent one.
+/// The trait method, forwarding to the inherent one (and, for a rate map,
+/// its lanes form).
 fn forward(q: Quantity) -> TokenStream {
     let name = format_ident!("{}", q.name());
     let (params, ret) = signature(q);
     let args = arguments(q);
     let bound = bound(q);
+    let lanes = q.is_fallible().then(|| {
+        let na = nalgebra();
+        let lanes = format_ident!("{}_lanes", q.name());
+        quote! {
+            #[inline]
+            fn #lanes<T>(&self, #params) -> (#na::Vector3<T>, T)
+            where T: #na::SimdRealField + ::core::marker::Copy {
+                Self::#lanes(self, #args)
+            }
+        }
+    });
     quote! {
         #[inline]
         fn #name<T>(&self, #params) -> #ret where #bound {
             Self::#name(self, #args)
         }
+        #lanes
     }
 }
 
@@ -265,13 +278,42 @@ fn method(q: Quantity, k: &Kinematics) -> TokenStream {
     let (params, ret) = signature(q);
     let bound = bound(q);
     let doc = doc(q, k);
-    let body = body(q, k);
+    let body = body(q, k, false);
     let must_use = (!q.is_fallible()).then(|| quote!(#[must_use]));
+    let lanes = q.is_fallible().then(|| lanes_method(q, k));
     quote! {
         #[doc = #doc]
         #[inline]
         #must_use
         pub fn #name<T>(&self, #params) -> #ret where #bound {
+            #body
+        }
+        #lanes
+    }
+}
+
+/// The branch-free form of a rate map for SIMD lanes: the outputs and the
+/// singular factor, which the caller compares with the threshold.
+fn lanes_method(q: Quantity, k: &Kinematics) -> TokenStream {
+    let na = nalgebra();
+    let name = format_ident!("{}_lanes", q.name());
+    let (params, _) = signature(q);
+    let body = body(q, k, true);
+    let factor = k.sequence.singularity().trim_end_matches(" = 0");
+    let doc = format!(
+        "`{}` without its singularity test, for SIMD lanes (`T` may be `WideF32x8`): the \
+         outputs and each lane's singular factor ({factor}). Where the factor is below \
+         [`singularity_threshold`](::kinematics::singularity_threshold) the outputs are \
+         meaningless (infinite or NaN where it is zero); `{}_batch` checks it.",
+        q.name(),
+        q.name()
+    );
+    quote! {
+        #[doc = #doc]
+        #[inline]
+        #[must_use]
+        pub fn #name<T>(&self, #params) -> (#na::Vector3<T>, T)
+        where T: #na::SimdRealField + ::core::marker::Copy {
             #body
         }
     }
@@ -302,8 +344,10 @@ fn operand(dag: &Dag, id: Id) -> TokenStream {
     }
 }
 
-/// The statements computing the outputs of `q`, ending in the return value.
-fn body(q: Quantity, k: &Kinematics) -> TokenStream {
+/// The statements computing the outputs of `q`, ending in the return value;
+/// for `lanes`, without the singularity test, returning the outputs and the
+/// singular factor.
+fn body(q: Quantity, k: &Kinematics, lanes: bool) -> TokenStream {
     let na = nalgebra();
     let complex = quote!(<T as #na::ComplexField>);
     let simd = quote!(<T as #na::SimdComplexField>);
@@ -334,7 +378,7 @@ fn body(q: Quantity, k: &Kinematics) -> TokenStream {
         let (name, array) = (symbol(v), format_ident!("{array}"));
         stmts.push(quote!(let #name = #array[#i];));
     }
-    if let Some(d) = program.guard {
+    if let Some(d) = program.guard.filter(|_| !lanes) {
         let d = symbol(d);
         stmts.push(quote! {
             if #complex::abs(#d) < ::kinematics::singularity_threshold::<T>() {
@@ -373,6 +417,13 @@ fn body(q: Quantity, k: &Kinematics) -> TokenStream {
         stmts.push(quote!(let #t: T = #value;));
     }
     let outs: Vec<TokenStream> = program.roots.iter().map(|r| operand(dag, *r)).collect();
+    if let (true, Some(d)) = (lanes, program.guard) {
+        let d = symbol(d);
+        return quote! {
+            #(#stmts)*
+            (#na::Vector3::new(#(#outs),*), #d)
+        };
+    }
     let value = match q {
         Quantity::BaseToBody
         | Quantity::OmegaMapBody
