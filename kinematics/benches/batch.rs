@@ -88,6 +88,19 @@ macro_rules! group {
                 }
             })
         });
+        let omega = angles::<$t>();
+        let mut rates = vec![Vector3::<$t>::zeros(); N];
+        let rates_case = "body 3-2-1 rates_from_omega_body";
+        g.bench_function(BenchmarkId::new("generated", rates_case), |b| {
+            b.iter(|| Body321.rates_from_omega_body_batch(black_box(&a), &omega, &mut rates))
+        });
+        g.bench_function(BenchmarkId::new("scalar_loop", rates_case), |b| {
+            b.iter(|| {
+                for ((o, x), w) in rates.iter_mut().zip(black_box(&a)).zip(&omega) {
+                    *o = Body321.rates_from_omega_body(x, w).unwrap_or_default();
+                }
+            })
+        });
         $extra(&mut g, &a);
         g.finish();
         black_box((&out, &out_lanes));

@@ -7,8 +7,8 @@
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use glam::{DMat3, EulerRot};
-use kinematics::Sequence;
 use kinematics::nalgebra::{Rotation3, Vector3};
+use kinematics::Sequence;
 use std::f64::consts::PI;
 use std::hint::black_box;
 
@@ -173,39 +173,62 @@ fn rate_maps(c: &mut Criterion) {
     g.finish();
 }
 
-fn vectors(c: &mut Criterion) {
+/// Every generated quantity of body 3-2-1 against the `sin_cos` of exactly
+/// the angles it uses (half angles for the quaternion).
+fn every_quantity(c: &mut Criterion) {
     let x = inputs(false);
     let s = kinematics::sequences::Body321;
-    let mut g = c.benchmark_group("vectors/body_3-2-1");
-    g.bench_function("omega_body", |b| {
-        over(b, TABLE, |i| s.omega_body(&x.angles[i], &x.vectors[i]))
-    });
-    g.bench_function("omega_base", |b| {
-        over(b, TABLE, |i| s.omega_base(&x.angles[i], &x.vectors[i]))
-    });
-    g.bench_function("omega_dot_body", |b| {
-        over(b, TABLE, |i| {
-            s.omega_dot_body(
-                &x.angles[i],
-                &x.vectors[i],
-                &x.vectors[(i + 1) & (TABLE - 1)],
-            )
-        })
-    });
-    g.bench_function("floor_two_angles", |b| {
-        over(b, TABLE, |i| {
-            let a = &x.angles[i];
-            (sin_cos(a[1]), sin_cos(a[2]))
-        })
-    });
-    g.bench_function("floor_three_angles", |b| {
-        over(b, TABLE, |i| {
-            let a = &x.angles[i];
-            (sin_cos(a[0]), sin_cos(a[1]), sin_cos(a[2]))
-        })
-    });
+    let mut g = c.benchmark_group("quantity/body_3-2-1");
+    let v = |i: usize| &x.vectors[i];
+    let w = |i: usize| &x.vectors[(i + 1) & (TABLE - 1)];
+    macro_rules! quantity {
+        ($name:literal, [$($k:literal),*], $half:expr, |$i:ident| $call:expr) => {
+            g.bench_function(BenchmarkId::new("generated", $name), |b| {
+                over(b, TABLE, |$i| $call)
+            });
+            g.bench_function(BenchmarkId::new("floor", $name), |b| {
+                over(b, TABLE, |i| {
+                    let a = &x.angles[i] * $half;
+                    ($(sin_cos(a[$k])),*)
+                })
+            });
+        };
+    }
+    quantity!("base_to_body", [0, 1, 2], 1.0, |i| s
+        .base_to_body(&x.angles[i]));
+    quantity!("omega_map_body", [1, 2], 1.0, |i| s
+        .omega_map_body(&x.angles[i]));
+    quantity!("omega_map_base", [0, 1], 1.0, |i| s
+        .omega_map_base(&x.angles[i]));
+    quantity!("omega_body", [1, 2], 1.0, |i| s
+        .omega_body(&x.angles[i], v(i)));
+    quantity!("omega_base", [0, 1], 1.0, |i| s
+        .omega_base(&x.angles[i], v(i)));
+    quantity!("rates_from_omega_body", [1, 2], 1.0, |i| s
+        .rates_from_omega_body(&x.angles[i], v(i)));
+    quantity!("rates_from_omega_base", [0, 1], 1.0, |i| s
+        .rates_from_omega_base(&x.angles[i], v(i)));
+    quantity!("omega_dot_body", [1, 2], 1.0, |i| s.omega_dot_body(
+        &x.angles[i],
+        v(i),
+        w(i)
+    ));
+    quantity!("omega_dot_base", [0, 1], 1.0, |i| s.omega_dot_base(
+        &x.angles[i],
+        v(i),
+        w(i)
+    ));
+    quantity!("quaternion", [0, 1, 2], 0.5, |i| s.quaternion(&x.angles[i]));
+    quantity!("body_to_base_dot", [0, 1, 2], 1.0, |i| s
+        .body_to_base_dot(&x.angles[i], v(i)));
+    quantity!("body_to_base_partials", [0, 1, 2], 1.0, |i| s
+        .body_to_base_partials(&x.angles[i]));
+    quantity!("accels_from_omega_dot_body", [1, 2], 1.0, |i| s
+        .accels_from_omega_dot_body(&x.angles[i], v(i), w(i)));
+    quantity!("accels_from_omega_dot_base", [0, 1], 1.0, |i| s
+        .accels_from_omega_dot_base(&x.angles[i], v(i), w(i)));
     g.finish();
 }
 
-criterion_group!(benches, matrices, rate_maps, vectors);
+criterion_group!(benches, matrices, rate_maps, every_quantity);
 criterion_main!(benches);
