@@ -244,4 +244,123 @@ mod tests {
             }
         }
     }
+
+    /// `Sk → 2 sk ck`, `Ck → ck² − sk²`: a full-angle polynomial in the
+    /// half-angle symbols (which reuse `Sin`/`Cos`).
+    fn in_half_angles(p: &Poly) -> Poly {
+        let mut out = Poly::zero();
+        for (m, c) in p.terms() {
+            let mut term = Poly::constant(c);
+            for (v, e) in m.factors() {
+                let k = v.index();
+                let (s, cc) = (Poly::var(Var::Sin(k)), Poly::var(Var::Cos(k)));
+                let f = match v {
+                    Var::Sin(_) => &(&s * &cc) * &Poly::constant(2),
+                    Var::Cos(_) => &(&cc * &cc) - &(&s * &s),
+                    _ => unreachable!("the matrix has only sines and cosines"),
+                };
+                for _ in 0..e {
+                    term = &term * &f;
+                }
+            }
+            out = &out + &term;
+        }
+        out
+    }
+
+    /// The rotation matrix of the Euler parameters, `(q0² − q·q) I + 2 q qᵀ
+    /// + 2 q0 [q×]`, is `[R]ᵀ` rewritten in half angles, for all 24.
+    #[test]
+    fn euler_parameters_rotate_like_the_matrix() {
+        for seq in Sequence::all() {
+            let [q0, q1, q2, q3] = euler_parameters(&seq);
+            let q = [q1, q2, q3];
+            let two = Poly::constant(2);
+            let dot = q.iter().fold(Poly::zero(), |acc, x| &acc + &(x * x));
+            let diagonal = &(&q0 * &q0) - &dot;
+            let cross = |i: usize, j: usize| -> Poly {
+                // [q×] has −q3 at (0,1), q2 at (0,2), q1 at (2,1) and so on.
+                match (i, j) {
+                    (0, 1) => -&q[2],
+                    (1, 0) => q[2].clone(),
+                    (0, 2) => q[1].clone(),
+                    (2, 0) => -&q[1],
+                    (1, 2) => -&q[0],
+                    (2, 1) => q[0].clone(),
+                    _ => Poly::zero(),
+                }
+            };
+            let r = transpose(&base_to_body(&seq));
+            for i in 0..3 {
+                for j in 0..3 {
+                    let mut e = &(&q[i] * &q[j]) * &two;
+                    e = &e + &(&(&q0 * &cross(i, j)) * &two);
+                    if i == j {
+                        e = &e + &diagonal;
+                    }
+                    assert!(equivalent(&e, &in_half_angles(&r[i][j])), "{seq} ({i},{j})");
+                }
+            }
+        }
+    }
+
+    /// The chain rule: `Σ ∂[R]ᵀ/∂θk θ̇k = d[R]ᵀ/dt`, and `d[R]ᵀ/dt [R] =
+    /// S(ω_base)`, for all 24.
+    #[test]
+    fn partials_and_rate_agree() {
+        for seq in Sequence::all() {
+            let r = base_to_body(&seq);
+            let partials = body_to_base_partials(&r);
+            let dot = body_to_base_dot(&r);
+            let rates = symbols(Var::Rate);
+            for i in 0..3 {
+                for j in 0..3 {
+                    let chain = (0..3).fold(Poly::zero(), |acc, k| {
+                        &acc + &(&partials[k][i][j] * &rates[k])
+                    });
+                    assert!(equivalent(&chain, &dot[i][j]), "{seq} ({i},{j})");
+                }
+            }
+            let skew = matmul(&dot, &r);
+            let w = omega_base(&r, &omega_body(&r));
+            assert!(equivalent(&skew[2][1], &w[0]), "{seq}");
+            assert!(equivalent(&skew[0][2], &w[1]), "{seq}");
+            assert!(equivalent(&skew[1][0], &w[2]), "{seq}");
+        }
+    }
+
+    /// Putting θ̈ back into ω̇ gives the ω̇ it came from, at a point, for all 24.
+    #[test]
+    fn accels_invert_omega_dot() {
+        for seq in Sequence::all() {
+            let r = base_to_body(&seq);
+            let w = omega_body(&r);
+            let rates_map = crate::inverse::invert(&omega_map(&w)).unwrap();
+            let omega_dot: PolyVector = w.clone().map(|e| time_derivative(&e));
+            let accels = accels_from_omega_dot(&rates_map, &omega_dot);
+            let base = |v: Var| {
+                let k = f64::from(v.index());
+                match v {
+                    Var::Sin(_) => (0.4 + k).sin(),
+                    Var::Cos(_) => (0.4 + k).cos(),
+                    Var::Rate(_) => 0.3 - 0.2 * k,
+                    Var::OmegaDot(_) => 1.0 + 0.5 * k,
+                    _ => f64::NAN,
+                }
+            };
+            let theta_dd: Vec<f64> = accels.iter().map(|e| e.eval(base)).collect();
+            for (i, e) in omega_dot.iter().enumerate() {
+                let value = e.eval(|v| match v {
+                    Var::Accel(k) => theta_dd[usize::from(k)],
+                    other => base(other),
+                });
+                let want = base(Var::OmegaDot(i as u8));
+                assert!(
+                    (value - want).abs() < 1e-12,
+                    "{seq} ω̇{}: {value} vs {want}",
+                    i + 1
+                );
+            }
+        }
+    }
 }

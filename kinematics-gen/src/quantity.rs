@@ -161,3 +161,51 @@ impl Quantity {
         dag.count(&roots)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Sequence;
+
+    /// The cost of every quantity summed over the 24 sequences (arithmetic
+    /// and divisions, after sharing): pinned, so a change to factoring or
+    /// sharing shows here, for every sequence and not only the snapshotted
+    /// body 3-2-1. These are regression pins; `tests/tests/generated.rs`
+    /// holds the kinematic maps against SymPy's counts, and the numeric tests
+    /// check what the code computes.
+    #[test]
+    fn totals_over_the_24_sequences() {
+        let ks: Vec<Kinematics> = Sequence::all().map(|s| s.derive()).collect();
+        let total = |q: Quantity| -> usize {
+            ks.iter()
+                .map(|k| {
+                    let n = q.op_count(k);
+                    n.arithmetic() + n.div
+                })
+                .sum()
+        };
+        let got: Vec<(&str, usize)> = Quantity::generated()
+            .map(|q| (q.name(), total(q)))
+            .collect();
+        assert_eq!(
+            got,
+            [
+                ("base_to_body", 426),
+                ("body_to_base", 426),
+                ("omega_map_body", 78),
+                ("omega_map_base", 78),
+                ("omega_body", 216),
+                ("omega_base", 216),
+                ("rates_from_omega_body", 246),
+                ("rates_from_omega_base", 246),
+                ("omega_dot_body", 444),
+                ("omega_dot_base", 444),
+                ("quaternion", 336),
+                ("body_to_base_dot", 1122),
+                ("body_to_base_partials", 804),
+                ("accels_from_omega_dot_body", 555),
+                ("accels_from_omega_dot_base", 555),
+            ]
+        );
+    }
+}

@@ -7,8 +7,8 @@
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use glam::{DMat3, EulerRot};
-use kinematics::nalgebra::{Rotation3, Vector3};
 use kinematics::Sequence;
+use kinematics::nalgebra::{Rotation3, Vector3};
 use std::f64::consts::PI;
 use std::hint::black_box;
 
