@@ -3,14 +3,60 @@
 //! on the variant and calls the generated type, so the numbers are exactly
 //! those of the static types.
 
+use crate::batch::Lanes;
 use crate::sequences::*;
-use crate::{Frame, NotARotation, Singularity};
+use crate::{Frame, NotARotation, RotationSequence, Singularity};
 use alloc::format;
 use alloc::string::String;
 use alloc::vec::Vec;
 use core::fmt;
 use core::str::FromStr;
 use nalgebra::{Isometry3, Matrix3, RealField, Rotation3, UnitQuaternion, Vector3};
+
+/// `match self { Sequence::X => X.method(args), … }` over the listed types.
+macro_rules! on_each {
+    ([$($name:ident),*], $self:ident, $method:ident, $args:tt) => {
+        match $self { $(Sequence::$name => $name.$method $args),* }
+    };
+}
+
+/// The `*_batch` methods of [`RotationSequence`](crate::RotationSequence),
+/// dispatched on the variant.
+macro_rules! batch {
+    ($names:tt ; $($method:ident($($arg:ident),+) -> $out:ty;)*) => {
+        $(
+            #[doc = concat!("[`RotationSequence::", stringify!($method), "`](crate::RotationSequence::", stringify!($method), ") for this sequence.")]
+            ///
+            /// # Panics
+            /// If an input slice and `out` differ in length.
+            pub fn $method<T: Lanes>(self, $($arg: &[Vector3<T>],)+ out: &mut [$out]) {
+                on_each!($names, self, $method, ($($arg,)+ out))
+            }
+        )*
+    };
+}
+
+/// The checked `*_batch` methods of the rate maps, dispatched on the variant.
+macro_rules! checked_batch {
+    ($names:tt ; $($method:ident($($arg:ident),+);)*) => {
+        $(
+            #[doc = concat!("[`RotationSequence::", stringify!($method), "`](crate::RotationSequence::", stringify!($method), ") for this sequence.")]
+            ///
+            /// # Errors
+            /// [`Singularity`] for the first singular element.
+            ///
+            /// # Panics
+            /// If an input slice and `out` differ in length.
+            pub fn $method<T: Lanes>(
+                self,
+                $($arg: &[Vector3<T>],)+
+                out: &mut [Vector3<T>],
+            ) -> Result<(), Singularity> {
+                on_each!($names, self, $method, ($($arg,)+ out))
+            }
+        )*
+    };
+}
 
 macro_rules! dispatch {
     ($($name:ident),* $(,)?) => {
@@ -195,6 +241,27 @@ macro_rules! dispatch {
             /// The body-to-base rigid transform with the body origin at `origin`.
             pub fn transform<T: RealField + Copy>(self, angles: &Vector3<T>, origin: &Vector3<T>) -> Isometry3<T> {
                 match self { $(Sequence::$name => $name.transform(angles, origin)),* }
+            }
+
+            batch! { [$($name),*] ;
+                base_to_body_batch(angles) -> Matrix3<T>;
+                body_to_base_batch(angles) -> Rotation3<T>;
+                omega_map_body_batch(angles) -> Matrix3<T>;
+                omega_map_base_batch(angles) -> Matrix3<T>;
+                omega_body_batch(angles, rates) -> Vector3<T>;
+                omega_base_batch(angles, rates) -> Vector3<T>;
+                omega_dot_body_batch(angles, rates, accels) -> Vector3<T>;
+                omega_dot_base_batch(angles, rates, accels) -> Vector3<T>;
+                quaternion_batch(angles) -> UnitQuaternion<T>;
+                body_to_base_dot_batch(angles, rates) -> Matrix3<T>;
+                body_to_base_partials_batch(angles) -> [Matrix3<T>; 3];
+            }
+
+            checked_batch! { [$($name),*] ;
+                rates_from_omega_body_batch(angles, omega);
+                rates_from_omega_base_batch(angles, omega);
+                accels_from_omega_dot_body_batch(angles, rates, omega_dot);
+                accels_from_omega_dot_base_batch(angles, rates, omega_dot);
             }
         }
 

@@ -278,3 +278,37 @@ fn rate_batches_stop_at_the_singularity() {
             .is_err()
     );
 }
+
+/// The run-time `Sequence` dispatches every batch method to its type.
+#[test]
+fn the_runtime_sequence_runs_the_same_batches() {
+    use kinematics::Sequence;
+    let n = 8 * 2 + 1;
+    let (a, d): (Vec<Vector3<f64>>, Vec<Vector3<f64>>) = (inputs(n, 1.2, 6), inputs(n, 1.0, 7));
+    for s in Sequence::ALL {
+        let mut out = vec![Matrix3::zeros(); n];
+        s.base_to_body_batch(&a, &mut out);
+        let mut quaternions = vec![UnitQuaternion::identity(); n];
+        s.quaternion_batch(&a, &mut quaternions);
+        let mut rates = vec![Vector3::zeros(); n];
+        let regular = a.iter().all(|x| !s.is_singular(x));
+        assert_eq!(
+            s.rates_from_omega_body_batch(&a, &d, &mut rates).is_ok(),
+            regular
+        );
+        for i in 0..n {
+            assert!((out[i] - s.base_to_body(&a[i])).abs().max() < 1e-15, "{s}");
+            assert!(
+                (quaternions[i].coords - s.quaternion(&a[i]).coords).norm() < 1e-15,
+                "{s}"
+            );
+            if regular {
+                let want = s.rates_from_omega_body(&a[i], &d[i]).unwrap();
+                assert!(
+                    (rates[i] - want).norm() <= 1e-13 * (1.0 + want.norm()),
+                    "{s}"
+                );
+            }
+        }
+    }
+}
