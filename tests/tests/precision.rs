@@ -63,7 +63,7 @@ impl Rng {
     }
 }
 
-const NAMES: [&str; 10] = [
+const NAMES: [&str; 15] = [
     "base_to_body",
     "body_to_base",
     "omega_map_body",
@@ -74,11 +74,16 @@ const NAMES: [&str; 10] = [
     "rates_from_omega_base",
     "omega_dot_body",
     "omega_dot_base",
+    "quaternion",
+    "body_to_base_dot",
+    "body_to_base_partials",
+    "accels_from_omega_dot_body",
+    "accels_from_omega_dot_base",
 ];
 
 /// The worst normwise ULP error of each quantity, over all sequences.
-fn measure(points: usize) -> [f64; 10] {
-    let mut worst = [0.0f64; 10];
+fn measure(points: usize) -> [f64; 15] {
+    let mut worst = [0.0f64; 15];
     let mut rng = Rng(0x853c_49e6_748f_ea9b);
     for s in Sequence::ALL {
         for _ in 0..points {
@@ -144,6 +149,35 @@ fn measure(points: usize) -> [f64; 10] {
                 &v64(s.omega_dot_base(&a6, &d6, &dd6)),
                 accel,
             ));
+            let q = |q: kinematics::nalgebra::UnitQuaternion<f32>| q.coords.as_slice().to_vec();
+            let q6 = |q: kinematics::nalgebra::UnitQuaternion<f64>| q.coords.as_slice().to_vec();
+            errors.push(ulps(&q(s.quaternion(&a)), &q6(s.quaternion(&a6)), 1.0));
+            errors.push(ulps(
+                &m32(s.body_to_base_dot(&a, &d)),
+                &m64(s.body_to_base_dot(&a6, &d6)),
+                rate,
+            ));
+            let (p, p6) = (s.body_to_base_partials(&a), s.body_to_base_partials(&a6));
+            errors.push(
+                (0..3)
+                    .map(|k| ulps(&m32(p[k]), &m64(p6[k]), 1.0))
+                    .fold(0.0, f64::max),
+            );
+            if factor.abs() >= 0.1 {
+                let natural = w6.amax() + d6.amax().powi(2);
+                errors.push(ulps(
+                    &v32(s.accels_from_omega_dot_body(&a, &d, &w).unwrap()),
+                    &v64(s.accels_from_omega_dot_body(&a6, &d6, &w6).unwrap()),
+                    natural,
+                ));
+                errors.push(ulps(
+                    &v32(s.accels_from_omega_dot_base(&a, &d, &w).unwrap()),
+                    &v64(s.accels_from_omega_dot_base(&a6, &d6, &w6).unwrap()),
+                    natural,
+                ));
+            } else {
+                errors.extend([0.0, 0.0]);
+            }
             for (w, e) in worst.iter_mut().zip(errors) {
                 *w = w.max(e);
             }
@@ -164,8 +198,11 @@ fn f32_is_accurate_to_a_few_ulps() {
         println!("  {name:<22} {w:6.2} ulp");
     }
     // The documented bounds (TESTING.md): about 1.5x the worst case of a
-    // 100 000-point run (1.3, 0.7, 2.4, 8.9 and 3.7 ulp).
-    let bounds = [2.0, 2.0, 1.0, 1.0, 4.0, 4.0, 12.0, 12.0, 6.0, 6.0];
+    // 100 000-point run (1.4, 0.7, 2.3, 8.9, 3.7; toolkit 1.5, 4.3, 1.3 and
+    // 14.6 ulp).
+    let bounds = [
+        2.0, 2.0, 1.0, 1.0, 4.0, 4.0, 12.0, 12.0, 6.0, 6.0, 2.5, 6.5, 2.0, 22.0, 22.0,
+    ];
     for ((name, w), bound) in NAMES.iter().zip(worst).zip(bounds) {
         assert!(w <= bound, "{name}: {w} ulp exceeds {bound}");
         assert!(
