@@ -78,7 +78,7 @@ lanes!(f32, WideF32x8, 8);
 lanes!(f64, WideF64x4, 4);
 
 /// An output whose lane form can be written out element by element.
-pub trait Scatter<T: Lanes>: Sized {
+pub(crate) trait Scatter<T: Lanes>: Sized {
     /// The same output over lanes.
     type Simd;
     /// Writes lane `i` of `v` to `out[i]`, for `out.len()` = `LANES`.
