@@ -21,6 +21,7 @@ use std::time::Instant;
     after_help = "Examples:\n  \
         kinematics-gen 3-2-1 body                  the formula table of body 3-2-1\n  \
         kinematics-gen zyx intrinsic --quantity rates\n  \
+        kinematics-gen 3-2-1 body --quantity toolkit  extraction, quaternion, Jacobians\n  \
         kinematics-gen 3-1-3 space --format latex  LaTeX align blocks\n  \
         kinematics-gen --all --format c > kinematics.h\n  \
         kinematics-gen 1-2-3 body --figure frames.svg --angles 30,20,10\n  \
@@ -73,6 +74,9 @@ enum Which {
     Rates,
     OmegaDot,
     All,
+    /// The extraction recipe, Euler parameters, matrix rate, Jacobians and
+    /// second-order inverse (text only)
+    Toolkit,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -107,6 +111,7 @@ impl Args {
                 t[0] = matrix;
                 t
             }
+            Which::Toolkit => Quantity::TOOLKIT.to_vec(),
         }
     }
 }
@@ -134,12 +139,12 @@ fn report(spec: &str, error: syn::Error) -> String {
 
 fn stats(ks: &[(Kinematics, f64)]) -> String {
     let mut s =
-        String::from("sequence     quantity                 mul  add  neg  div  sin_cos  ops\n");
+        String::from("sequence     quantity                    mul  add  neg  div  sin_cos  ops\n");
     for (k, micros) in ks {
-        for q in Quantity::ALL {
+        for q in Quantity::generated() {
             let n = q.op_count(k);
             s.push_str(&format!(
-                "{:<12} {:<23} {:>4} {:>4} {:>4} {:>4} {:>8} {:>4}\n",
+                "{:<12} {:<26} {:>4} {:>4} {:>4} {:>4} {:>8} {:>4}\n",
                 k.sequence.to_string(),
                 q.name(),
                 n.mul,
@@ -246,6 +251,17 @@ fn execute(args: &Args, out: &mut dyn Write) -> Result<(), Failure> {
         return write!(out, "{}", stats(&timed)).map_err(io);
     }
     let ks: Vec<Kinematics> = timed.into_iter().map(|(k, _)| k).collect();
+    if args.quantity == Which::Toolkit {
+        if args.format != Format::Text {
+            return Err(Failure::Usage(
+                "error: --quantity toolkit prints the text table only; the rust format \
+                 always includes the toolkit methods\n"
+                    .into(),
+            ));
+        }
+        let tables: Vec<String> = ks.iter().map(text::toolkit).collect();
+        return write!(out, "{}", tables.join("\n")).map_err(io);
+    }
     let qs = args.quantities();
     let text = match args.format {
         Format::Text => ks

@@ -137,10 +137,30 @@ fn every_format_is_produced() {
 }
 
 #[test]
+fn the_toolkit_table_is_text_only() {
+    let k = "3-1-3 space".parse::<Sequence>().unwrap().derive();
+    let out = stdout(&["3-1-3", "space", "--quantity", "toolkit"]);
+    assert_eq!(out, text::toolkit(&k));
+    assert!(out.contains("angles_from_base_to_body") && out.contains("q0 = "));
+    let all = stdout(&["--all", "--quantity", "toolkit"]);
+    assert_eq!(all.matches("body_to_base_partials").count(), 24);
+    let refused = run(&[
+        "3-1-3",
+        "space",
+        "--quantity",
+        "toolkit",
+        "--format",
+        "latex",
+    ]);
+    assert_eq!(refused.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("text table only"));
+}
+
+#[test]
 fn stats_report_the_engine_counts() {
     let out = stdout(&["3-2-1", "body", "--stats"]);
     let k = "3-2-1 body".parse::<Sequence>().unwrap().derive();
-    for q in Quantity::ALL {
+    for q in Quantity::generated() {
         let n = q.op_count(&k);
         let line = out
             .lines()
