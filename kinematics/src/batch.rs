@@ -36,7 +36,7 @@
 //! assert!((m[(0, 2)].0.to_array()[5] + 0.2f32.sin()).abs() < 1e-6);
 //! ```
 
-use nalgebra::{Matrix3, RealField, Rotation3, SimdRealField, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, RealField, Rotation3, SMatrix, SimdRealField, UnitQuaternion, Vector3};
 pub use simba::simd::{WideF32x8, WideF64x4};
 
 use crate::{Singularity, singularity_threshold};
@@ -85,20 +85,11 @@ pub(crate) trait Scatter<T: Lanes>: Sized {
     fn scatter(v: &Self::Simd, out: &mut [Self]);
 }
 
-impl<T: Lanes> Scatter<T> for Vector3<T> {
-    type Simd = Vector3<T::Simd>;
+/// Vectors and matrices alike, entry by entry in storage order.
+impl<T: Lanes, const R: usize, const C: usize> Scatter<T> for SMatrix<T, R, C> {
+    type Simd = SMatrix<T::Simd, R, C>;
     #[inline]
-    fn scatter(v: &Vector3<T::Simd>, out: &mut [Self]) {
-        for (k, x) in v.iter().enumerate() {
-            T::spread(*x, |i, y| out[i][k] = y);
-        }
-    }
-}
-
-impl<T: Lanes> Scatter<T> for Matrix3<T> {
-    type Simd = Matrix3<T::Simd>;
-    #[inline]
-    fn scatter(m: &Matrix3<T::Simd>, out: &mut [Self]) {
+    fn scatter(m: &SMatrix<T::Simd, R, C>, out: &mut [Self]) {
         for (k, x) in m.iter().enumerate() {
             T::spread(*x, |i, y| out[i][k] = y);
         }
@@ -153,6 +144,17 @@ fn gather<T: Lanes, const K: usize>(
     })
 }
 
+/// Panics unless every input slice has `n` elements.
+fn check_lengths<T, const K: usize>(inputs: &[&[Vector3<T>]; K], n: usize) {
+    for input in inputs {
+        assert_eq!(
+            input.len(),
+            n,
+            "every input slice must be as long as the output"
+        );
+    }
+}
+
 /// Runs `simd` on each full chunk of lanes of the `K` input slices and
 /// `scalar` on the rest, writing `out`.
 ///
@@ -168,13 +170,7 @@ pub(crate) fn run<T, O, const K: usize>(
     T: Lanes,
     O: Scatter<T>,
 {
-    for input in &inputs {
-        assert_eq!(
-            input.len(),
-            out.len(),
-            "every input slice must be as long as the output"
-        );
-    }
+    check_lengths(&inputs, out.len());
     let n = <T as Lanes>::LANES;
     let full = out.len() / n * n;
     for (c, chunk) in out[..full].chunks_exact_mut(n).enumerate() {
@@ -202,13 +198,7 @@ pub(crate) fn run_checked<T, const K: usize>(
 where
     T: Lanes,
 {
-    for input in &inputs {
-        assert_eq!(
-            input.len(),
-            out.len(),
-            "every input slice must be as long as the output"
-        );
-    }
+    check_lengths(&inputs, out.len());
     let n = <T as Lanes>::LANES;
     let full = out.len() / n * n;
     let threshold = singularity_threshold::<T>();

@@ -90,7 +90,7 @@ pub enum Order {
 }
 
 /// Joins signed parts in order.
-fn join(parts: &[(bool, String)]) -> String {
+pub(crate) fn join(parts: &[(bool, String)]) -> String {
     let mut s = String::new();
     for (i, (neg, text)) in parts.iter().enumerate() {
         s.push_str(match (i, neg) {

@@ -200,26 +200,21 @@ pub fn extraction(k: &Kinematics) -> String {
         if e.sign < 0 { format!("-{name}") } else { name }
     };
     let combination = |terms: &[Term]| {
-        let mut out = String::new();
-        for (i, t) in terms.iter().enumerate() {
-            let (mono, c) = t
-                .coefficient
-                .terms()
-                .next()
-                .expect("a coefficient is a single term");
-            let factor = poly(&Poly::term(*mono, 1));
-            let factor = if factor == "1" { String::new() } else { factor };
-            let e = format!("{factor}{}", entry(Entry { sign: 1, ..t.entry }));
-            let negative = (c < 0) != (t.entry.sign < 0);
-            out.push_str(match (i, negative) {
-                (0, true) => "-",
-                (0, false) => "",
-                (_, true) => " - ",
-                (_, false) => " + ",
-            });
-            out.push_str(&e);
-        }
-        out
+        let parts: Vec<(bool, String)> = terms
+            .iter()
+            .map(|t| {
+                let (mono, c) = t
+                    .coefficient
+                    .terms()
+                    .next()
+                    .expect("a coefficient is a single term");
+                let factor = poly(&Poly::term(*mono, 1));
+                let factor = if factor == "1" { String::new() } else { factor };
+                let e = format!("{factor}{}", entry(Entry { sign: 1, ..t.entry }));
+                ((c < 0) != (t.entry.sign < 0), e)
+            })
+            .collect();
+        super::layout::join(&parts)
     };
     let [y3, x3] = r.last.map(|e| entry(Entry { sign: 1, ..e }));
     let f = format!("√({y3}² + {x3}²)");
