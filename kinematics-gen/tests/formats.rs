@@ -5,6 +5,11 @@
 //! LaTeX and Markdown math rendered by KaTeX; the JSON parsed back; the SVG
 //! figure parsed and its geometry checked. Body 3-2-1 is snapshotted in every
 //! format.
+//!
+//! `cc`, `python3` and `node`/`npm` are the only tools outside the Rust
+//! toolchain the tests run. Where one is missing, the test that needs it says
+//! so on standard error and what it did not check, then passes;
+//! `KINEMATICS_REQUIRE_TOOLS=1` (which `.ci/run` sets) makes that a failure.
 
 use kinematics_gen::emit::{c, figure, json, latex, markdown, python, rust, text};
 use kinematics_gen::{Kinematics, Poly, Quantity, Sequence, Var};
@@ -148,6 +153,33 @@ fn run(cmd: &mut Command, stdin: &str) -> String {
     String::from_utf8(out.stdout).unwrap()
 }
 
+/// Whether `tool` runs here. When it does not, the caller skips what needs
+/// it: this says which tool is missing and what goes unchecked, or fails
+/// when `KINEMATICS_REQUIRE_TOOLS` is set.
+fn have(tool: &str, unchecked: &str) -> bool {
+    let runs = Command::new(tool)
+        .arg("--version")
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success());
+    if runs {
+        return true;
+    }
+    assert!(
+        std::env::var_os("KINEMATICS_REQUIRE_TOOLS").is_none(),
+        "`{tool}` does not run here and KINEMATICS_REQUIRE_TOOLS is set: {unchecked} would go unchecked"
+    );
+    // Straight to standard error, past the test harness's capture, so that
+    // the skip shows in a passing run.
+    let _ = writeln!(
+        std::io::stderr(),
+        "skipped: `{tool}` does not run here, so {unchecked} was not checked \
+         (KINEMATICS_REQUIRE_TOOLS=1 makes this a failure)"
+    );
+    false
+}
+
 /// Compiles `main` (with the headers beside it in `dir`) as strict C99.
 fn compile_c(dir: &Path, main: &str) -> PathBuf {
     let exe = dir.join(main.trim_end_matches(".c"));
@@ -164,6 +196,12 @@ fn compile_c(dir: &Path, main: &str) -> PathBuf {
 
 #[test]
 fn c_header_compiles_strictly_and_matches_rust() {
+    if !have(
+        "cc",
+        "the C header (compiled as strict C99, compared with the formulas)",
+    ) {
+        return;
+    }
     let ks = all();
     let dir = scratch("c");
     std::fs::write(dir.join("kinematics.h"), c::header(&ks, &Quantity::ALL)).unwrap();
@@ -210,6 +248,9 @@ fn c_header_compiles_strictly_and_matches_rust() {
 
 #[test]
 fn c_rate_maps_report_the_singularity() {
+    if !have("cc", "the C rate map's singularity report") {
+        return;
+    }
     let k = body_321();
     let dir = scratch("c-singular");
     std::fs::write(
@@ -230,6 +271,12 @@ fn c_rate_maps_report_the_singularity() {
 
 #[test]
 fn python_module_runs_and_matches_rust() {
+    if !have(
+        "python3",
+        "the Python module (run, compared with the formulas)",
+    ) {
+        return;
+    }
     let ks = all();
     let dir = scratch("python");
     std::fs::write(
@@ -270,26 +317,37 @@ fn python_module_runs_and_matches_rust() {
     assert_eq!(compare(&out, &ks), 24 * 10 * 20);
 }
 
-/// The KaTeX check's folder, with KaTeX installed (once per test run, even
-/// when several tests ask at the same time).
-fn katex_dir() -> &'static Path {
+/// The KaTeX check's folder under the build directory, with KaTeX
+/// installed by `npm ci` from the committed lock file (once per test run,
+/// even when several tests ask at the same time), or `None` where `node` or
+/// `npm` is missing, so that `unchecked` goes unchecked.
+fn katex_dir(unchecked: &str) -> Option<&'static Path> {
+    if !have("node", unchecked) || !have("npm", unchecked) {
+        return None;
+    }
     static INSTALLED: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
-    INSTALLED.get_or_init(|| {
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/katex");
-        if !dir.join("node_modules/katex").exists() {
+    Some(INSTALLED.get_or_init(|| {
+        let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/katex");
+        let dir = scratch("katex");
+        let lock = std::fs::read(source.join("package-lock.json")).unwrap();
+        let fresh = std::fs::read(dir.join("package-lock.json")).is_ok_and(|l| l == lock)
+            && dir.join("node_modules/katex").exists();
+        for file in ["package.json", "package-lock.json", "render.js"] {
+            std::fs::copy(source.join(file), dir.join(file)).unwrap();
+        }
+        if !fresh {
             let status = Command::new("npm")
                 .args(["ci", "--no-audit", "--no-fund"])
                 .current_dir(&dir)
                 .status()
-                .expect("npm, to install KaTeX");
+                .expect("npm runs");
             assert!(status.success(), "npm ci failed in {}", dir.display());
         }
         dir
-    })
+    }))
 }
 
-fn katex(display: &[String], inline: &[String]) -> String {
-    let dir = katex_dir();
+fn katex(dir: &Path, display: &[String], inline: &[String]) -> String {
     let input = serde_json::json!({ "display": display, "inline": inline }).to_string();
     run(Command::new("node").arg(dir.join("render.js")), &input)
 }
@@ -310,6 +368,9 @@ fn math(md: &str) -> (Vec<String>, Vec<String>) {
 
 #[test]
 fn latex_and_markdown_math_render_in_katex() {
+    let Some(dir) = katex_dir("the LaTeX and Markdown math (rendered by KaTeX)") else {
+        return;
+    };
     let ks = all();
     let mut display: Vec<String> = Vec::new();
     for k in &ks {
@@ -328,7 +389,7 @@ fn latex_and_markdown_math_render_in_katex() {
     assert_eq!(md_inline.len(), 24 * 6 * 3 * 2);
     let n_display = display.len() + md_display.len();
     display.extend(md_display);
-    let out = katex(&display, &md_inline);
+    let out = katex(dir, &display, &md_inline);
     assert_eq!(
         out.trim(),
         format!("rendered {}", n_display + md_inline.len())
@@ -337,7 +398,9 @@ fn latex_and_markdown_math_render_in_katex() {
 
 #[test]
 fn katex_rejects_broken_math() {
-    let dir = katex_dir();
+    let Some(dir) = katex_dir("that the KaTeX check rejects broken math") else {
+        return;
+    };
     let out = output(
         Command::new("node").arg(dir.join("render.js")),
         r#"{"display": ["\\frac{1}{"], "inline": []}"#,
@@ -440,4 +503,46 @@ fn body_321_in_every_format() {
         "figure",
         figure::figure(&k.sequence, [30.0, 20.0, 10.0]).to_string()
     );
+}
+
+/// The MathML of the rendered documentation: every block of every quantity
+/// of the 24 sequences is well-formed XML whose dotted symbols are
+/// over-scripts, and no combining dot is left in a method's prose, where the
+/// browser would place it by font.
+#[test]
+fn mathml_docs_are_well_formed_and_dot_every_rate() {
+    use kinematics_gen::emit::mathml;
+    for k in all() {
+        let mut docs = vec![mathml::table(&k)];
+        for q in Quantity::generated() {
+            let block = mathml::block(q, &k);
+            let xml = format!("<root>{block}</root>");
+            let doc = roxmltree::Document::parse(&xml)
+                .unwrap_or_else(|e| panic!("{} {}: {e}", k.sequence, q.name()));
+            for over in doc.descendants().filter(|n| n.has_tag_name("mover")) {
+                let parts: Vec<_> = over.children().filter(|n| n.is_element()).collect();
+                assert_eq!(parts.len(), 2, "{} {}", k.sequence, q.name());
+                assert!(["\u{2d9}", "\u{a8}"].contains(&parts[1].text().unwrap()));
+            }
+            // Laid out alike, the text table writes a combining dot where
+            // the MathML has an over-script.
+            let marks = |t: &str| t.matches(['\u{307}', '\u{308}']).count();
+            assert_eq!(
+                block.matches("<mover>").count(),
+                marks(&text::section(q, &k)) - marks(text::heading(q)),
+                "{} {}",
+                k.sequence,
+                q.name()
+            );
+            docs.push(rust::doc(q, &k));
+        }
+        for doc in docs {
+            let prose: String = doc.split('`').step_by(2).collect();
+            assert!(
+                !prose.contains(['\u{307}', '\u{308}']),
+                "{}: a combining dot in prose: {doc}",
+                k.sequence
+            );
+        }
+    }
 }
