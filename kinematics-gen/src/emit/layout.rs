@@ -23,6 +23,19 @@ pub trait Notation {
         denominator: &str,
         product: bool,
     ) -> String;
+    /// A whole number: a coefficient, or the zero polynomial.
+    fn number(&self, k: u64) -> String {
+        k.to_string()
+    }
+    /// The sign before a term: the first term carries only a minus.
+    fn sign(&self, first: bool, negative: bool) -> &'static str {
+        match (first, negative) {
+            (true, true) => "-",
+            (true, false) => "",
+            (false, true) => " - ",
+            (false, false) => " + ",
+        }
+    }
 }
 
 /// The order factors are written in within a term.
@@ -68,9 +81,9 @@ pub fn factors(m: &Mono, n: &impl Notation) -> String {
 fn magnitude(m: &Mono, c: i64, n: &impl Notation) -> String {
     let body = factors(m, n);
     match (c.unsigned_abs(), body.is_empty()) {
-        (k, true) => k.to_string(),
+        (k, true) => n.number(k),
         (1, false) => body,
-        (k, false) => format!("{k}{}{body}", n.separator()),
+        (k, false) => format!("{}{}{body}", n.number(k), n.separator()),
     }
 }
 
@@ -89,16 +102,11 @@ pub enum Order {
     },
 }
 
-/// Joins signed parts in order.
-pub(crate) fn join(parts: &[(bool, String)]) -> String {
+/// Joins signed parts in order, with the signs of notation `n`.
+pub(crate) fn join(parts: &[(bool, String)], n: &impl Notation) -> String {
     let mut s = String::new();
     for (i, (neg, text)) in parts.iter().enumerate() {
-        s.push_str(match (i, neg) {
-            (0, true) => "-",
-            (0, false) => "",
-            (_, true) => " - ",
-            (_, false) => " + ",
-        });
+        s.push_str(n.sign(i == 0, *neg));
         s.push_str(text);
     }
     s
@@ -115,7 +123,7 @@ pub fn layout(p: &Poly, n: &impl Notation) -> String {
 /// Lays out a polynomial with the term order `order`.
 pub fn layout_in(p: &Poly, n: &impl Notation, order: Order) -> String {
     if p.is_zero() {
-        return "0".into();
+        return n.number(0);
     }
     // Group by denominator: the monomial of negative powers, written positive.
     let mut groups: Vec<(Mono, Vec<(Mono, i64)>)> = Vec::new();
@@ -174,7 +182,13 @@ pub fn layout_in(p: &Poly, n: &impl Notation, order: Order) -> String {
         let front = factors(&common, n);
         parts.push((
             neg,
-            n.quotient(&front, &join(&inner), true, &factors(&d, n), d.degree() > 1),
+            n.quotient(
+                &front,
+                &join(&inner, n),
+                true,
+                &factors(&d, n),
+                d.degree() > 1,
+            ),
         ));
     }
     if let Order::Entry { .. } = order
@@ -184,7 +198,7 @@ pub fn layout_in(p: &Poly, n: &impl Notation, order: Order) -> String {
         let first = parts.remove(i);
         parts.insert(0, first);
     }
-    join(&parts)
+    join(&parts, n)
 }
 
 /// Lays out the entries of a matrix with one term order for all of them: the

@@ -1,7 +1,8 @@
 //! Printers, one module per target, in the manner of SymPy's printers: the
 //! same [`crate::Kinematics`] as Rust tokens for `seq!`, as a textbook table
-//! for people and snapshots, and as LaTeX, Markdown, C, Python and JSON for
-//! the `kinematics-gen` tool. [`layout`] holds what the human notations
+//! for people and snapshots, as MathML for the rendered documentation of the
+//! generated types, and as LaTeX, Markdown, C, Python and JSON for the
+//! `kinematics-gen` tool. [`layout`] holds what the human notations
 //! share, [`program`] what the code printers share.
 
 pub mod c;
@@ -12,6 +13,7 @@ pub mod json;
 pub mod latex;
 pub mod layout;
 pub mod markdown;
+pub mod mathml;
 pub mod program;
 pub mod python;
 pub mod rust;

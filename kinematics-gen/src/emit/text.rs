@@ -214,7 +214,7 @@ pub fn extraction(k: &Kinematics) -> String {
                 ((c < 0) != (t.entry.sign < 0), e)
             })
             .collect();
-        super::layout::join(&parts)
+        super::layout::join(&parts, &Text)
     };
     let [y3, x3] = r.last.map(|e| entry(Entry { sign: 1, ..e }));
     let f = format!("√({y3}² + {x3}²)");
