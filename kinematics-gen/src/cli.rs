@@ -13,7 +13,9 @@ use std::time::Instant;
 /// Prints the rotation matrix, the angular-velocity maps, the inverse rate
 /// maps and the angular acceleration of a sequence, derived exactly. Angles
 /// (θ1, θ2, θ3) are in order of application; base_to_body is Kamman's [R]
-/// (body components = [R] · base components).
+/// (body components = [R] · base components). The formulas take angles in
+/// radians, as the kinematics crate does; only --angles, for the figure, is
+/// in degrees.
 #[derive(Parser)]
 #[command(
     name = "kinematics-gen",
@@ -30,30 +32,35 @@ use std::time::Instant;
 struct Args {
     /// The sequence: axes (3-2-1, x-y-z, ZYX) then frame (body, intrinsic, space, extrinsic)
     spec: Vec<String>,
-    /// Output format
-    #[arg(long, value_enum, default_value_t = Format::Text)]
-    format: Format,
-    /// Which quantities to print
-    #[arg(long, value_enum, default_value_t = Which::All)]
-    quantity: Which,
-    /// Which rotation matrix to print
-    #[arg(long, value_enum, default_value_t = MatrixChoice::BaseToBody)]
-    matrix: MatrixChoice,
+    /// Output format [default: text]
+    #[arg(long, value_enum)]
+    format: Option<Format>,
+    /// Which quantities to print [default: all]
+    #[arg(long, value_enum)]
+    quantity: Option<Which>,
+    /// Which rotation matrix to print, with --quantity matrix or all [default: base-to-body]
+    #[arg(long, value_enum)]
+    matrix: Option<MatrixChoice>,
     /// All 24 sequences
     #[arg(long, conflicts_with = "spec")]
     all: bool,
     /// List the 24 sequences and exit
     #[arg(long)]
     list: bool,
-    /// Print operation counts and derivation time instead of formulas
+    /// Print operation counts and derivation time instead of formulas (text only)
     #[arg(long)]
     stats: bool,
-    /// Write an SVG figure of the frames to this file
+    /// Write an SVG figure of one sequence's frames to this file
     #[arg(long, value_name = "FILE")]
     figure: Option<std::path::PathBuf>,
-    /// Angles for the figure, in degrees
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, default_values_t = [30.0, 20.0, 10.0])]
-    angles: Vec<f64>,
+    /// The figure's angles θ1,θ2,θ3 in degrees, comma-separated [default: 30,20,10]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "DEGREES"
+    )]
+    angles: Option<Vec<f64>>,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -86,15 +93,24 @@ enum MatrixChoice {
 }
 
 impl Args {
+    fn format(&self) -> Format {
+        self.format.unwrap_or(Format::Text)
+    }
+
+    fn quantity(&self) -> Which {
+        self.quantity.unwrap_or(Which::All)
+    }
+
     /// The quantities to print: code and JSON get the omega maps and both
     /// matrices with `all`, the human formats the table's choice.
     fn quantities(&self) -> Vec<Quantity> {
-        let matrix = match self.matrix {
+        let chosen = self.matrix.unwrap_or(MatrixChoice::BaseToBody);
+        let matrix = match chosen {
             MatrixChoice::BaseToBody => Quantity::BaseToBody,
             MatrixChoice::BodyToBase => Quantity::BodyToBase,
         };
-        let code = matches!(self.format, Format::C | Format::Python | Format::Json);
-        match self.quantity {
+        let code = matches!(self.format(), Format::C | Format::Python | Format::Json);
+        match self.quantity() {
             Which::Matrix => vec![matrix],
             Which::Omega if code => vec![
                 Quantity::OmegaMapBody,
@@ -105,7 +121,7 @@ impl Args {
             Which::Omega => vec![Quantity::OmegaBody, Quantity::OmegaBase],
             Which::Rates => vec![Quantity::RatesFromOmegaBody, Quantity::RatesFromOmegaBase],
             Which::OmegaDot => vec![Quantity::OmegaDotBody, Quantity::OmegaDotBase],
-            Which::All if code && self.matrix == MatrixChoice::BaseToBody => Quantity::ALL.to_vec(),
+            Which::All if code && self.matrix.is_none() => Quantity::ALL.to_vec(),
             Which::All => {
                 let mut t = text::TABLE.to_vec();
                 t[0] = matrix;
@@ -113,6 +129,98 @@ impl Args {
             }
             Which::Toolkit => Quantity::TOOLKIT.to_vec(),
         }
+    }
+
+    /// Refuses a combination of flags of which one would be ignored, or
+    /// would do something other than it says, naming the conflict.
+    fn check(&self) -> Result<(), String> {
+        let format = self.format.map(|f| {
+            f.to_possible_value()
+                .expect("every format has a name")
+                .get_name()
+                .to_owned()
+        });
+        if self.list {
+            let others = !self.spec.is_empty()
+                || self.all
+                || self.format.is_some()
+                || self.quantity.is_some()
+                || self.matrix.is_some()
+                || self.stats
+                || self.figure.is_some()
+                || self.angles.is_some();
+            if others {
+                return Err("--list prints the 24 sequences and takes no other argument".into());
+            }
+            return Ok(());
+        }
+        if let Some(angles) = &self.angles {
+            let finite = angles.iter().all(|a| a.is_finite());
+            if angles.len() != 3 || !finite {
+                return Err(format!(
+                    "--angles takes three finite numbers in degrees separated by commas, \
+                     such as --angles 30,20,10 (got {})",
+                    angles
+                        .iter()
+                        .map(f64::to_string)
+                        .collect::<Vec<_>>()
+                        .join(",")
+                ));
+            }
+            if self.figure.is_none() {
+                return Err("--angles sets the angles of the figure; add --figure FILE".into());
+            }
+        }
+        if self.figure.is_some() {
+            if self.all {
+                return Err("--figure draws one sequence; name it instead of --all".into());
+            }
+            let ignored = [
+                (format.is_some(), "--format"),
+                (self.quantity.is_some(), "--quantity"),
+                (self.matrix.is_some(), "--matrix"),
+                (self.stats, "--stats"),
+            ];
+            if let Some((_, flag)) = ignored.iter().find(|(given, _)| *given) {
+                return Err(format!(
+                    "--figure writes an SVG drawing of the frames; {flag} does not apply to it"
+                ));
+            }
+        }
+        if self.stats {
+            if let Some(f) = format.as_deref().filter(|f| *f != "text") {
+                return Err(format!(
+                    "--stats prints a text table; for counts in another form, --format json \
+                     gives each quantity's under \"ops\" (not --format {f} with --stats)"
+                ));
+            }
+            if self.quantity.is_some() || self.matrix.is_some() {
+                return Err(
+                    "--stats counts every generated quantity; --quantity and --matrix do not apply"
+                        .into(),
+                );
+            }
+        }
+        if let (Some(_), Some(which)) = (self.matrix, self.quantity)
+            && !matches!(which, Which::Matrix | Which::All)
+        {
+            let name = which
+                .to_possible_value()
+                .expect("every quantity has a name");
+            return Err(format!(
+                "--matrix picks the rotation matrix, but --quantity {} prints none; \
+                 use --quantity matrix or all",
+                name.get_name()
+            ));
+        }
+        if self.quantity == Some(Which::Toolkit) && self.format() != Format::Text {
+            return Err(
+                "--quantity toolkit prints the text table only; the rust format \
+                 always includes the toolkit methods"
+                    .into(),
+            );
+        }
+        Ok(())
     }
 }
 
@@ -182,6 +290,10 @@ where
             return u8::try_from(e.exit_code()).unwrap_or(2);
         }
     };
+    if let Err(message) = args.check() {
+        let _ = writeln!(err, "error: {message}");
+        return 2;
+    }
     match execute(&args, out) {
         Ok(()) => 0,
         Err(Failure::Usage(message)) => {
@@ -239,31 +351,23 @@ fn execute(args: &Args, out: &mut dyn Write) -> Result<(), Failure> {
         })
         .collect();
     if let Some(path) = &args.figure {
-        let [t1, t2, t3] = args.angles[..] else {
-            return Err(Failure::Usage(
-                "error: --angles takes three numbers, such as 30,20,10\n".into(),
-            ));
+        let degrees = match args.angles.as_deref() {
+            Some(&[t1, t2, t3]) => [t1, t2, t3],
+            _ => [30.0, 20.0, 10.0],
         };
-        return svg::save(path, &figure::figure(&sequences[0], [t1, t2, t3]))
+        return svg::save(path, &figure::figure(&sequences[0], degrees))
             .map_err(|e| Failure::Io(format!("cannot write {}: {e}", path.display())));
     }
     if args.stats {
         return write!(out, "{}", stats(&timed)).map_err(io);
     }
     let ks: Vec<Kinematics> = timed.into_iter().map(|(k, _)| k).collect();
-    if args.quantity == Which::Toolkit {
-        if args.format != Format::Text {
-            return Err(Failure::Usage(
-                "error: --quantity toolkit prints the text table only; the rust format \
-                 always includes the toolkit methods\n"
-                    .into(),
-            ));
-        }
+    if args.quantity() == Which::Toolkit {
         let tables: Vec<String> = ks.iter().map(text::toolkit).collect();
         return write!(out, "{}", tables.join("\n")).map_err(io);
     }
     let qs = args.quantities();
-    let text = match args.format {
+    let text = match args.format() {
         Format::Text => ks
             .iter()
             .map(|k| text::sections(k, &qs))

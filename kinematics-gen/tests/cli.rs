@@ -231,3 +231,137 @@ fn help_shows_examples() {
             || help.contains("possible values")
     );
 }
+
+/// Runs a command that must be refused: exit code 2, nothing on standard
+/// output, and a message on standard error that contains `message`.
+fn refused(args: &[&str], message: &str) {
+    let out = run(args);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    assert!(out.stdout.is_empty(), "{args:?} printed output");
+    assert!(err.starts_with("error: "), "{args:?}: {err}");
+    assert!(err.contains(message), "{args:?}: {err}");
+}
+
+fn scratch_svg(name: &str) -> String {
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_file(&path);
+    path.to_str().unwrap().to_owned()
+}
+
+#[test]
+fn figure_of_all_sequences_is_refused() {
+    let svg = scratch_svg("all.svg");
+    refused(
+        &["--all", "--figure", &svg],
+        "--figure draws one sequence; name it instead of --all",
+    );
+    assert!(!std::path::Path::new(&svg).exists());
+}
+
+#[test]
+fn non_finite_angles_are_refused() {
+    let svg = scratch_svg("nan.svg");
+    refused(
+        &["3-2-1", "body", "--angles", "nan,inf,1", "--figure", &svg],
+        "--angles takes three finite numbers in degrees separated by commas, such as --angles 30,20,10 (got NaN,inf,1)",
+    );
+    assert!(!std::path::Path::new(&svg).exists());
+}
+
+#[test]
+fn angles_without_a_figure_are_refused() {
+    refused(
+        &["3-2-1", "body", "--angles", "30,20,10"],
+        "--angles sets the angles of the figure; add --figure FILE",
+    );
+}
+
+#[test]
+fn angles_separated_by_spaces_are_answered_about_angles() {
+    let svg = scratch_svg("spaces.svg");
+    for args in [
+        vec!["3-2-1", "body", "--angles", "30", "20", "10"],
+        vec![
+            "--angles", "30", "20", "10", "3-2-1", "body", "--figure", &svg,
+        ],
+    ] {
+        refused(
+            &args,
+            "--angles takes three finite numbers in degrees separated by commas",
+        );
+    }
+}
+
+#[test]
+fn figure_with_a_format_is_refused() {
+    let svg = scratch_svg("format.svg");
+    refused(
+        &["3-2-1", "body", "--figure", &svg, "--format", "latex"],
+        "--figure writes an SVG drawing of the frames; --format does not apply to it",
+    );
+    refused(
+        &["3-2-1", "body", "--figure", &svg, "--quantity", "rates"],
+        "--quantity does not apply",
+    );
+    refused(
+        &["3-2-1", "body", "--figure", &svg, "--stats"],
+        "--stats does not apply",
+    );
+}
+
+#[test]
+fn stats_in_another_format_are_refused() {
+    refused(
+        &["3-2-1", "body", "--stats", "--format", "json"],
+        "--stats prints a text table; for counts in another form, --format json gives each quantity's under \"ops\"",
+    );
+    refused(
+        &["3-2-1", "body", "--stats", "--quantity", "rates"],
+        "--stats counts every generated quantity",
+    );
+    // Asking for the text format explicitly is what --stats prints.
+    assert!(stdout(&["3-2-1", "body", "--stats", "--format", "text"]).contains("derived in"));
+}
+
+#[test]
+fn matrix_without_a_matrix_quantity_is_refused() {
+    for quantity in ["omega", "rates", "omega-dot", "toolkit"] {
+        refused(
+            &[
+                "3-2-1",
+                "body",
+                "--quantity",
+                quantity,
+                "--matrix",
+                "body-to-base",
+            ],
+            &format!("--matrix picks the rotation matrix, but --quantity {quantity} prints none"),
+        );
+    }
+    let both = stdout(&[
+        "3-2-1",
+        "body",
+        "--quantity",
+        "all",
+        "--matrix",
+        "body-to-base",
+    ]);
+    assert!(both.contains("body_to_base [R]ᵀ") && !both.contains("base_to_body [R]"));
+}
+
+#[test]
+fn list_takes_no_other_argument() {
+    refused(
+        &["--list", "--format", "json"],
+        "--list prints the 24 sequences and takes no other argument",
+    );
+    refused(&["--list", "3-2-1", "body"], "takes no other argument");
+}
+
+#[test]
+fn help_gives_the_units() {
+    let help = stdout(&["--help"]);
+    assert!(help.contains("in degrees"), "{help}");
+    assert!(help.contains("radians"), "{help}");
+}
