@@ -1,4 +1,4 @@
-#![doc = include_str!("../../README.md")]
+#![doc = include_str!("../README.md")]
 #![forbid(unsafe_code)]
 #![no_std]
 
@@ -20,8 +20,8 @@ pub mod sequences;
 
 /// The equation map: every numbered equation and worked example of the three
 /// references, with the API item that implements it and runnable examples
-/// (the repository's `REFERENCES.md`).
-#[doc = include_str!("../../REFERENCES.md")]
+/// (`REFERENCES.md` in this crate).
+#[doc = include_str!("../REFERENCES.md")]
 pub mod references {}
 
 pub use dynamic::{ParseSequenceError, Sequence};
@@ -70,7 +70,7 @@ pub use rotation_sequence::RotationSequence;
 ///     pub const FRAME: Frame = Frame::Body;
 ///     pub const SINGULARITY: &'static str = "cos θ2 = 0";
 ///     pub const FORMULAS: &'static str = "…the textbook table…";
-///     pub fn base_to_body<T: RealField + Copy>(&self, angles: &Vector3<T>) -> Matrix3<T> {
+///     pub fn base_to_body<T: SimdRealField + Copy>(&self, angles: &Vector3<T>) -> Matrix3<T> {
 ///         let (s1, c1) = <T as ComplexField>::sin_cos(angles[0]);
 ///         …
 ///         Matrix3::new(t3, t5, t6, …)
