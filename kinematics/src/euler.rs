@@ -22,7 +22,17 @@
 use crate::{Frame, gimbal_lock_threshold};
 use nalgebra::{RealField, UnitQuaternion, Vector3};
 
-/// `x` moved into (−π, π] by a multiple of 2π, for `x` in (−3π, 3π].
+/// `atan2(y, x)` in (−π, π]. atan2 returns −π, the same direction as π,
+/// for `y = −0` and for a negative `y` too small to move the result off −π
+/// (sin(−π) = −1.2e-16 against `x < 0`); this returns π there.
+#[doc(hidden)]
+pub fn atan2_half_open<T: RealField + Copy>(y: T, x: T) -> T {
+    let a = y.atan2(x);
+    if a <= -T::pi() { T::pi() } else { a }
+}
+
+/// `x` moved into (−π, π] by a multiple of 2π, for `x` in (−3π, 3π]: exact
+/// (Sterbenz) for `x` within 2π of the range, so it never lands on −π.
 fn wrap<T: RealField + Copy>(x: T) -> T {
     let (pi, two_pi) = (T::pi(), T::two_pi());
     if x > pi {
@@ -46,7 +56,15 @@ pub fn angles_from_quaternion<T: RealField + Copy>(
         Frame::Body => (a, b, c),
         Frame::Space => (c, b, a),
     };
-    let coords = q.quaternion().coords;
+    // q and −q are one rotation: read the one with w > 0 (or, for w = ±0,
+    // whose first non-zero component is positive), so both give the same
+    // angles to the bit.
+    let raw = q.quaternion().coords;
+    let leading = [raw[3], raw[0], raw[1], raw[2]]
+        .into_iter()
+        .find(|c| *c != T::zero())
+        .unwrap_or(T::one());
+    let coords = if leading < T::zero() { -raw } else { raw };
     let w = coords[3];
     let comp = |axis: usize| coords[axis - 1];
     let two = T::one() + T::one();
@@ -67,9 +85,8 @@ pub fn angles_from_quaternion<T: RealField + Copy>(
     };
     let zero = T::zero();
     let (m_sum, m_diff) = (sum.0.hypot(sum.1), diff.0.hypot(diff.1));
-    // Adding +0 turns −0 into +0, so atan2 returns π rather than −π.
-    let h_sum = (sum.1 + zero).atan2(sum.0);
-    let h_diff = (diff.1 + zero).atan2(diff.0);
+    let h_sum = atan2_half_open(sum.1, sum.0);
+    let h_diff = atan2_half_open(diff.1, diff.0);
     let beta = if symmetric {
         two * m_diff.atan2(m_sum)
     } else {

@@ -84,6 +84,6 @@ pub use kinematics_macros::seq;
 
 #[doc(hidden)]
 pub mod __private {
-    pub use crate::euler::angles_from_quaternion;
+    pub use crate::euler::{angles_from_quaternion, atan2_half_open};
     pub use nalgebra;
 }

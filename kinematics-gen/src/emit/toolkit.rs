@@ -105,19 +105,18 @@ pub fn methods(k: &Kinematics) -> TokenStream {
         #[must_use]
         pub fn angles_from_base_to_body<T>(&self, r: &#na::Matrix3<T>) -> #na::Vector3<T> where #bound {
             let zero = #na::zero::<T>();
-            // Adding +0 turns −0 into +0, so atan2 returns π rather than −π.
-            let y3: T = #y3 + zero;
+            let y3: T = #y3;
             let x3: T = #x3;
             let f = #complex::hypot(y3, x3);
             let (s3, c3, theta3) = if f <= ::kinematics::gimbal_lock_threshold::<T>() {
                 (zero, #na::one::<T>(), zero)
             } else {
-                (y3 / f, x3 / f, #real::atan2(y3, x3))
+                (y3 / f, x3 / f, ::kinematics::__private::atan2_half_open(y3, x3))
             };
             let theta2 = #theta2;
-            let y1: T = #y1 + zero;
+            let y1: T = #y1;
             let x1: T = #x1;
-            #na::Vector3::new(#real::atan2(y1, x1), theta2, theta3)
+            #na::Vector3::new(::kinematics::__private::atan2_half_open(y1, x1), theta2, theta3)
         }
 
         /// The angles of a body-to-base rotation `[R]ᵀ` (the robotics texts' ᴬ_B R):
