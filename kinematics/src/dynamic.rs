@@ -233,6 +233,61 @@ macro_rules! dispatch {
                 match self { $(Sequence::$name => $name.angles_from_quaternion(q)),* }
             }
 
+            /// The angles of `[R]` nearest `previous`; see
+            /// [`RotationSequence::angles_from_base_to_body_near`](crate::RotationSequence::angles_from_base_to_body_near).
+            pub fn angles_from_base_to_body_near<T: RealField + Copy>(
+                self,
+                r: &Matrix3<T>,
+                previous: &Vector3<T>,
+            ) -> Vector3<T> {
+                match self { $(Sequence::$name => $name.angles_from_base_to_body_near(r, previous)),* }
+            }
+
+            /// The angles of a body-to-base rotation nearest `previous`.
+            pub fn angles_from_body_to_base_near<T: RealField + Copy>(
+                self,
+                rotation: &Rotation3<T>,
+                previous: &Vector3<T>,
+            ) -> Vector3<T> {
+                match self { $(Sequence::$name => $name.angles_from_body_to_base_near(rotation, previous)),* }
+            }
+
+            /// The angles of a body-to-base unit quaternion nearest `previous`.
+            pub fn angles_from_quaternion_near<T: RealField + Copy>(
+                self,
+                q: &UnitQuaternion<T>,
+                previous: &Vector3<T>,
+            ) -> Vector3<T> {
+                match self { $(Sequence::$name => $name.angles_from_quaternion_near(q, previous)),* }
+            }
+
+            /// The angles of a series of base-to-body matrices, each nearest the one before.
+            pub fn angles_from_base_to_body_series<T: RealField + Copy>(
+                self,
+                rs: &[Matrix3<T>],
+                start: Option<&Vector3<T>>,
+            ) -> Vec<Vector3<T>> {
+                match self { $(Sequence::$name => $name.angles_from_base_to_body_series(rs, start)),* }
+            }
+
+            /// The angles of a series of body-to-base rotations, each nearest the one before.
+            pub fn angles_from_body_to_base_series<T: RealField + Copy>(
+                self,
+                rotations: &[Rotation3<T>],
+                start: Option<&Vector3<T>>,
+            ) -> Vec<Vector3<T>> {
+                match self { $(Sequence::$name => $name.angles_from_body_to_base_series(rotations, start)),* }
+            }
+
+            /// The angles of a series of body-to-base quaternions, each nearest the one before.
+            pub fn angles_from_quaternion_series<T: RealField + Copy>(
+                self,
+                qs: &[UnitQuaternion<T>],
+                start: Option<&Vector3<T>>,
+            ) -> Vec<Vector3<T>> {
+                match self { $(Sequence::$name => $name.angles_from_quaternion_series(qs, start)),* }
+            }
+
             /// Whether the rate maps are singular at these angles.
             pub fn is_singular<T: RealField + Copy>(self, angles: &Vector3<T>) -> bool {
                 match self { $(Sequence::$name => $name.is_singular(angles)),* }

@@ -8,6 +8,7 @@ extern crate self as kinematics;
 extern crate std;
 
 pub mod batch;
+pub mod continuous;
 mod dynamic;
 mod error;
 mod euler;

@@ -3,6 +3,7 @@
 
 use crate::batch::Lanes;
 use crate::{Frame, NotARotation, Singularity};
+use alloc::vec::Vec;
 use nalgebra::{Isometry3, Matrix3, RealField, Rotation3, SimdRealField, UnitQuaternion, Vector3};
 
 /// A `*_batch` method: the kernel over plain slices, in SIMD lanes.
@@ -263,6 +264,122 @@ pub trait RotationSequence: Copy {
     fn angles_from_quaternion<T>(&self, q: &UnitQuaternion<T>) -> Vector3<T>
     where
         T: RealField + Copy;
+    /// `angles_from_base_to_body`, continued from `previous`: of all the
+    /// triples that give `[R]` (both θ2 branches, every 2π shift of each
+    /// angle, and at or near gimbal lock every split of the determined
+    /// θ1 ± θ3), the one nearest `previous` in the Euclidean norm, not wrapped
+    /// into any range. See [`crate::continuous`] for how near lock the split is
+    /// taken from `previous`.
+    ///
+    /// ```
+    /// use kinematics::{RotationSequence, sequences::Body321, nalgebra::Vector3};
+    /// use std::f64::consts::PI;
+    /// // Yaw past +π: the plain extraction wraps to −π + 0.1, this continues.
+    /// let r = Body321.base_to_body(&Vector3::new(PI + 0.1, 0.2, 0.3));
+    /// let near = Body321.angles_from_base_to_body_near(&r, &Vector3::new(PI, 0.2, 0.3));
+    /// assert!((near - Vector3::new(PI + 0.1, 0.2, 0.3)).norm() < 1e-14);
+    /// ```
+    fn angles_from_base_to_body_near<T>(&self, r: &Matrix3<T>, previous: &Vector3<T>) -> Vector3<T>
+    where
+        T: RealField + Copy,
+    {
+        let primary = self.angles_from_base_to_body(r);
+        crate::continuous::nearest(Self::AXES, Self::FRAME, &primary, previous)
+    }
+    /// `angles_from_body_to_base`, continued from `previous` as
+    /// [`angles_from_base_to_body_near`](Self::angles_from_base_to_body_near)
+    /// continues.
+    fn angles_from_body_to_base_near<T>(
+        &self,
+        rotation: &Rotation3<T>,
+        previous: &Vector3<T>,
+    ) -> Vector3<T>
+    where
+        T: RealField + Copy,
+    {
+        let primary = self.angles_from_body_to_base(rotation);
+        crate::continuous::nearest(Self::AXES, Self::FRAME, &primary, previous)
+    }
+    /// `angles_from_quaternion`, continued from `previous` as
+    /// [`angles_from_base_to_body_near`](Self::angles_from_base_to_body_near)
+    /// continues.
+    ///
+    /// ```
+    /// use kinematics::{RotationSequence, sequences::Body121, nalgebra::Vector3};
+    /// // A wrist passing through θ2 = 0: the plain extraction flips to the
+    /// // other branch (θ2 ≥ 0 always), the continued one goes on to θ2 < 0.
+    /// let q = Body121.quaternion(&Vector3::new(0.3, -0.01, 0.2));
+    /// let near = Body121.angles_from_quaternion_near(&q, &Vector3::new(0.3, 0.0, 0.2));
+    /// assert!((near - Vector3::new(0.3, -0.01, 0.2)).norm() < 1e-12);
+    /// assert!(Body121.angles_from_quaternion(&q)[1] > 0.0);
+    /// ```
+    fn angles_from_quaternion_near<T>(
+        &self,
+        q: &UnitQuaternion<T>,
+        previous: &Vector3<T>,
+    ) -> Vector3<T>
+    where
+        T: RealField + Copy,
+    {
+        let primary = self.angles_from_quaternion(q);
+        crate::continuous::nearest(Self::AXES, Self::FRAME, &primary, previous)
+    }
+    /// The angles of a series of base-to-body matrices, each continued from
+    /// the one before by
+    /// [`angles_from_base_to_body_near`](Self::angles_from_base_to_body_near):
+    /// the first from `start`, or without one the first's plain extraction.
+    fn angles_from_base_to_body_series<T>(
+        &self,
+        rs: &[Matrix3<T>],
+        start: Option<&Vector3<T>>,
+    ) -> Vec<Vector3<T>>
+    where
+        T: RealField + Copy,
+    {
+        crate::continuous::series(Self::AXES, Self::FRAME, rs, start, |r| {
+            self.angles_from_base_to_body(r)
+        })
+    }
+    /// The angles of a series of body-to-base rotations, each continued from
+    /// the one before, as
+    /// [`angles_from_base_to_body_series`](Self::angles_from_base_to_body_series).
+    fn angles_from_body_to_base_series<T>(
+        &self,
+        rotations: &[Rotation3<T>],
+        start: Option<&Vector3<T>>,
+    ) -> Vec<Vector3<T>>
+    where
+        T: RealField + Copy,
+    {
+        crate::continuous::series(Self::AXES, Self::FRAME, rotations, start, |r| {
+            self.angles_from_body_to_base(r)
+        })
+    }
+    /// The angles of a series of body-to-base quaternions, each continued
+    /// from the one before, as
+    /// [`angles_from_base_to_body_series`](Self::angles_from_base_to_body_series).
+    ///
+    /// ```
+    /// use kinematics::{RotationSequence, sequences::Body321, nalgebra::Vector3};
+    /// // Yaw turning steadily through three full turns comes back unwrapped.
+    /// let qs: Vec<_> = (0..=300)
+    ///     .map(|k| Body321.quaternion(&Vector3::new(0.02 * std::f64::consts::PI * k as f64, 0.1, 0.0)))
+    ///     .collect();
+    /// let angles = Body321.angles_from_quaternion_series(&qs, None);
+    /// assert!((angles[300][0] - 6.0 * std::f64::consts::PI).abs() < 1e-12);
+    /// ```
+    fn angles_from_quaternion_series<T>(
+        &self,
+        qs: &[UnitQuaternion<T>],
+        start: Option<&Vector3<T>>,
+    ) -> Vec<Vector3<T>>
+    where
+        T: RealField + Copy,
+    {
+        crate::continuous::series(Self::AXES, Self::FRAME, qs, start, |q| {
+            self.angles_from_quaternion(q)
+        })
+    }
     /// Whether the rate maps are singular at these angles: |cos θ2| (or
     /// |sin θ2|) below [`crate::singularity_threshold`], the test the rate maps
     /// apply.
