@@ -1,0 +1,223 @@
+//! Error-controlled attitude propagation, against exact solutions: a
+//! constant ω along body axes turns the body-to-base quaternion as
+//! `q(t) = q0 ⊗ exp(ω t / 2)`, and along base axes as `exp(ω t / 2) ⊗ q0`.
+//! The near-lock case of the report (body 3-2-1 passing within |cos θ2| =
+//! 0.052 of lock, where fixed steps returned `Ok` 8.4e-3 rad off), a path
+//! that runs into the singularity, and the quaternion path read as
+//! continuous angles.
+
+use kinematics::nalgebra::{UnitQuaternion, Vector3};
+use kinematics::propagate::{self, Along, Reason, Tolerance};
+use kinematics::{RotationSequence, Sequence, sequences::Body321};
+
+fn exact(
+    q0: &UnitQuaternion<f64>,
+    omega: &Vector3<f64>,
+    along: Along,
+    t: f64,
+) -> UnitQuaternion<f64> {
+    let turn = UnitQuaternion::from_scaled_axis(omega * t);
+    match along {
+        Along::Body => q0 * turn,
+        Along::Base => turn * q0,
+    }
+}
+
+/// The report's case: from (0, 0, −3°) with ω_body = (0, 1, 0) rad/s for 2 s.
+#[test]
+fn near_lock_the_adaptive_angles_meet_their_tolerance() {
+    let start = Vector3::new(0.0, 0.0, -3f64.to_radians());
+    let omega = Vector3::new(0.0, 1.0, 0.0);
+    let q0 = Body321.quaternion(&start);
+    let tolerance = Tolerance::new(1e-10, 1e-10);
+    // The angle path at 2001 samples, each propagated from the one before,
+    // against the exact quaternion path read with the continuous extraction.
+    let samples = 2000;
+    let mut angles = start;
+    let mut previous = start;
+    let mut closest: f64 = 1.0;
+    for k in 1..=samples {
+        let (a, b) = (
+            (k - 1) as f64 * 2.0 / samples as f64,
+            k as f64 * 2.0 / samples as f64,
+        );
+        angles = propagate::angles_adaptive(
+            &Body321,
+            &angles,
+            |_t| omega,
+            Along::Body,
+            a,
+            b,
+            &tolerance,
+        )
+        .unwrap_or_else(|e| panic!("{e}"));
+        let from_quaternion =
+            Body321.angles_from_quaternion_near(&exact(&q0, &omega, Along::Body, b), &previous);
+        assert!(
+            (from_quaternion - angles).norm() < 1e-8,
+            "t = {b}: {from_quaternion:?} vs {angles:?}"
+        );
+        assert!(
+            (from_quaternion - previous).norm() < 0.05,
+            "t = {b}: a jump"
+        );
+        previous = from_quaternion;
+        closest = closest.min(angles[1].cos().abs());
+    }
+    assert!(
+        (0.05..0.055).contains(&closest),
+        "passes within {closest} of lock"
+    );
+    // In one call, and against the adaptive quaternion propagation.
+    let end = propagate::angles_adaptive(
+        &Body321,
+        &start,
+        |_t| omega,
+        Along::Body,
+        0.0,
+        2.0,
+        &tolerance,
+    )
+    .unwrap();
+    let q = propagate::quaternion_adaptive(
+        &q0,
+        |_t| omega,
+        Along::Body,
+        0.0,
+        2.0,
+        &Tolerance::new(1e-12, 1e-12),
+    )
+    .unwrap();
+    assert!(q.angle_to(&exact(&q0, &omega, Along::Body, 2.0)) < 1e-11);
+    assert!(
+        (Body321.angles_from_quaternion_near(&q, &end) - end).norm() < 1e-8,
+        "{end:?}"
+    );
+    // The fixed-step form with 20 steps is the silent error the report found.
+    let coarse =
+        propagate::angles(&Body321, &start, |_t| omega, Along::Body, 0.0, 2.0, 20).unwrap();
+    assert!((coarse - end).norm() > 1e-3);
+}
+
+/// The report's case with the roll offset φ shrunk: the nose then passes
+/// within about sin φ of the vertical, where θ1 and θ3 swing by π at a rate
+/// near 1/sin φ. Down to φ = 1e-6 the adaptive angles follow the exact path.
+/// A path that ends on lock, or starts there, reaches the rate maps'
+/// singularity threshold and the propagation ends with the time. At
+/// φ = 1e-10 the swing lasts about 1e-10 s and the steps pass over it: the
+/// angles come out on the other branch, which rebuilds the attitude within
+/// the tolerance (the exact path through lock, φ = 0, does the same).
+#[test]
+fn a_path_into_the_singularity_ends_with_its_time() {
+    let omega = Vector3::new(0.0, 1.0, 0.0);
+    let tolerance = Tolerance::new(1e-10, 1e-10);
+    let run = |start: &Vector3<f64>, t0: f64, t1: f64| {
+        propagate::angles_adaptive(&Body321, start, |_t| omega, Along::Body, t0, t1, &tolerance)
+    };
+    for phi in [1e-3, 1e-6, 1e-10, 0.0] {
+        let start = Vector3::new(0.0, 0.0, -phi);
+        let end = run(&start, 0.0, 2.0).unwrap_or_else(|e| panic!("φ = {phi}: {e}"));
+        let q = exact(&Body321.quaternion(&start), &omega, Along::Body, 2.0);
+        assert!(
+            Body321.quaternion(&end).angle_to(&q) < 1e-9,
+            "φ = {phi}: {end:?}"
+        );
+        let back = Body321.angles_from_quaternion_near(&q, &end);
+        assert!((back - end).norm() < 1e-7, "φ = {phi}: {end:?} vs {back:?}");
+    }
+    let half_pi = std::f64::consts::FRAC_PI_2;
+    for (start, t1, at) in [
+        (Vector3::zeros(), half_pi, half_pi),
+        (Vector3::new(0.3, half_pi, 0.2), 1.0, 0.0),
+    ] {
+        let err = run(&start, 0.0, t1).unwrap_err();
+        assert!((err.time() - at).abs() < 1e-6, "{err}");
+        let Reason::Singular(singularity) = err.reason() else {
+            panic!("{err}")
+        };
+        assert_eq!(singularity.condition(), "cos θ2 = 0");
+        assert!(
+            err.to_string().starts_with("propagation stopped at t = "),
+            "{err}"
+        );
+    }
+}
+
+/// Every sequence, both frames of ω, a time-varying ω: the adaptive angles
+/// agree with the adaptive quaternion to the tolerance's order, away from lock.
+#[test]
+fn adaptive_angles_and_quaternions_agree_for_every_sequence() {
+    let omega = |t: f64| Vector3::new(0.3 * (2.0 * t).sin(), 0.2, -0.25 * t.cos());
+    for s in Sequence::ALL {
+        let middle = if s.axes()[0] == s.axes()[2] { 1.2 } else { 0.3 };
+        let start = Vector3::new(0.5, middle, -0.7);
+        for along in [Along::Body, Along::Base] {
+            let tolerance = Tolerance::new(1e-11, 1e-11);
+            let angles =
+                propagate::angles_adaptive(&s, &start, omega, along, 0.0, 1.5, &tolerance).unwrap();
+            let q = propagate::quaternion_adaptive(
+                &s.quaternion(&start),
+                omega,
+                along,
+                0.0,
+                1.5,
+                &tolerance,
+            )
+            .unwrap();
+            let back = s.angles_from_quaternion_near(&q, &angles);
+            assert!(
+                (back - angles).norm() < 1e-8,
+                "{s} {along:?}: {angles:?} vs {back:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn bad_omega_is_an_error_not_a_hang() {
+    let tolerance = Tolerance::new(1e-10, 1e-10);
+    let nan = |_t: f64| Vector3::new(f64::NAN, 0.0, 0.0);
+    let err = propagate::angles_adaptive(
+        &Body321,
+        &Vector3::zeros(),
+        nan,
+        Along::Body,
+        0.0,
+        1.0,
+        &tolerance,
+    )
+    .unwrap_err();
+    assert_eq!(err.reason(), &Reason::NotFinite);
+    let err = propagate::quaternion_adaptive(
+        &UnitQuaternion::identity(),
+        nan,
+        Along::Body,
+        0.0,
+        1.0,
+        &tolerance,
+    )
+    .unwrap_err();
+    assert_eq!(err.reason(), &Reason::NotFinite);
+    let few = Tolerance {
+        max_steps: 3,
+        ..tolerance
+    };
+    let fast = |_t: f64| Vector3::new(50.0, 0.0, 0.0);
+    let err = propagate::quaternion_adaptive(
+        &UnitQuaternion::identity(),
+        fast,
+        Along::Body,
+        0.0,
+        10.0,
+        &few,
+    )
+    .unwrap_err();
+    assert_eq!(err.reason(), &Reason::TooManySteps);
+    assert!(err.time() < 10.0);
+    // An empty interval returns the start.
+    let q = UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3);
+    assert_eq!(
+        propagate::quaternion_adaptive(&q, fast, Along::Body, 1.0, 1.0, &tolerance).unwrap(),
+        q
+    );
+}
