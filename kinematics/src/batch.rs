@@ -36,7 +36,10 @@
 //! assert!((m[(0, 2)].0.to_array()[5] + 0.2f32.sin()).abs() < 1e-6);
 //! ```
 
-use nalgebra::{Matrix3, RealField, Rotation3, SMatrix, SimdRealField, UnitQuaternion, Vector3};
+use nalgebra::{
+    Matrix3, RealField, Rotation3, SMatrix, SimdPartialOrd, SimdRealField, SimdValue,
+    UnitQuaternion, Vector3,
+};
 pub use simba::simd::{WideF32x8, WideF64x4};
 
 use crate::{Singularity, singularity_threshold};
@@ -52,10 +55,14 @@ pub trait Lanes: RealField + Copy {
     fn gather(f: impl FnMut(usize) -> Self) -> Self::Simd;
     /// Calls `f(i, lane i)` for every lane of `v`, unpacking it once.
     fn spread(v: Self::Simd, f: impl FnMut(usize, Self));
+    /// `atan2(y, x)` of each lane, with the `wide` crate's vectorised
+    /// rational approximation (after Agner Fog's vector class library) rather
+    /// than one libm call per lane; `tests/tests/batch.rs` bounds its error.
+    fn lanes_atan2(y: Self::Simd, x: Self::Simd) -> Self::Simd;
 }
 
 macro_rules! lanes {
-    ($t:ty, $simd:ty, $n:literal) => {
+    ($t:ty, $simd:ident, $n:literal) => {
         impl Lanes for $t {
             type Simd = $simd;
             const LANES: usize = $n;
@@ -70,8 +77,51 @@ macro_rules! lanes {
                     f(i, x);
                 }
             }
+            #[inline]
+            fn lanes_atan2(y: $simd, x: $simd) -> $simd {
+                $simd(y.0.atan2(x.0))
+            }
         }
     };
+}
+
+/// `atan2(y, x)` of each lane in (−π, π]: [`Lanes::lanes_atan2`] with −π turned
+/// into π, as the scalar extraction does.
+#[doc(hidden)]
+#[inline]
+pub fn atan2_half_open<T: Lanes>(y: T::Simd, x: T::Simd) -> T::Simd {
+    let a = T::lanes_atan2(y, x);
+    let pi = T::Simd::splat(T::pi());
+    a.select(a.simd_gt(-pi), pi)
+}
+
+/// An input whose lane form is gathered element by element.
+pub(crate) trait Gather: Sized + Copy {
+    /// The scalar type of the lanes.
+    type Scalar: Lanes;
+    /// The same input over lanes.
+    type Simd;
+    /// The lane value whose lane `i` is `xs[i]`, for `xs.len()` = `LANES`.
+    fn gather(xs: &[Self]) -> Self::Simd;
+}
+
+/// Vectors and matrices alike, entry by entry.
+impl<T: Lanes, const R: usize, const C: usize> Gather for SMatrix<T, R, C> {
+    type Scalar = T;
+    type Simd = SMatrix<T::Simd, R, C>;
+    #[inline]
+    fn gather(xs: &[Self]) -> Self::Simd {
+        SMatrix::from_fn(|i, j| T::gather(|l| xs[l][(i, j)]))
+    }
+}
+
+impl<T: Lanes> Gather for Rotation3<T> {
+    type Scalar = T;
+    type Simd = Rotation3<T::Simd>;
+    #[inline]
+    fn gather(xs: &[Self]) -> Self::Simd {
+        Rotation3::from_matrix_unchecked(Matrix3::from_fn(|i, j| T::gather(|l| xs[l][(i, j)])))
+    }
 }
 
 lanes!(f32, WideF32x8, 8);
@@ -130,22 +180,13 @@ impl<T: Lanes> Scatter<T> for [Matrix3<T>; 3] {
 
 /// The lanes of the `LANES` elements from `start` of each input.
 #[inline]
-fn gather<T: Lanes, const K: usize>(
-    inputs: &[&[Vector3<T>]; K],
-    start: usize,
-) -> [Vector3<T::Simd>; K] {
-    core::array::from_fn(|k| {
-        let xs = &inputs[k][start..start + <T as Lanes>::LANES];
-        Vector3::new(
-            T::gather(|l| xs[l][0]),
-            T::gather(|l| xs[l][1]),
-            T::gather(|l| xs[l][2]),
-        )
-    })
+fn gather<I: Gather, const K: usize>(inputs: &[&[I]; K], start: usize) -> [I::Simd; K] {
+    let n = <I::Scalar as Lanes>::LANES;
+    core::array::from_fn(|k| I::gather(&inputs[k][start..start + n]))
 }
 
 /// Panics unless every input slice has `n` elements.
-fn check_lengths<T, const K: usize>(inputs: &[&[Vector3<T>]; K], n: usize) {
+fn check_lengths<I, const K: usize>(inputs: &[&[I]; K], n: usize) {
     for input in inputs {
         assert_eq!(
             input.len(),
@@ -161,17 +202,17 @@ fn check_lengths<T, const K: usize>(inputs: &[&[Vector3<T>]; K], n: usize) {
 /// # Panics
 /// If an input slice and `out` differ in length.
 #[inline]
-pub(crate) fn run<T, O, const K: usize>(
-    inputs: [&[Vector3<T>]; K],
+pub(crate) fn run<I, O, const K: usize>(
+    inputs: [&[I]; K],
     out: &mut [O],
-    simd: impl Fn(&[Vector3<T::Simd>; K]) -> O::Simd,
-    scalar: impl Fn(&[Vector3<T>; K]) -> O,
+    simd: impl Fn(&[I::Simd; K]) -> O::Simd,
+    scalar: impl Fn(&[I; K]) -> O,
 ) where
-    T: Lanes,
-    O: Scatter<T>,
+    I: Gather,
+    O: Scatter<I::Scalar>,
 {
     check_lengths(&inputs, out.len());
-    let n = <T as Lanes>::LANES;
+    let n = <I::Scalar as Lanes>::LANES;
     let full = out.len() / n * n;
     for (c, chunk) in out[..full].chunks_exact_mut(n).enumerate() {
         O::scatter(&simd(&gather(&inputs, c * n)), chunk);

@@ -288,6 +288,22 @@ macro_rules! dispatch {
                 match self { $(Sequence::$name => $name.angles_from_quaternion_series(qs, start)),* }
             }
 
+            /// The angles of every base-to-body matrix, in SIMD lanes.
+            ///
+            /// # Panics
+            /// If `rs` and `out` differ in length.
+            pub fn angles_from_base_to_body_batch<T: Lanes>(self, rs: &[Matrix3<T>], out: &mut [Vector3<T>]) {
+                match self { $(Sequence::$name => $name.angles_from_base_to_body_batch(rs, out)),* }
+            }
+
+            /// The angles of every body-to-base rotation, in SIMD lanes.
+            ///
+            /// # Panics
+            /// If `rotations` and `out` differ in length.
+            pub fn angles_from_body_to_base_batch<T: Lanes>(self, rotations: &[Rotation3<T>], out: &mut [Vector3<T>]) {
+                match self { $(Sequence::$name => $name.angles_from_body_to_base_batch(rotations, out)),* }
+            }
+
             /// Whether the rate maps are singular at these angles.
             pub fn is_singular<T: RealField + Copy>(self, angles: &Vector3<T>) -> bool {
                 match self { $(Sequence::$name => $name.is_singular(angles)),* }

@@ -264,6 +264,50 @@ pub trait RotationSequence: Copy {
     fn angles_from_quaternion<T>(&self, q: &UnitQuaternion<T>) -> Vector3<T>
     where
         T: RealField + Copy;
+    /// [`angles_from_base_to_body`](Self::angles_from_base_to_body) on SIMD
+    /// lanes: eight (`f32`) or four (`f64`) matrices at once, branch-free.
+    fn angles_from_base_to_body_lanes<T: Lanes>(&self, r: &Matrix3<T::Simd>) -> Vector3<T::Simd>;
+    /// [`angles_from_base_to_body`](Self::angles_from_base_to_body) of every
+    /// matrix, in SIMD lanes (`atan2` and the square root on lanes); within a
+    /// few ULPs of the scalar method, with the same ranges.
+    ///
+    /// ```
+    /// use kinematics::{RotationSequence, sequences::Body321, nalgebra::{Matrix3, Vector3}};
+    /// let angles: Vec<Vector3<f64>> = (0..10).map(|i| Vector3::new(0.3 * i as f64 - 1.0, 0.2, -0.3)).collect();
+    /// let rs: Vec<Matrix3<f64>> = angles.iter().map(|a| Body321.base_to_body(a)).collect();
+    /// let mut out = vec![Vector3::zeros(); rs.len()];
+    /// Body321.angles_from_base_to_body_batch(&rs, &mut out);
+    /// assert!(out.iter().zip(&angles).all(|(o, a)| (o - a).norm() < 1e-14));
+    /// ```
+    ///
+    /// # Panics
+    /// If `rs` and `out` differ in length.
+    fn angles_from_base_to_body_batch<T: Lanes>(&self, rs: &[Matrix3<T>], out: &mut [Vector3<T>]) {
+        crate::batch::run(
+            [rs],
+            out,
+            |[r]| self.angles_from_base_to_body_lanes::<T>(r),
+            |[r]| self.angles_from_base_to_body(r),
+        );
+    }
+    /// [`angles_from_body_to_base`](Self::angles_from_body_to_base) of every
+    /// rotation, in SIMD lanes, as
+    /// [`angles_from_base_to_body_batch`](Self::angles_from_base_to_body_batch).
+    ///
+    /// # Panics
+    /// If `rotations` and `out` differ in length.
+    fn angles_from_body_to_base_batch<T: Lanes>(
+        &self,
+        rotations: &[Rotation3<T>],
+        out: &mut [Vector3<T>],
+    ) {
+        crate::batch::run(
+            [rotations],
+            out,
+            |[r]| self.angles_from_base_to_body_lanes::<T>(&r.matrix().transpose()),
+            |[r]| self.angles_from_body_to_base(r),
+        );
+    }
     /// `angles_from_base_to_body`, continued from `previous`: of all the
     /// triples that give `[R]` (both θ2 branches, every 2π shift of each
     /// angle, and at or near gimbal lock every split of the determined

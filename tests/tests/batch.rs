@@ -312,3 +312,71 @@ fn the_runtime_sequence_runs_the_same_batches() {
         }
     }
 }
+
+/// Batched extraction on lanes (`wide`'s atan2, the lock case per lane)
+/// against the scalar extraction, for all 24 sequences in f32 and f64:
+/// random rotations and the boundary ones (angles of ±π, ±π/2, 0, gimbal
+/// lock), the documented ranges exactly, and within 4 ULPs of π.
+#[test]
+fn batched_extraction_matches_the_scalar_one() {
+    fn one<T: Lanes>(s: kinematics::Sequence, eps: T) -> T {
+        let pi = T::pi();
+        let values = [
+            -pi,
+            -T::frac_pi_2(),
+            -T::zero(),
+            T::zero(),
+            T::frac_pi_2(),
+            pi,
+        ];
+        let mut angles = inputs::<T>(8 * 40 + 3, 3.1, 11);
+        for x in values {
+            for y in values {
+                angles.push(Vector3::new(x, y, pi - x));
+                angles.push(Vector3::new(y, x, nalgebra_convert(0.3)));
+            }
+        }
+        let rs: Vec<Matrix3<T>> = angles.iter().map(|a| s.base_to_body(a)).collect();
+        let rotations: Vec<Rotation3<T>> = angles.iter().map(|a| s.body_to_base(a)).collect();
+        let mut from_r = vec![Vector3::zeros(); rs.len()];
+        let mut from_rotation = vec![Vector3::zeros(); rs.len()];
+        s.angles_from_base_to_body_batch(&rs, &mut from_r);
+        s.angles_from_body_to_base_batch(&rotations, &mut from_rotation);
+        let symmetric = s.axes()[0] == s.axes()[2];
+        let mut worst = T::zero();
+        for i in 0..rs.len() {
+            let scalar = s.angles_from_base_to_body(&rs[i]);
+            for got in [from_r[i], from_rotation[i]] {
+                assert!(
+                    got[0] > -pi && got[0] <= pi && got[2] > -pi && got[2] <= pi,
+                    "{s} {got:?}"
+                );
+                let middle = if symmetric {
+                    got[1] >= T::zero() && got[1] <= pi
+                } else {
+                    got[1].abs() <= T::frac_pi_2()
+                };
+                assert!(middle, "{s} {got:?}");
+                // Compare on the circle: π and −π + δ are neighbours.
+                for k in 0..3 {
+                    let d = (got[k] - scalar[k]).abs();
+                    let d = d.min(T::two_pi() - d);
+                    worst = worst.max(d / (pi * eps));
+                }
+                let rebuilt = s.base_to_body(&got) - rs[i];
+                assert!(
+                    rebuilt.abs().max() <= nalgebra_convert::<T>(16.0) * eps,
+                    "{s} {got:?}"
+                );
+            }
+        }
+        worst
+    }
+    let (mut w32, mut w64) = (0.0f32, 0.0f64);
+    for s in kinematics::Sequence::ALL {
+        w32 = w32.max(one(s, f32::EPSILON));
+        w64 = w64.max(one(s, f64::EPSILON));
+    }
+    println!("batched extraction vs scalar: f32 {w32:.2}, f64 {w64:.2} ULPs of π");
+    assert!(w32 <= 4.0 && w64 <= 4.0, "f32 {w32}, f64 {w64}");
+}

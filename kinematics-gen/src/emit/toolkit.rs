@@ -70,6 +70,11 @@ pub fn methods(k: &Kinematics) -> TokenStream {
     } else {
         quote!(#real::atan2(#middle, f))
     };
+    let theta2_lanes = if k.sequence.is_symmetric() {
+        quote!(<T as ::kinematics::batch::Lanes>::lanes_atan2(f, #middle))
+    } else {
+        quote!(<T as ::kinematics::batch::Lanes>::lanes_atan2(#middle, f))
+    };
     let [y1, x1] = [&recipe.first[0], &recipe.first[1]].map(|t| combination(t));
     let factor = if k.sequence.is_symmetric() {
         Var::Sin(1)
@@ -117,6 +122,40 @@ pub fn methods(k: &Kinematics) -> TokenStream {
             let y1: T = #y1;
             let x1: T = #x1;
             #na::Vector3::new(::kinematics::__private::atan2_half_open(y1, x1), theta2, theta3)
+        }
+
+        /// `angles_from_base_to_body` on SIMD lanes (`T::Simd` is `WideF64x4` for
+        /// `f64`, `WideF32x8` for `f32`), for `angles_from_base_to_body_batch`: the same
+        /// recipe with `atan2` and the square root on lanes, and the gimbal-lock case
+        /// chosen lane by lane instead of by a branch. The same ranges; within a few
+        /// ULPs of the scalar method (`wide`'s `atan2` is not libm's).
+        #[must_use]
+        pub fn angles_from_base_to_body_lanes<T: ::kinematics::batch::Lanes>(
+            &self,
+            r: &#na::Matrix3<T::Simd>,
+        ) -> #na::Vector3<T::Simd> {
+            let splat = <T::Simd as #na::SimdValue>::splat;
+            let (zero, one) = (splat(#na::zero::<T>()), splat(#na::one::<T>()));
+            let y3: T::Simd = #y3;
+            let x3: T::Simd = #x3;
+            // The entries of a rotation are at most 1: no overflow without hypot.
+            let f = <T::Simd as #na::SimdComplexField>::simd_sqrt(y3 * y3 + x3 * x3);
+            let locked = <T::Simd as #na::SimdPartialOrd>::simd_le(
+                f,
+                splat(::kinematics::gimbal_lock_threshold::<T>()),
+            );
+            let divisor = <T::Simd as #na::SimdValue>::select(one, locked, f);
+            let s3 = <T::Simd as #na::SimdValue>::select(zero, locked, y3 / divisor);
+            let c3 = <T::Simd as #na::SimdValue>::select(one, locked, x3 / divisor);
+            let theta3 = <T::Simd as #na::SimdValue>::select(
+                zero,
+                locked,
+                ::kinematics::batch::atan2_half_open::<T>(y3, x3),
+            );
+            let theta2 = #theta2_lanes;
+            let y1: T::Simd = #y1;
+            let x1: T::Simd = #x1;
+            #na::Vector3::new(::kinematics::batch::atan2_half_open::<T>(y1, x1), theta2, theta3)
         }
 
         /// The angles of a body-to-base rotation `[R]ᵀ` (the robotics texts' ᴬ_B R):
@@ -180,6 +219,13 @@ pub fn forwards() -> TokenStream {
         #[inline]
         fn angles_from_base_to_body<T>(&self, r: &#na::Matrix3<T>) -> #na::Vector3<T> where #bound {
             Self::angles_from_base_to_body(self, r)
+        }
+        #[inline]
+        fn angles_from_base_to_body_lanes<T: ::kinematics::batch::Lanes>(
+            &self,
+            r: &#na::Matrix3<T::Simd>,
+        ) -> #na::Vector3<T::Simd> {
+            Self::angles_from_base_to_body_lanes::<T>(self, r)
         }
         #[inline]
         fn angles_from_body_to_base<T>(&self, rotation: &#na::Rotation3<T>) -> #na::Vector3<T> where #bound {
