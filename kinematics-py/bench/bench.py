@@ -1,0 +1,112 @@
+"""Times the package against SciPy and a NumPy closed form, in one run.
+
+    python bench/bench.py            # 10^3 and 10^6 orientations, body 3-2-1
+
+For each size: ns per orientation, best of several repeats, for
+SciPy's ``Rotation.from_euler(...).as_matrix()``, ``as_euler``, ``as_quat``,
+the body 3-2-1 matrix written with NumPy array operations, and this
+package's ``body_to_base``, ``angles_from_body_to_base`` and ``quaternion``
+(float64), on all threads and on one (``KINEMATICS_THREADS=1``), then the
+speed-ups. The threshold row times sizes around ``PARALLEL_ROWS`` with one
+thread and with all, to show where splitting pays.
+"""
+
+import os
+import platform
+import time
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+import kinematics
+from kinematics import _kinematics
+
+S = kinematics.Sequence("3-2-1 body")
+
+
+def best(f, n, repeats):
+    times = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        f()
+        times.append(time.perf_counter() - t)
+    return min(times) / n * 1e9
+
+
+def numpy_matrix(a):
+    s1, s2, s3 = np.sin(a[:, 0]), np.sin(a[:, 1]), np.sin(a[:, 2])
+    c1, c2, c3 = np.cos(a[:, 0]), np.cos(a[:, 1]), np.cos(a[:, 2])
+    m = np.empty((len(a), 3, 3))
+    m[:, 0, 0] = c1 * c2
+    m[:, 0, 1] = c1 * s2 * s3 - s1 * c3
+    m[:, 0, 2] = c1 * s2 * c3 + s1 * s3
+    m[:, 1, 0] = s1 * c2
+    m[:, 1, 1] = s1 * s2 * s3 + c1 * c3
+    m[:, 1, 2] = s1 * s2 * c3 - c1 * s3
+    m[:, 2, 0] = -s2
+    m[:, 2, 1] = c2 * s3
+    m[:, 2, 2] = c2 * c3
+    return m
+
+
+def threads(count):
+    if count is None:
+        os.environ.pop("KINEMATICS_THREADS", None)
+    else:
+        os.environ["KINEMATICS_THREADS"] = str(count)
+
+
+def main():
+    print(f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores, numpy {np.__version__}")
+    rng = np.random.default_rng(1)
+    for n in (1_000, 1_000_000):
+        repeats = 20 if n <= 1_000 else 5
+        a = rng.uniform(-np.pi, np.pi, (n, 3))
+        a[:, 1] /= 2
+        r = Rotation.from_euler("ZYX", a)
+        m = r.as_matrix()
+        assert np.allclose(S.body_to_base(a), m, atol=1e-12)
+        rows = {
+            "scipy from_euler + as_matrix": best(lambda: Rotation.from_euler("ZYX", a).as_matrix(), n, repeats),
+            "scipy from_matrix + as_euler": best(lambda: Rotation.from_matrix(m).as_euler("ZYX"), n, repeats),
+            "scipy as_euler (rotation given)": best(lambda: r.as_euler("ZYX"), n, repeats),
+            "scipy from_euler + as_quat": best(lambda: Rotation.from_euler("ZYX", a).as_quat(), n, repeats),
+            "numpy closed form (matrix)": best(lambda: numpy_matrix(a), n, repeats),
+        }
+        for label, count in (("", None), (", 1 thread", 1)):
+            threads(count)
+            rows[f"kinematics body_to_base{label}"] = best(lambda: S.body_to_base(a), n, repeats)
+            rows[f"kinematics angles_from_body_to_base{label}"] = best(lambda: S.angles_from_body_to_base(m), n, repeats)
+            rows[f"kinematics quaternion{label}"] = best(lambda: S.quaternion(a), n, repeats)
+        threads(None)
+        print(f"\n{n} orientations, ns each")
+        for k, v in rows.items():
+            print(f"  {k:<46} {v:9.1f}")
+        print("  speed-ups:")
+        print(f"    body_to_base vs from_euler+as_matrix      {rows['scipy from_euler + as_matrix'] / rows['kinematics body_to_base']:7.1f}x")
+        print(f"    body_to_base vs numpy closed form         {rows['numpy closed form (matrix)'] / rows['kinematics body_to_base']:7.1f}x")
+        print(f"    angles_from_body_to_base vs as_euler      {rows['scipy as_euler (rotation given)'] / rows['kinematics angles_from_body_to_base']:7.1f}x")
+        print(f"    angles_from_body_to_base vs from_matrix+as_euler {rows['scipy from_matrix + as_euler'] / rows['kinematics angles_from_body_to_base']:7.1f}x")
+        print(f"    quaternion vs from_euler+as_quat          {rows['scipy from_euler + as_quat'] / rows['kinematics quaternion']:7.1f}x")
+    print(f"\nsplitting over threads (PARALLEL_ROWS = {_kinematics.PARALLEL_ROWS}), ns each: rows, 1 thread, split")
+    for n in (1_000, 4_000, 8_000, 16_000, 32_000, 128_000):
+        a = rng.uniform(-1, 1, (n, 3))
+        m = S.body_to_base(a)
+        os.environ["KINEMATICS_PARALLEL_ROWS"] = "0"
+        threads(1)
+        one = best(lambda: S.angles_from_body_to_base(m), n, 50)
+        threads(None)
+        split = best(lambda: S.angles_from_body_to_base(m), n, 50)
+        del os.environ["KINEMATICS_PARALLEL_ROWS"]
+        print(f"  angles_from_body_to_base {n:>7} {one:8.1f} {split:8.1f}")
+        threads(1)
+        one = best(lambda: S.body_to_base(a), n, 50)
+        threads(None)
+        os.environ["KINEMATICS_PARALLEL_ROWS"] = "0"
+        split = best(lambda: S.body_to_base(a), n, 50)
+        del os.environ["KINEMATICS_PARALLEL_ROWS"]
+        print(f"  body_to_base             {n:>7} {one:8.1f} {split:8.1f}")
+
+
+if __name__ == "__main__":
+    main()
