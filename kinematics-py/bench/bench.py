@@ -6,8 +6,9 @@ For each size: ns per orientation, best of several repeats, for
 SciPy's ``Rotation.from_euler(...).as_matrix()``, ``as_euler``, ``as_quat``,
 the body 3-2-1 matrix written with NumPy array operations, and this
 package's ``body_to_base``, ``angles_from_body_to_base`` and ``quaternion``
-(float64), on all threads and on one (``KINEMATICS_THREADS=1``), then the
-speed-ups. The threshold row times sizes around ``PARALLEL_ROWS`` with one
+(float64), each allocating its result or writing into a preallocated
+``out=``, on all threads and on one (``KINEMATICS_THREADS=1``); the cost of a
+new array alone; then the speed-ups. The threshold row times sizes around ``PARALLEL_ROWS`` with one
 thread and with all, to show where splitting pays.
 """
 
@@ -73,19 +74,27 @@ def main():
             "scipy from_euler + as_quat": best(lambda: Rotation.from_euler("ZYX", a).as_quat(), n, repeats),
             "numpy closed form (matrix)": best(lambda: numpy_matrix(a), n, repeats),
         }
+        out_m, out_v = np.empty((n, 3, 3)), np.empty((n, 3))
         for label, count in (("", None), (", 1 thread", 1)):
             threads(count)
             rows[f"kinematics body_to_base{label}"] = best(lambda: S.body_to_base(a), n, repeats)
+            rows[f"kinematics body_to_base, out={label}"] = best(lambda: S.body_to_base(a, out=out_m), n, repeats)
             rows[f"kinematics angles_from_body_to_base{label}"] = best(lambda: S.angles_from_body_to_base(m), n, repeats)
+            rows[f"kinematics angles_from_body_to_base, out={label}"] = best(
+                lambda: S.angles_from_body_to_base(m, out=out_v), n, repeats
+            )
             rows[f"kinematics quaternion{label}"] = best(lambda: S.quaternion(a), n, repeats)
         threads(None)
+        rows["numpy: a new (n, 3, 3) array, filled"] = best(lambda: np.empty((n, 3, 3)).fill(0.0), n, repeats)
         print(f"\n{n} orientations, ns each")
         for k, v in rows.items():
             print(f"  {k:<46} {v:9.1f}")
         print("  speed-ups:")
         print(f"    body_to_base vs from_euler+as_matrix      {rows['scipy from_euler + as_matrix'] / rows['kinematics body_to_base']:7.1f}x")
+        print(f"    body_to_base, out= vs from_euler+as_matrix {rows['scipy from_euler + as_matrix'] / rows['kinematics body_to_base, out=']:7.1f}x")
         print(f"    body_to_base vs numpy closed form         {rows['numpy closed form (matrix)'] / rows['kinematics body_to_base']:7.1f}x")
         print(f"    angles_from_body_to_base vs as_euler      {rows['scipy as_euler (rotation given)'] / rows['kinematics angles_from_body_to_base']:7.1f}x")
+        print(f"    angles_from_body_to_base, out= vs as_euler {rows['scipy as_euler (rotation given)'] / rows['kinematics angles_from_body_to_base, out=']:7.1f}x")
         print(f"    angles_from_body_to_base vs from_matrix+as_euler {rows['scipy from_matrix + as_euler'] / rows['kinematics angles_from_body_to_base']:7.1f}x")
         print(f"    quaternion vs from_euler+as_quat          {rows['scipy from_euler + as_quat'] / rows['kinematics quaternion']:7.1f}x")
     print(f"\nsplitting over threads (PARALLEL_ROWS = {_kinematics.PARALLEL_ROWS}), ns each: rows, 1 thread, split")

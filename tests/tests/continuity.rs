@@ -220,3 +220,43 @@ fn near_picks_branch_and_turns() {
         }
     }
 }
+
+/// At lock, for previous angles anywhere (several turns away), the result
+/// is the nearest point of the whole family of triples: the lines
+/// θ1 + σθ3 = c + 2πk (σ found here numerically, from which split keeps the
+/// rotation), every k, against a brute-force search over k.
+#[test]
+fn at_lock_the_nearest_of_every_turn_is_found() {
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    for s in Sequence::ALL {
+        let lock = if symmetric(s) { 0.0 } else { FRAC_PI_2 };
+        let truth = Vector3::new(0.7, lock, -0.4);
+        let r = s.base_to_body(&truth);
+        let sigma = [-1.0, 1.0]
+            .into_iter()
+            .find(|sigma| {
+                rotation_error(s, &(truth + Vector3::new(0.3, 0.0, -sigma * 0.3)), &truth) < 1e-12
+            })
+            .expect("one split direction keeps the rotation");
+        let c = truth[0] + sigma * truth[2];
+        for _ in 0..200 {
+            let previous = Vector3::new(rng.uniform(-12.0, 12.0), lock, rng.uniform(-12.0, 12.0));
+            let near = s.angles_from_base_to_body_near(&r, &previous);
+            assert!(
+                rotation_error(s, &near, &truth) < 1e-12,
+                "{s} {previous:?}: {near:?}"
+            );
+            let best = (-8..=8)
+                .map(|k| {
+                    (previous[0] + sigma * previous[2] - c - 2.0 * PI * k as f64).abs()
+                        / 2f64.sqrt()
+                })
+                .fold(f64::INFINITY, f64::min);
+            let got = (near - previous).norm();
+            assert!(
+                (got - best).abs() < 1e-9,
+                "{s} {previous:?}: {got} against {best}"
+            );
+        }
+    }
+}
