@@ -260,3 +260,40 @@ fn at_lock_the_nearest_of_every_turn_is_found() {
         }
     }
 }
+
+/// Just above lock (F = 1e-14, where the matrix still determines θ1 and θ3
+/// but only to about ε/F = 0.02 rad), the split moves from the plain
+/// extraction toward the previous angles by at most 16ε/F (a rotation of
+/// 16ε), as far as that reaches: the projection of the previous angles onto
+/// that segment of the split direction.
+#[test]
+fn just_above_lock_the_split_moves_within_its_tolerance() {
+    for s in Sequence::ALL {
+        let lock = if symmetric(s) { 0.0 } else { FRAC_PI_2 };
+        let side = if symmetric(s) { 1.0 } else { -1.0 };
+        let truth = Vector3::new(0.7, lock + side * 1e-14, -0.4);
+        let r = s.base_to_body(&truth);
+        let plain = s.angles_from_base_to_body(&r);
+        let f = factor(s, plain[1]);
+        assert!(f > 4.0 * f64::EPSILON && f < 1e-13, "{s}: F = {f:e}");
+        let limit = 16.0 * f64::EPSILON / f;
+        let sigma = [-1.0, 1.0]
+            .into_iter()
+            .find(|sigma| {
+                rotation_error(s, &(truth + Vector3::new(0.01, 0.0, -sigma * 0.01)), &truth) < 1e-12
+            })
+            .expect("one split direction keeps the rotation to first order");
+        let direction = Vector3::new(1.0, 0.0, -sigma);
+        for offset in [0.05, -0.05, 0.5 * limit, -0.3 * limit] {
+            let previous = plain + direction * offset;
+            let near = s.angles_from_base_to_body_near(&r, &previous);
+            let moved = offset.clamp(-limit, limit);
+            let expected = plain + direction * moved;
+            assert!(
+                (near - expected).norm() < 1e-12,
+                "{s} offset {offset}: {near:?}, expected {expected:?}"
+            );
+            assert!(rotation_error(s, &near, &plain) < 1e-14, "{s}");
+        }
+    }
+}
