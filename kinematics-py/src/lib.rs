@@ -255,17 +255,23 @@ fn compute_rows<T: Lanes + Pod + Send + Sync>(
 ) -> Option<usize> {
     let (sizes, width) = (q.inputs(), q.output());
     let rows = out.len() / width;
-    // KINEMATICS_THREADS caps the threads and KINEMATICS_PARALLEL_ROWS moves
-    // the threshold, so that the benchmark can measure where splitting pays.
-    let threads = std::env::var("KINEMATICS_THREADS")
-        .ok()
-        .and_then(|t| t.parse().ok())
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, usize::from));
-    let parallel_rows = std::env::var("KINEMATICS_PARALLEL_ROWS")
-        .ok()
-        .and_then(|t| t.parse().ok())
-        .unwrap_or(PARALLEL_ROWS);
-    if rows < parallel_rows || threads < 2 {
+    // KINEMATICS_PARALLEL_ROWS moves the threshold and KINEMATICS_THREADS
+    // caps the threads, so that the benchmark can measure where splitting
+    // pays. The machine's parallelism is read once: it reads cgroup files,
+    // which costs more than a small call's kernel.
+    let setting = |name: &str| {
+        std::env::var(name)
+            .ok()
+            .and_then(|t| t.parse::<usize>().ok())
+    };
+    if rows < setting("KINEMATICS_PARALLEL_ROWS").unwrap_or(PARALLEL_ROWS) {
+        return compute(s, q, inputs, out, nan);
+    }
+    static AVAILABLE: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    let threads = setting("KINEMATICS_THREADS").unwrap_or_else(|| {
+        *AVAILABLE.get_or_init(|| std::thread::available_parallelism().map_or(1, usize::from))
+    });
+    if threads < 2 {
         return compute(s, q, inputs, out, nan);
     }
     let per = rows.div_ceil(threads);
