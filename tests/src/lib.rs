@@ -18,6 +18,19 @@ pub fn proptest_config() -> proptest::test_runner::Config {
     }
 }
 
+/// A fixed xorshift generator, so failures reproduce.
+pub struct Rng(pub u64);
+
+impl Rng {
+    /// The next number, uniform in [lo, hi).
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
+    }
+}
+
 /// The unit vector of axis 1, 2 or 3.
 pub fn axis<T: RealField + Copy>(a: u8) -> Unit<Vector3<T>> {
     match a {

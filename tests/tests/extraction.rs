@@ -7,20 +7,8 @@
 
 use kinematics::nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 use kinematics::{NotARotation, Sequence, gimbal_lock_threshold};
-use kinematics_tests::composed_body_to_base;
+use kinematics_tests::{Rng, composed_body_to_base};
 use std::f64::consts::{FRAC_PI_2, PI};
-
-/// A fixed xorshift generator, so failures reproduce.
-struct Rng(u64);
-
-impl Rng {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
-    }
-}
 
 fn symmetric(s: Sequence) -> bool {
     s.axes()[0] == s.axes()[2]
