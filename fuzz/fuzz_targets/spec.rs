@@ -3,15 +3,15 @@
 
 #![no_main]
 
-use kinematics_gen::{Poly, Sequence};
+use kinematics_gen::{Poly, Spec};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {
         return;
     };
-    if let Ok(seq) = text.parse::<Sequence>() {
-        assert_eq!(seq.to_string().parse::<Sequence>().unwrap(), seq);
+    if let Ok(seq) = text.parse::<Spec>() {
+        assert_eq!(seq.to_string().parse::<Spec>().unwrap(), seq);
     }
     if let Ok(p) = text.parse::<Poly>() {
         assert_eq!(p.to_string().parse::<Poly>().unwrap(), p);

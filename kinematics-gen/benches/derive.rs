@@ -6,33 +6,33 @@
 //! of the dev-built CLI shows.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use kinematics_gen::{Sequence, quantity::Quantity};
+use kinematics_gen::{Quantity, Spec};
 use proc_macro2::TokenStream;
 use std::hint::black_box;
 
-fn item(s: &Sequence) -> TokenStream {
+fn item(s: &Spec) -> TokenStream {
     let [a, b, c] = s.axes();
     let spec = format!("pub {} = {a}-{b}-{c}, {}", s.type_name(), s.frame().name());
     spec.parse().expect("a valid item")
 }
 
 fn derivation(c: &mut Criterion) {
-    let all: Vec<Sequence> = Sequence::all().collect();
+    let all: Vec<Spec> = Spec::all().collect();
     let items: Vec<TokenStream> = all.iter().map(item).collect();
     let mut g = c.benchmark_group("derive");
     g.bench_function("derive all 24", |b| {
         b.iter(|| {
             for s in &all {
-                black_box(s.derive());
+                black_box(kinematics_gen::derive(s));
             }
         })
     });
     g.bench_function("derive and share all 24", |b| {
         b.iter(|| {
             for s in &all {
-                let k = s.derive();
-                for q in Quantity::generated() {
-                    black_box(q.dag(&k));
+                let k = kinematics_gen::derive(s);
+                for q in Quantity::ALL {
+                    black_box(q.op_count(&k));
                 }
             }
         })

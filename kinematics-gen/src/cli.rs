@@ -3,7 +3,7 @@
 //! [`run`] takes the arguments and two writers and returns the exit code.
 
 use crate::emit::{c, figure, json, latex, markdown, python, rust, text};
-use crate::{Kinematics, Quantity, Sequence};
+use crate::{Kinematics, ParseSpecError, Quantity, Spec};
 use clap::{Parser, ValueEnum};
 use std::io::Write;
 use std::time::Instant;
@@ -23,14 +23,14 @@ use std::time::Instant;
     after_help = "Examples:\n  \
         kinematics-gen 3-2-1 body                  the formula table of body 3-2-1\n  \
         kinematics-gen zyx intrinsic --quantity rates\n  \
-        kinematics-gen 3-2-1 body --quantity toolkit  extraction, quaternion, Jacobians\n  \
+        kinematics-gen 3-2-1 body --quantity supplementary  angles from [R], quaternion, Jacobians\n  \
         kinematics-gen 3-1-3 space --format latex  LaTeX align blocks\n  \
         kinematics-gen --all --format c > kinematics.h\n  \
         kinematics-gen 1-2-3 body --figure frames.svg --angles 30,20,10\n  \
         kinematics-gen --list"
 )]
 struct Args {
-    /// The sequence: axes (3-2-1, x-y-z, ZYX) then frame (body, intrinsic, space, extrinsic)
+    /// The sequence: axes (3-2-1, x-y-z, ZYX) and frame (body, intrinsic, space, extrinsic), as `seq!` reads them
     spec: Vec<String>,
     /// Output format [default: text]
     #[arg(long, value_enum)]
@@ -81,9 +81,9 @@ enum Which {
     Rates,
     OmegaDot,
     All,
-    /// The extraction recipe, Euler parameters, matrix rate, Jacobians and
-    /// second-order inverse (text only)
-    Toolkit,
+    /// Euler parameters, matrix rate, Jacobians and second-order inverse
+    /// (in text, after the recipe that reads the angles back from [R])
+    Supplementary,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -121,13 +121,13 @@ impl Args {
             Which::Omega => vec![Quantity::OmegaBody, Quantity::OmegaBase],
             Which::Rates => vec![Quantity::RatesFromOmegaBody, Quantity::RatesFromOmegaBase],
             Which::OmegaDot => vec![Quantity::OmegaDotBody, Quantity::OmegaDotBase],
-            Which::All if code && self.matrix.is_none() => Quantity::ALL.to_vec(),
+            Which::All if code && self.matrix.is_none() => Quantity::MAPS.to_vec(),
             Which::All => {
                 let mut t = text::TABLE.to_vec();
                 t[0] = matrix;
                 t
             }
-            Which::Toolkit => Quantity::TOOLKIT.to_vec(),
+            Which::Supplementary => Quantity::SUPPLEMENTARY.to_vec(),
         }
     }
 
@@ -213,10 +213,10 @@ impl Args {
                 name.get_name()
             ));
         }
-        if self.quantity == Some(Which::Toolkit) && self.format() != Format::Text {
+        if self.quantity == Some(Which::Supplementary) && self.format() == Format::Rust {
             return Err(
-                "--quantity toolkit prints the text table only; the rust format \
-                 always includes the toolkit methods"
+                "--format rust prints the whole generated type, supplementary methods \
+                 included; drop --quantity"
                     .into(),
             );
         }
@@ -225,31 +225,28 @@ impl Args {
 }
 
 /// A spec error as rustc shows a macro error: the message, the spec, and a
-/// caret under the offending characters.
-fn report(spec: &str, error: syn::Error) -> String {
-    let mut out = String::new();
-    for e in error {
-        let (start, end) = (e.span().start().column, e.span().end().column);
-        // An error at the end of the input has an empty span: underline all.
-        let (start, width) = if end > start {
-            (start, end - start)
-        } else {
-            (0, spec.chars().count().max(1))
-        };
-        out.push_str(&format!(
-            "error: {e}\n  |\n  | {spec}\n  | {}{}\n",
-            " ".repeat(start),
-            "^".repeat(width)
-        ));
-    }
-    out
+/// caret under the offending characters (under all of it when something is
+/// missing at the end).
+fn report(spec: &str, error: &ParseSpecError) -> String {
+    let range = error.range();
+    let columns = |bytes: &str| bytes.chars().count();
+    let (start, width) = if range.is_empty() {
+        (0, columns(spec).max(1))
+    } else {
+        (columns(&spec[..range.start]), columns(&spec[range]))
+    };
+    format!(
+        "error: {error}\n  |\n  | {spec}\n  | {}{}\n",
+        " ".repeat(start),
+        "^".repeat(width)
+    )
 }
 
 fn stats(ks: &[(Kinematics, f64)]) -> String {
     let mut s =
         String::from("sequence     quantity                    mul  add  neg  div  sin_cos  ops\n");
     for (k, micros) in ks {
-        for q in Quantity::generated() {
+        for q in Quantity::ALL {
             let n = q.op_count(k);
             s.push_str(&format!(
                 "{:<12} {:<26} {:>4} {:>4} {:>4} {:>4} {:>8} {:>4}\n",
@@ -318,13 +315,13 @@ fn io(e: std::io::Error) -> Failure {
 
 fn execute(args: &Args, out: &mut dyn Write) -> Result<(), Failure> {
     if args.list {
-        for s in Sequence::all() {
+        for s in Spec::all() {
             writeln!(out, "{s}").map_err(io)?;
         }
         return Ok(());
     }
-    let sequences: Vec<Sequence> = if args.all {
-        Sequence::all().collect()
+    let sequences: Vec<Spec> = if args.all {
+        Spec::all().collect()
     } else if args.spec.is_empty() {
         return Err(Failure::Usage(
             "error: name a sequence (for example `3-2-1 body`) or pass --all; see --help\n".into(),
@@ -334,10 +331,9 @@ fn execute(args: &Args, out: &mut dyn Write) -> Result<(), Failure> {
         match words.parse() {
             Ok(s) => vec![s],
             Err(e) => {
-                let shown = crate::sequence::canonical_spec(&words);
                 return Err(Failure::Usage(format!(
-                    "{}\nvalid: axes such as 3-2-1, x-y-z or ZYX, then body, intrinsic, space or extrinsic\n",
-                    report(&shown, e)
+                    "{}\nvalid: axes such as 3-2-1, x-y-z or ZYX, and body, intrinsic, space or extrinsic\n",
+                    report(&words, &e)
                 )));
             }
         }
@@ -346,7 +342,7 @@ fn execute(args: &Args, out: &mut dyn Write) -> Result<(), Failure> {
         .iter()
         .map(|s| {
             let t = Instant::now();
-            let k = s.derive();
+            let k = crate::derive(s);
             (k, t.elapsed().as_secs_f64() * 1e6)
         })
         .collect();
@@ -362,8 +358,8 @@ fn execute(args: &Args, out: &mut dyn Write) -> Result<(), Failure> {
         return write!(out, "{}", stats(&timed)).map_err(io);
     }
     let ks: Vec<Kinematics> = timed.into_iter().map(|(k, _)| k).collect();
-    if args.quantity() == Which::Toolkit {
-        let tables: Vec<String> = ks.iter().map(text::toolkit).collect();
+    if args.quantity() == Which::Supplementary && args.format() == Format::Text {
+        let tables: Vec<String> = ks.iter().map(text::supplementary).collect();
         return write!(out, "{}", tables.join("\n")).map_err(io);
     }
     let qs = args.quantities();

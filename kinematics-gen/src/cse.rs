@@ -361,6 +361,7 @@ impl Dag {
     }
 
     /// Evaluates node `id` with `value` giving each symbol's value.
+    #[cfg(test)]
     pub fn eval(&self, id: Id, value: &impl Fn(Var) -> f64) -> f64 {
         match self.node(id) {
             Node::Var(v) => value(v),
@@ -510,6 +511,8 @@ mod tests {
             Var::Accel(_) => 0.25 * k,
             Var::Omega(_) => 2.0 - 0.5 * k,
             Var::OmegaDot(_) => 0.5 + 0.125 * k,
+            Var::OmegaBase(_) => 1.0 - 0.75 * k,
+            Var::OmegaDotBase(_) => -0.5 + 0.375 * k,
         }
     }
 

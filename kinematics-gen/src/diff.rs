@@ -14,7 +14,11 @@ fn derivative_of(v: Var) -> Option<Poly> {
         Var::Sin(_) => Some(Poly::term(Mono::var(Var::Cos(k)).times(&rate), 1)),
         Var::Cos(_) => Some(Poly::term(Mono::var(Var::Sin(k)).times(&rate), -1)),
         Var::Rate(_) => Some(Poly::var(Var::Accel(k))),
-        Var::Accel(_) | Var::Omega(_) | Var::OmegaDot(_) => None,
+        Var::Accel(_)
+        | Var::Omega(_)
+        | Var::OmegaDot(_)
+        | Var::OmegaBase(_)
+        | Var::OmegaDotBase(_) => None,
     }
 }
 

@@ -1,31 +1,21 @@
-//! The `seq!` grammar, parsed token by token:
+//! The `seq!` grammar on tokens:
 //!
 //! ```text
-//! seq!( [#[attr]* VIS NAME =] AXES , FRAME [,] )
-//! AXES  := A - B - C     each a digit 1..3 or a letter x, y, z (any case)
-//!        | xyz | ZYX     three letters in one identifier
-//!        | 321           three digits in one literal
-//! FRAME := body | intrinsic | space | extrinsic
+//! seq!( [#[attr]* VIS NAME =] SPEC )
 //! ```
 //!
-//! `3-2-1` arrives as literal, `-`, literal, `-`, literal; read as an
-//! expression it would be a subtraction. Local mistakes (an axis out of range,
-//! a missing comma, an unknown frame) are reported here, spanned on the
-//! offending token; checks across axes live in `valid`.
+//! The item head is Rust syntax, read with syn. `SPEC` is the language of
+//! `kinematics-spec`, the one the CLI and `kinematics::Sequence::from_str`
+//! read from strings: the tokens become the same lexemes a string gives
+//! (`3-2-1` arrives as literal, `-`, literal, `-`, literal, exactly as the
+//! string `"3-2-1"` lexes), and that crate's parser gives the verdict, spanned
+//! here on the offending token.
 
-use crate::sequence::Frame;
-use proc_macro2::{Span, TokenStream};
+use crate::Spec;
+use kinematics_spec::{At, Lexeme};
+use proc_macro2::{Delimiter, Span, TokenStream, TokenTree};
 use syn::parse::{Parse, ParseStream, Parser};
-use syn::{Attribute, Ident, LitInt, Token, Visibility};
-
-/// One axis as written, with the span of the token it came from.
-#[derive(Clone, Copy, Debug)]
-pub struct Axis {
-    /// 1, 2 or 3.
-    pub value: u8,
-    /// Where it was written.
-    pub span: Span,
-}
+use syn::{Attribute, Ident, Token, Visibility};
 
 /// The optional `#[attrs] VIS NAME =` head of the item form.
 #[derive(Clone)]
@@ -43,53 +33,61 @@ pub struct ItemHead {
 pub struct SeqInput {
     /// `Some` for the item form `seq!(pub Aircraft = 3-2-1, body)`.
     pub item: Option<ItemHead>,
-    /// The three axes in order of application.
-    pub axes: [Axis; 3],
-    /// Body- or space-fixed.
-    pub frame: Frame,
-    /// Where the frame was written.
-    pub frame_span: Span,
+    /// The sequence.
+    pub spec: Spec,
 }
-
-const FRAMES: [(&str, Frame); 4] = [
-    ("body", Frame::Body),
-    ("intrinsic", Frame::Body),
-    ("space", Frame::Space),
-    ("extrinsic", Frame::Space),
-];
-
-const EXAMPLE: &str = "expected a rotation sequence such as `3-2-1, body` or `zyx, space`";
 
 impl Parse for SeqInput {
     fn parse(input: ParseStream) -> syn::Result<SeqInput> {
-        if input.is_empty() {
-            return Err(input.error(EXAMPLE));
-        }
         let item = parse_head(input)?;
-        let axes = parse_axes(input)?;
-        if input.peek(Token![-]) {
-            return Err(input.error("a rotation sequence has exactly three axes"));
-        }
-        if input.is_empty() {
-            return Err(input.error("expected `,` and a frame: `body` or `space`"));
-        }
-        if !input.peek(Token![,]) {
-            return Err(input.error("expected `,` between the axes and the frame"));
-        }
-        input.parse::<Token![,]>()?;
-        let (frame, frame_span) = parse_frame(input)?;
-        if input.peek(Token![,]) {
-            input.parse::<Token![,]>()?;
-        }
-        if !input.is_empty() {
-            return Err(input.error("unexpected tokens after the frame"));
-        }
-        Ok(SeqInput {
-            item,
-            axes,
-            frame,
-            frame_span,
-        })
+        let spec = spec(input.parse::<TokenStream>()?)?;
+        Ok(SeqInput { item, spec })
+    }
+}
+
+/// Reads a spec from tokens with the shared grammar; the error is spanned on
+/// the token it concerns (the whole invocation when something is missing).
+pub fn spec(tokens: TokenStream) -> syn::Result<Spec> {
+    let mut lexed = Vec::new();
+    lex(tokens, &mut lexed);
+    let (lexemes, spans): (Vec<Lexeme>, Vec<Span>) = lexed.into_iter().unzip();
+    kinematics_spec::parse(&lexemes).map_err(|e| {
+        let span = match e.at {
+            At::Lexeme(i) => spans[i],
+            At::End => Span::call_site(),
+        };
+        syn::Error::new(span, e.problem)
+    })
+}
+
+/// Tokens as the lexemes of `kinematics_spec::lex`: identifiers and integer
+/// literals are words, `-` and `,` themselves, anything else `Other`.
+/// Invisible groups (a `$spec` passed through `macro_rules!`) are opened.
+fn lex(tokens: TokenStream, out: &mut Vec<(Lexeme, Span)>) {
+    for tree in tokens {
+        let span = tree.span();
+        let lexeme = match tree {
+            TokenTree::Group(g) if g.delimiter() == Delimiter::None => {
+                lex(g.stream(), out);
+                continue;
+            }
+            TokenTree::Ident(id) => Lexeme::Word(id.to_string()),
+            TokenTree::Literal(lit) => {
+                let text = lit.to_string();
+                if text.chars().all(|c| c.is_alphanumeric() || c == '_') {
+                    Lexeme::Word(text)
+                } else {
+                    Lexeme::Other(text)
+                }
+            }
+            TokenTree::Punct(p) => match p.as_char() {
+                '-' => Lexeme::Dash,
+                ',' => Lexeme::Comma,
+                c => Lexeme::Other(c.to_string()),
+            },
+            TokenTree::Group(g) => Lexeme::Other(g.to_string()),
+        };
+        out.push((lexeme, span));
     }
 }
 
@@ -140,216 +138,13 @@ fn parse_head(input: ParseStream) -> syn::Result<Option<ItemHead>> {
     }
     let name: Ident = input.parse()?;
     input.parse::<Token![=]>()?;
-    if input.is_empty() {
-        return Err(input.error(EXAMPLE));
-    }
     Ok(Some(ItemHead { attrs, vis, name }))
-}
-
-/// One axis token as written: its text, where, and whether it is a letter.
-struct Raw {
-    text: String,
-    span: Span,
-    letters: bool,
-}
-
-fn raw_axis(input: ParseStream) -> syn::Result<Raw> {
-    if input.peek(LitInt) {
-        let lit: LitInt = input.parse()?;
-        if !lit.suffix().is_empty() {
-            return Err(syn::Error::new(
-                lit.span(),
-                "an axis is a plain digit 1, 2 or 3, without a suffix",
-            ));
-        }
-        Ok(Raw {
-            text: lit.base10_digits().to_owned(),
-            span: lit.span(),
-            letters: false,
-        })
-    } else if input.peek(Ident) {
-        let id: Ident = input.parse()?;
-        Ok(Raw {
-            text: id.to_string(),
-            span: id.span(),
-            letters: true,
-        })
-    } else if input.is_empty() || input.peek(Token![,]) {
-        Err(input.error("expected an axis: 1, 2 or 3 (or x, y, z)"))
-    } else {
-        Err(input.error(EXAMPLE))
-    }
-}
-
-/// Reads `A-B-C`, or three axes in one token (`xyz`, `ZYX`, `321`), then
-/// checks each axis, suggesting the valid spec closest to a wrong one.
-fn parse_axes(input: ParseStream) -> syn::Result<[Axis; 3]> {
-    let first = raw_axis(input)?;
-    let n = first.text.chars().count();
-    let (chars, spans, dashed): (Vec<char>, Vec<Span>, bool) = match n {
-        3 => (first.text.chars().collect(), vec![first.span; 3], false),
-        1 => {
-            let mut raws = vec![first];
-            while raws.len() < 3 {
-                if !input.peek(Token![-]) {
-                    let found = raws.len();
-                    return Err(input.error(format!(
-                        "expected `-` and another axis: a rotation sequence has three axes, found {found}"
-                    )));
-                }
-                input.parse::<Token![-]>()?;
-                let raw = raw_axis(input)?;
-                if raw.text.chars().count() != 1 {
-                    return Err(syn::Error::new(raw.span, axis_message(raw.letters)));
-                }
-                raws.push(raw);
-            }
-            (
-                raws.iter().flat_map(|r| r.text.chars()).collect(),
-                raws.iter().map(|r| r.span).collect(),
-                true,
-            )
-        }
-        _ => {
-            let what = if first.letters { "letters" } else { "digits" };
-            return Err(syn::Error::new(
-                first.span,
-                format!(
-                    "a rotation sequence has three axes, such as `3-2-1` or `zyx`; `{}` has {n} {what}",
-                    first.text
-                ),
-            ));
-        }
-    };
-    let mut axes = [Axis {
-        value: 0,
-        span: spans[0],
-    }; 3];
-    for (i, axis) in axes.iter_mut().enumerate() {
-        let letter = chars[i].is_ascii_alphabetic();
-        match axis_value(chars[i], letter) {
-            Some(value) => {
-                *axis = Axis {
-                    value,
-                    span: spans[i],
-                }
-            }
-            None => {
-                let mut message = axis_message(letter).to_owned();
-                if let Some(s) = suggest_axes(&chars, i, dashed) {
-                    message.push_str(&format!("; did you mean {s}?"));
-                }
-                return Err(syn::Error::new(spans[i], message));
-            }
-        }
-    }
-    Ok(axes)
-}
-
-/// The valid specs that differ from `chars` only at position `bad`, written as
-/// the user wrote the others (case, digits or letters, dashes).
-fn suggest_axes(chars: &[char], bad: usize, dashed: bool) -> Option<String> {
-    let others: Vec<(usize, char)> = chars
-        .iter()
-        .copied()
-        .enumerate()
-        .filter(|(i, _)| *i != bad)
-        .collect();
-    let letters = others.iter().all(|(_, c)| c.is_ascii_alphabetic());
-    let values: Vec<Option<u8>> = chars.iter().map(|c| axis_value(*c, letters)).collect();
-    if others.iter().any(|(i, _)| values[*i].is_none()) {
-        return None;
-    }
-    let upper = others.iter().all(|(_, c)| c.is_ascii_uppercase());
-    let write = |v: u8| match (letters, upper) {
-        (false, _) => char::from(b'0' + v),
-        (true, false) => char::from(b'w' + v),
-        (true, true) => char::from(b'W' + v),
-    };
-    let candidates: Vec<String> = (1..=3u8)
-        .filter(|v| {
-            let left = bad.checked_sub(1).and_then(|i| values[i]);
-            let right = values.get(bad + 1).copied().flatten();
-            left != Some(*v) && right != Some(*v)
-        })
-        .map(|v| {
-            let spec: Vec<String> = (0..3)
-                .map(|i| if i == bad { write(v) } else { chars[i] }.to_string())
-                .collect();
-            format!("`{}`", spec.join(if dashed { "-" } else { "" }))
-        })
-        .collect();
-    // Three axes less at most two distinct neighbours leave at least one.
-    Some(candidates.join(" or "))
-}
-
-fn axis_value(ch: char, letter: bool) -> Option<u8> {
-    match (letter, ch.to_ascii_lowercase()) {
-        (false, '1') | (true, 'x') => Some(1),
-        (false, '2') | (true, 'y') => Some(2),
-        (false, '3') | (true, 'z') => Some(3),
-        _ => None,
-    }
-}
-
-fn axis_message(letters: bool) -> &'static str {
-    if letters {
-        "axis must be x, y or z (or 1, 2, 3)"
-    } else {
-        "axis must be 1, 2 or 3 (or x, y, z)"
-    }
-}
-
-fn parse_frame(input: ParseStream) -> syn::Result<(Frame, Span)> {
-    const EXPECTED: &str = "expected `body` (or `intrinsic`) or `space` (or `extrinsic`)";
-    if input.is_empty() {
-        return Err(input.error(EXPECTED));
-    }
-    if !input.peek(Ident) {
-        return Err(input.error(EXPECTED));
-    }
-    let id: Ident = input.parse()?;
-    let word = id.to_string();
-    if let Some((_, frame)) = FRAMES.iter().find(|(name, _)| *name == word) {
-        return Ok((*frame, id.span()));
-    }
-    let message = match suggest(&word) {
-        Some(name) => format!("unknown frame `{word}`: {EXPECTED}; did you mean `{name}`?"),
-        None => format!("unknown frame `{word}`: {EXPECTED}"),
-    };
-    Err(syn::Error::new(id.span(), message))
-}
-
-/// The frame name closest to `word`, if it is a plausible misspelling.
-fn suggest(word: &str) -> Option<&'static str> {
-    let word = word.to_lowercase();
-    FRAMES
-        .iter()
-        .map(|(name, _)| (edit_distance(&word, name), *name))
-        .filter(|(d, name)| *d <= name.len() / 3 + 1)
-        .min()
-        .map(|(_, name)| name)
-}
-
-/// Levenshtein distance.
-fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut prev = row[0];
-        row[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let cur = row[j + 1];
-            row[j + 1] = (prev + usize::from(ca != *cb)).min(row[j] + 1).min(cur + 1);
-            prev = cur;
-        }
-    }
-    row[b.len()]
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Frame;
     use quote::quote;
 
     fn parse(tokens: TokenStream) -> syn::Result<SeqInput> {
@@ -357,7 +152,7 @@ mod tests {
     }
 
     fn axes(tokens: TokenStream) -> [u8; 3] {
-        parse(tokens).unwrap().axes.map(|a| a.value)
+        parse(tokens).unwrap().spec.axes()
     }
 
     fn error(tokens: TokenStream) -> String {
@@ -373,19 +168,17 @@ mod tests {
         assert_eq!(axes(quote!(ZYX, space)), [3, 2, 1]);
         assert_eq!(axes(quote!(313, space)), [3, 1, 3]);
         assert_eq!(axes(quote!(3 - 1 - 3, space,)), [3, 1, 3]);
+        assert_eq!(axes(quote!(body, 3 - 1 - 3)), [3, 1, 3]);
+        let spec = proc_macro2::Group::new(Delimiter::None, quote!(3 - 1 - 2, body));
+        assert_eq!(axes(quote!(#spec)), [3, 1, 2]);
     }
 
     #[test]
     fn frames_and_aliases() {
-        assert_eq!(
-            parse(quote!(3 - 2 - 1, intrinsic)).unwrap().frame,
-            Frame::Body
-        );
-        assert_eq!(
-            parse(quote!(3 - 2 - 1, extrinsic)).unwrap().frame,
-            Frame::Space
-        );
-        assert_eq!(parse(quote!(3 - 2 - 1, space)).unwrap().frame, Frame::Space);
+        let frame = |t| parse(t).unwrap().spec.frame();
+        assert_eq!(frame(quote!(3 - 2 - 1, intrinsic)), Frame::Body);
+        assert_eq!(frame(quote!(3 - 2 - 1, extrinsic)), Frame::Space);
+        assert_eq!(frame(quote!(3 - 2 - 1, Space)), Frame::Space);
     }
 
     #[test]
@@ -411,63 +204,22 @@ mod tests {
     }
 
     #[test]
-    fn local_errors() {
-        let bad_digit = "axis must be 1, 2 or 3 (or x, y, z)";
-        let bad_letter = "axis must be x, y or z (or 1, 2, 3)";
-        assert_eq!(
-            error(quote!(3 - 4 - 1, body)),
-            format!("{bad_digit}; did you mean `3-2-1`?")
-        );
-        assert_eq!(
-            error(quote!(x - w - z, body)),
-            format!("{bad_letter}; did you mean `x-y-z`?")
-        );
-        assert_eq!(
-            error(quote!(ZYW, body)),
-            format!("{bad_letter}; did you mean `ZYX` or `ZYZ`?")
-        );
-        assert_eq!(
-            error(quote!(3 - 0 - 3, body)),
-            format!("{bad_digit}; did you mean `3-1-3` or `3-2-3`?")
-        );
-        assert_eq!(error(quote!(x - ab - z, body)), bad_letter);
-        assert_eq!(error(quote!(w - w - z, body)), bad_letter);
-        assert_eq!(
-            error(quote!(3 - 2, body)),
-            "expected `-` and another axis: a rotation sequence has three axes, found 2"
-        );
-        assert_eq!(
-            error(quote!(3 - 2 - 1 - 3, body)),
-            "a rotation sequence has exactly three axes"
-        );
-        assert_eq!(
-            error(quote!(xy, body)),
-            "a rotation sequence has three axes, such as `3-2-1` or `zyx`; `xy` has 2 letters"
-        );
-        assert_eq!(
-            error(quote!(3-2-1 body)),
-            "expected `,` between the axes and the frame"
-        );
-        assert_eq!(
-            error(quote!(3 - 2 - 1)),
-            "unexpected end of input, expected `,` and a frame: `body` or `space`"
-        );
-        assert_eq!(
-            error(quote!(3-2-1, body extra)),
-            "unexpected tokens after the frame"
-        );
-        assert_eq!(
-            error(quote!()),
-            format!("unexpected end of input, {EXAMPLE}")
-        );
+    fn token_errors_are_the_shared_messages() {
         assert_eq!(
             error(quote!(3u8 - 2 - 1, body)),
-            "an axis is a plain digit 1, 2 or 3, without a suffix"
+            "an axis is a plain digit 1, 2 or 3, without a suffix: not `3u8`"
         );
-        assert_eq!(error(quote!("321", body)), EXAMPLE);
+        assert_eq!(
+            error(quote!("321", body)),
+            "expected three axes, such as `3-2-1` or `zyx`, found `\"321\"`"
+        );
         assert_eq!(
             error(quote!(3 - 2 - 1, "body")),
-            "expected `body` (or `intrinsic`) or `space` (or `extrinsic`)"
+            "expected `body` (or `intrinsic`) or `space` (or `extrinsic`), found `\"body\"`"
+        );
+        assert_eq!(
+            error(quote!(3 - 2 - 1, body, extra)),
+            "unexpected `extra`: a spec ends with its frame; only a `,` may follow it"
         );
         assert_eq!(
             error(quote!(pub 3-2-1, body)),
@@ -476,27 +228,11 @@ mod tests {
     }
 
     #[test]
-    fn frame_suggestions() {
-        assert_eq!(
-            error(quote!(3 - 2 - 1, bdoy)),
-            "unknown frame `bdoy`: expected `body` (or `intrinsic`) or `space` (or `extrinsic`); did you mean `body`?"
-        );
-        assert!(error(quote!(3 - 2 - 1, Space)).ends_with("did you mean `space`?"));
-        assert!(error(quote!(3 - 2 - 1, extrinsik)).ends_with("did you mean `extrinsic`?"));
-        assert!(!error(quote!(3 - 2 - 1, fixed)).contains("did you mean"));
-        assert!(error(quote!(3 - 2 - 1, intrnsc)).ends_with("did you mean `intrinsic`?"));
-        assert_eq!(
-            error(quote!(3 - 2 -, body)),
-            "expected an axis: 1, 2 or 3 (or x, y, z)"
-        );
-    }
-
-    #[test]
-    fn edit_distances() {
-        assert_eq!(edit_distance("body", "body"), 0);
-        assert_eq!(edit_distance("bdoy", "body"), 2);
-        assert_eq!(edit_distance("", "space"), 5);
-        assert_eq!(edit_distance("spac", "space"), 1);
-        assert_eq!(edit_distance("abc", ""), 3);
+    fn errors_are_spanned_on_the_token() {
+        let tokens: TokenStream = "3-2-1, bdy".parse().unwrap();
+        let e = spec(tokens).unwrap_err();
+        assert_eq!(e.span().start().column, 7);
+        let tokens: TokenStream = "3-3-1, body".parse().unwrap();
+        assert_eq!(spec(tokens).unwrap_err().span().start().column, 2);
     }
 }

@@ -9,10 +9,18 @@
 //! The pipeline, one module a stage:
 //!
 //! ```text
-//! tokens ─input─▶ SeqInput ─valid─▶ Sequence ─model─▶ [R], ω ─diff─▶ ω̇
-//!                                           └─inverse─▶ θ̇(ω) ─simplify─▶ Kinematics
+//! tokens ─input─▶ Spec ─model─▶ [R], ω ─diff─▶ ω̇          (strings: Spec::from_str)
+//!                     └─inverse─▶ θ̇(ω) ─simplify─▶ Kinematics ─recipe─▶ angles from [R]
 //! Kinematics ─cse─▶ Dag ─emit::rust─▶ TokenStream      Kinematics ─emit::text─▶ table
 //! ```
+//!
+//! The stages are private; this page is the engine's whole interface:
+//! [`derive`] and [`Kinematics`], the macro entry points [`seq`] and
+//! [`spec_from_tokens`], the spec types of `kinematics-spec` ([`Spec`],
+//! [`Frame`], [`SingularFactor`], [`Problem`]), the polynomial types the
+//! formulas are written in ([`Poly`] and its parts, [`equivalent`]), the
+//! [`Quantity`] model, the printers in [`emit`], and the command line in
+//! `cli`.
 //!
 //! Conventions, used throughout:
 //! - angles `(θ1, θ2, θ3)` are numbered in order of application;
@@ -23,33 +31,33 @@
 //!   omega maps `W` satisfy `ω = W(θ) θ̇`.
 //!
 //! ```
-//! use kinematics_gen::{Frame, Sequence};
-//! let k = Sequence::new([3, 2, 1], Frame::Body).unwrap().derive();
+//! use kinematics_gen::{Frame, Spec, derive};
+//! let k = derive(&Spec::new([3, 2, 1], Frame::Body).unwrap());
 //! assert_eq!(k.omega_body[0].to_string(), "-S2θ̇1 + θ̇3");
-//! assert_eq!(k.rates_body[0].to_string(), "(S3ω2 + C3ω3)/C2");
+//! assert_eq!(k.rates_from_omega_body[0].to_string(), "(S3ω2 + C3ω3)/C2");
 //! ```
 
 #[cfg(feature = "cli")]
 pub mod cli;
-pub mod cse;
-pub mod diff;
+mod cse;
+mod diff;
 pub mod emit;
-pub mod extract;
 mod fallback;
-pub mod input;
-pub mod inverse;
-pub mod model;
-pub mod parse;
-pub mod poly;
-pub mod quantity;
-pub mod sequence;
-pub mod simplify;
-mod valid;
+mod input;
+mod inverse;
+mod model;
+mod parse;
+mod poly;
+mod quantity;
+mod recipe;
+mod simplify;
 
-pub use input::SeqInput;
+pub use cse::OpCount;
+pub use kinematics_spec::{Frame, ParseSpecError, Problem, SingularFactor, Spec};
+pub use parse::ParsePolyError;
 pub use poly::{Mono, Poly, PolyMatrix, PolyVector, Var};
-pub use quantity::Quantity;
-pub use sequence::{Frame, Sequence, SequenceError};
+pub use quantity::{Quantity, Shape};
+pub use simplify::equivalent;
 
 use proc_macro2::TokenStream;
 
@@ -57,7 +65,7 @@ use proc_macro2::TokenStream;
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Kinematics {
     /// The sequence these formulas belong to.
-    pub sequence: Sequence,
+    pub sequence: Spec,
     /// Kamman's `[R]`: body components = `[R]` · base components.
     pub base_to_body: PolyMatrix,
     /// `W_body` with `ω_body = W_body θ̇`.
@@ -73,9 +81,9 @@ pub struct Kinematics {
     /// `W_base⁻¹`.
     pub rates_map_base: PolyMatrix,
     /// θ̇ in θ and the body components ωk.
-    pub rates_body: PolyVector,
-    /// θ̇ in θ and the base components ωk.
-    pub rates_base: PolyVector,
+    pub rates_from_omega_body: PolyVector,
+    /// θ̇ in θ and the base components Ωk.
+    pub rates_from_omega_base: PolyVector,
     /// dω_body/dt in θ, θ̇, θ̈ (the body-frame and base-frame derivatives of ω
     /// coincide, so this is also the angular acceleration in body components).
     pub omega_dot_body: PolyVector,
@@ -89,61 +97,68 @@ pub struct Kinematics {
     /// `∂[R]ᵀ/∂θk`, k = 1, 2, 3.
     pub body_to_base_partials: [PolyMatrix; 3],
     /// θ̈ from θ, θ̇ and the body components ω̇k.
-    pub accels_body: PolyVector,
-    /// θ̈ from θ, θ̇ and the base components ω̇k.
-    pub accels_base: PolyVector,
+    pub accels_from_omega_dot_body: PolyVector,
+    /// θ̈ from θ, θ̇ and the base components Ω̇k.
+    pub accels_from_omega_dot_base: PolyVector,
     /// Which entries of `[R]` give each angle back.
-    pub extraction: extract::Recipe,
+    pub(crate) angle_recipe: recipe::Recipe,
 }
 
-impl Sequence {
-    /// Derives every quantity: the matrix from simple rotations, ω from
-    /// `[ω×] = −Ṙ Rᵀ`, the rate maps by exact inversion, ω̇ by exact time
-    /// differentiation, the Euler parameters from half-angle quaternions, the
-    /// matrix rate and Jacobians by differentiation, θ̈ from ω̇ through the
-    /// rate maps, and the extraction recipe; each simplified.
-    pub fn derive(&self) -> Kinematics {
-        let r = model::base_to_body(self);
-        let omega_body = model::omega_body(&r);
-        let omega_base = model::omega_base(&r, &omega_body);
-        let omega_map_body = model::omega_map(&omega_body);
-        let omega_map_base = model::omega_map(&omega_base);
-        let invert = |w: &PolyMatrix| {
-            inverse::invert(w).unwrap_or_else(|| {
-                panic!("the omega map of {self} has a determinant other than ±sin θ2 or ±cos θ2")
-            })
-        };
-        let rates_map_body = invert(&omega_map_body);
-        let rates_map_base = invert(&omega_map_base);
-        let rates = |m: &PolyMatrix| {
-            poly::matvec(m, &poly::symbols(Var::Omega)).map(|e| simplify::simplify(&e))
-        };
-        let omega_dot = |w: &PolyVector| {
-            w.clone()
-                .map(|e| simplify::simplify(&diff::time_derivative(&e)))
-        };
-        let omega_dot_body = omega_dot(&omega_body);
-        let omega_dot_base = omega_dot(&omega_base);
-        Kinematics {
-            sequence: *self,
-            rates_body: rates(&rates_map_body),
-            rates_base: rates(&rates_map_base),
-            accels_body: model::accels_from_omega_dot(&rates_map_body, &omega_dot_body),
-            accels_base: model::accels_from_omega_dot(&rates_map_base, &omega_dot_base),
-            omega_dot_body,
-            omega_dot_base,
-            quaternion: model::euler_parameters(self),
-            body_to_base_dot: model::body_to_base_dot(&r),
-            body_to_base_partials: model::body_to_base_partials(&r),
-            extraction: extract::Recipe::new(self),
-            base_to_body: r.map(|row| row.map(|e| simplify::simplify(&e))),
-            omega_map_body,
-            omega_map_base,
-            rates_map_body,
-            rates_map_base,
-            omega_body,
-            omega_base,
-        }
+/// Derives every quantity of a sequence: the matrix from simple rotations, ω
+/// from `[ω×] = −Ṙ Rᵀ`, the rate maps by exact inversion, ω̇ by exact time
+/// differentiation, the Euler parameters from half-angle quaternions, the
+/// matrix rate and Jacobians by differentiation, θ̈ from ω̇ through the rate
+/// maps, and the recipe that reads the angles back from `[R]`; each
+/// simplified.
+pub fn derive(spec: &Spec) -> Kinematics {
+    let r = model::base_to_body(spec);
+    let omega_body = model::omega_body(&r);
+    let omega_base = model::omega_base(&r, &omega_body);
+    let omega_map_body = model::omega_map(&omega_body);
+    let omega_map_base = model::omega_map(&omega_base);
+    let invert = |w: &PolyMatrix| {
+        inverse::invert(w).unwrap_or_else(|| {
+            panic!("the omega map of {spec} has a determinant other than ±sin θ2 or ±cos θ2")
+        })
+    };
+    let rates_map_body = invert(&omega_map_body);
+    let rates_map_base = invert(&omega_map_base);
+    let rates = |m: &PolyMatrix, input: fn(u8) -> Var| {
+        poly::matvec(m, &poly::symbols(input)).map(|e| simplify::simplify(&e))
+    };
+    let omega_dot = |w: &PolyVector| {
+        w.clone()
+            .map(|e| simplify::simplify(&diff::time_derivative(&e)))
+    };
+    let omega_dot_body = omega_dot(&omega_body);
+    let omega_dot_base = omega_dot(&omega_base);
+    Kinematics {
+        sequence: *spec,
+        rates_from_omega_body: rates(&rates_map_body, Var::Omega),
+        rates_from_omega_base: rates(&rates_map_base, Var::OmegaBase),
+        accels_from_omega_dot_body: model::accels_from_omega_dot(
+            &rates_map_body,
+            &omega_dot_body,
+            Var::OmegaDot,
+        ),
+        accels_from_omega_dot_base: model::accels_from_omega_dot(
+            &rates_map_base,
+            &omega_dot_base,
+            Var::OmegaDotBase,
+        ),
+        omega_dot_body,
+        omega_dot_base,
+        quaternion: model::euler_parameters(spec),
+        body_to_base_dot: model::body_to_base_dot(&r),
+        body_to_base_partials: model::body_to_base_partials(&r),
+        angle_recipe: recipe::Recipe::new(spec),
+        base_to_body: r.map(|row| row.map(|e| simplify::simplify(&e))),
+        omega_map_body,
+        omega_map_base,
+        rates_map_body,
+        rates_map_base,
+        omega_body,
+        omega_base,
     }
 }
 
@@ -159,14 +174,20 @@ impl Kinematics {
     }
 }
 
-/// Expands a parsed `seq!` invocation: validates it, derives the formulas and
-/// emits the Rust items, or a spanned error.
-pub fn expand(input: &SeqInput) -> syn::Result<TokenStream> {
-    let seq = valid::check(input)?;
-    Ok(match &input.item {
-        Some(head) => emit::rust::item(head, &seq.derive()),
-        None => emit::rust::path(&seq),
-    })
+/// Reads the spec part of `seq!` (`3-2-1, body`, without an item head) with
+/// the grammar of `kinematics-spec`; errors are spanned on the offending
+/// token. The same verdicts as `Spec::from_str` on the same text.
+pub fn spec_from_tokens(tokens: TokenStream) -> syn::Result<Spec> {
+    input::spec(tokens)
+}
+
+/// Expands a parsed `seq!` invocation: the item form declares a type, the
+/// expression form names the prebuilt one.
+fn expand(input: &input::SeqInput) -> TokenStream {
+    match &input.item {
+        Some(head) => emit::rust::item(head, &derive(&input.spec)),
+        None => emit::rust::path(&input.spec),
+    }
 }
 
 /// The whole macro on tokens: parse, expand, and on error emit the error
@@ -174,8 +195,8 @@ pub fn expand(input: &SeqInput) -> syn::Result<TokenStream> {
 /// gives one error rather than a cascade at every use.
 pub fn seq(tokens: TokenStream) -> TokenStream {
     let form = input::form(tokens.clone());
-    syn::parse2::<SeqInput>(tokens)
-        .and_then(|input| expand(&input))
+    syn::parse2::<input::SeqInput>(tokens)
+        .map(|input| expand(&input))
         .unwrap_or_else(|e| fallback::expand(&form, e))
 }
 
@@ -186,8 +207,8 @@ mod tests {
 
     #[test]
     fn the_item_form_declares_the_struct_and_its_impls() {
-        let input: SeqInput = syn::parse2(quote!(pub Plane = 3-2-1, body)).unwrap();
-        let file: syn::File = syn::parse2(expand(&input).unwrap()).unwrap();
+        let input: input::SeqInput = syn::parse2(quote!(pub Plane = 3-2-1, body)).unwrap();
+        let file: syn::File = syn::parse2(expand(&input)).unwrap();
         let names: Vec<String> = file
             .items
             .iter()
@@ -197,14 +218,17 @@ mod tests {
                 _ => "other".into(),
             })
             .collect();
-        assert_eq!(names, ["struct Plane", "impl false", "impl true"]);
+        assert_eq!(
+            names,
+            ["struct Plane", "impl false", "impl true", "impl true"]
+        );
     }
 
     #[test]
     fn the_expression_form_names_the_prebuilt_type() {
-        let input: SeqInput = syn::parse2(quote!(z - x - z, extrinsic)).unwrap();
+        let input: input::SeqInput = syn::parse2(quote!(z - x - z, extrinsic)).unwrap();
         assert_eq!(
-            expand(&input).unwrap().to_string(),
+            expand(&input).to_string(),
             quote!(::kinematics::sequences::Space313).to_string()
         );
     }

@@ -10,8 +10,8 @@
 
 use crate::diff::{angle_partial, time_derivative};
 use crate::poly::{Poly, PolyMatrix, PolyVector, Var, matmul, matvec, symbols, transpose};
-use crate::sequence::{Frame, Sequence};
 use crate::simplify::simplify;
+use crate::{Frame, Spec};
 
 /// The passive simple rotation by angle number `k` (0-based) about `axis`
 /// (1-based): it maps components in the frame before the rotation to the
@@ -30,7 +30,7 @@ pub fn simple_rotation(axis: u8, k: u8) -> PolyMatrix {
 }
 
 /// `[R]`, the base-to-body matrix, as the product of simple rotations.
-pub fn base_to_body(seq: &Sequence) -> PolyMatrix {
+pub fn base_to_body(seq: &Spec) -> PolyMatrix {
     let [a, b, c] = seq.axes();
     let (ra, rb, rc) = (
         simple_rotation(a, 0),
@@ -99,7 +99,7 @@ pub fn half_angle_rotation(axis: u8, k: u8) -> PolyQuaternion {
 /// `[R]ᵀ` is the product of the active simple rotations: for body A-B-C it
 /// is `Rot_A(θ1) Rot_B(θ2) Rot_C(θ3)`, for space A-B-C `Rot_C(θ3) Rot_B(θ2)
 /// Rot_A(θ1)`; the quaternions multiply in the same order.
-pub fn euler_parameters(seq: &Sequence) -> PolyQuaternion {
+pub fn euler_parameters(seq: &Spec) -> PolyQuaternion {
     let [a, b, c] = seq.axes();
     let (qa, qb, qc) = (
         half_angle_rotation(a, 0),
@@ -128,8 +128,13 @@ pub fn body_to_base_partials(r: &PolyMatrix) -> [PolyMatrix; 3] {
 }
 
 /// The second-order inverse `θ̈ = W⁻¹ (ω̇ − Ẇ θ̇)`, where `ω̇` is the input
-/// (symbols ω̇k) and `Ẇ θ̇` is the part of `omega_dot` free of θ̈.
-pub fn accels_from_omega_dot(rates_map: &PolyMatrix, omega_dot: &PolyVector) -> PolyVector {
+/// (symbols `input(k)`: ω̇k or Ω̇k) and `Ẇ θ̇` is the part of `omega_dot`
+/// free of θ̈.
+pub fn accels_from_omega_dot(
+    rates_map: &PolyMatrix,
+    omega_dot: &PolyVector,
+    input: fn(u8) -> Var,
+) -> PolyVector {
     let centripetal: PolyVector = omega_dot.clone().map(|e| {
         let mut free = Poly::zero();
         for (m, c) in e.terms() {
@@ -139,7 +144,7 @@ pub fn accels_from_omega_dot(rates_map: &PolyMatrix, omega_dot: &PolyVector) -> 
         }
         free
     });
-    let inputs = symbols(Var::OmegaDot);
+    let inputs = symbols(input);
     let rhs: PolyVector = std::array::from_fn(|i| &inputs[i] - &centripetal[i]);
     matvec(rates_map, &rhs).map(|e| simplify(&e))
 }
@@ -171,7 +176,7 @@ mod tests {
     /// axis carried into body components by the rotations that follow it.
     #[test]
     fn vee_of_r_dot_agrees_with_the_summation_rule() {
-        for seq in Sequence::all().filter(|s| s.frame() == Frame::Body) {
+        for seq in Spec::all().filter(|s| s.frame() == Frame::Body) {
             let [a, b, c] = seq.axes();
             let unit = |axis: u8| -> PolyVector {
                 std::array::from_fn(|i| Poly::constant(i64::from(i + 1 == usize::from(axis))))
@@ -199,7 +204,7 @@ mod tests {
     /// `Q = Q3 Q2 Q1`: `ω_base = θ̇3 e_C + Q3 e_B θ̇2 + Q3 Q2 e_A θ̇1`.
     #[test]
     fn space_sequences_compose_about_fixed_axes() {
-        for seq in Sequence::all().filter(|s| s.frame() == Frame::Space) {
+        for seq in Spec::all().filter(|s| s.frame() == Frame::Space) {
             let [a, b, c] = seq.axes();
             let unit = |axis: u8| -> PolyVector {
                 std::array::from_fn(|i| Poly::constant(i64::from(i + 1 == usize::from(axis))))
@@ -227,7 +232,7 @@ mod tests {
 
     #[test]
     fn body_321_matrix_is_kammans() {
-        let r = base_to_body(&Sequence::new([3, 2, 1], Frame::Body).unwrap());
+        let r = base_to_body(&Spec::new([3, 2, 1], Frame::Body).unwrap());
         let expected = [
             ["C1C2", "S1C2", "-S2"],
             ["C1S2S3 - S1C3", "S1S2S3 + C1C3", "C2S3"],
@@ -272,7 +277,7 @@ mod tests {
     /// + 2 q0 [q×]`, is `[R]ᵀ` rewritten in half angles, for all 24.
     #[test]
     fn euler_parameters_rotate_like_the_matrix() {
-        for seq in Sequence::all() {
+        for seq in Spec::all() {
             let [q0, q1, q2, q3] = euler_parameters(&seq);
             let q = [q1, q2, q3];
             let two = Poly::constant(2);
@@ -308,7 +313,7 @@ mod tests {
     /// S(ω_base)`, for all 24.
     #[test]
     fn partials_and_rate_agree() {
-        for seq in Sequence::all() {
+        for seq in Spec::all() {
             let r = base_to_body(&seq);
             let partials = body_to_base_partials(&r);
             let dot = body_to_base_dot(&r);
@@ -332,12 +337,12 @@ mod tests {
     /// Putting θ̈ back into ω̇ gives the ω̇ it came from, at a point, for all 24.
     #[test]
     fn accels_invert_omega_dot() {
-        for seq in Sequence::all() {
+        for seq in Spec::all() {
             let r = base_to_body(&seq);
             let w = omega_body(&r);
             let rates_map = crate::inverse::invert(&omega_map(&w)).unwrap();
             let omega_dot: PolyVector = w.clone().map(|e| time_derivative(&e));
-            let accels = accels_from_omega_dot(&rates_map, &omega_dot);
+            let accels = accels_from_omega_dot(&rates_map, &omega_dot, Var::OmegaDot);
             let base = |v: Var| {
                 let k = f64::from(v.index());
                 match v {

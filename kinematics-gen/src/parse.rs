@@ -6,32 +6,34 @@
 //! side by side or joined by `*` and `/`; a factor is an integer, a symbol, or a
 //! parenthesised sum, optionally raised to `^n`. Symbols are `S1`..`S3`,
 //! `C1`..`C3` (either case), `θ̇1` or `d1` (rates), `θ̈1` or `dd1`
-//! (accelerations), `ω1` or `w1`, and `ω̇1` or `wd1`. Division is by products of symbols only.
+//! (accelerations), `ω1` or `w1` and `ω̇1` or `wd1` (body components of ω
+//! and ω̇), `Ω1` or `W1` and `Ω̇1` or `Wd1` (base components). Division is by
+//! products of symbols only.
 
 use crate::poly::{Mono, Poly, Var};
 use std::str::FromStr;
 
 /// Why a formula could not be read: the message and the character offset.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct ParseError {
+pub struct ParsePolyError {
     /// What was expected.
     pub message: String,
     /// Byte offset into the input where reading stopped.
     pub offset: usize,
 }
 
-impl std::fmt::Display for ParseError {
+impl std::fmt::Display for ParsePolyError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(f, "{} at byte {}", self.message, self.offset)
     }
 }
 
-impl std::error::Error for ParseError {}
+impl std::error::Error for ParsePolyError {}
 
 impl FromStr for Poly {
-    type Err = ParseError;
+    type Err = ParsePolyError;
 
-    fn from_str(s: &str) -> Result<Poly, ParseError> {
+    fn from_str(s: &str) -> Result<Poly, ParsePolyError> {
         let mut r = Reader { src: s, pos: 0 };
         let p = r.sum()?;
         r.skip_ws();
@@ -48,8 +50,8 @@ struct Reader<'a> {
 }
 
 impl Reader<'_> {
-    fn error(&self, message: &str) -> ParseError {
-        ParseError {
+    fn error(&self, message: &str) -> ParsePolyError {
+        ParsePolyError {
             message: message.to_owned(),
             offset: self.pos,
         }
@@ -75,11 +77,11 @@ impl Reader<'_> {
     }
 
     /// `a op b`, or an error at the current place if a number overflows.
-    fn checked(&self, value: Option<Poly>) -> Result<Poly, ParseError> {
+    fn checked(&self, value: Option<Poly>) -> Result<Poly, ParsePolyError> {
         value.ok_or_else(|| self.error("a coefficient or exponent is too large"))
     }
 
-    fn sum(&mut self) -> Result<Poly, ParseError> {
+    fn sum(&mut self) -> Result<Poly, ParsePolyError> {
         let mut total = if self.eat("-") {
             let p = self.product()?;
             self.checked(Poly::zero().checked_add(&p, -1))?
@@ -100,7 +102,7 @@ impl Reader<'_> {
         }
     }
 
-    fn product(&mut self) -> Result<Poly, ParseError> {
+    fn product(&mut self) -> Result<Poly, ParsePolyError> {
         let mut p = self.power()?;
         loop {
             if self.eat("*") {
@@ -113,7 +115,7 @@ impl Reader<'_> {
                 let (mono, coef) = match (terms.next(), terms.next()) {
                     (Some((m, c)), None) if c == 1 || c == -1 => (*m, c),
                     _ => {
-                        return Err(ParseError {
+                        return Err(ParsePolyError {
                             message: "can only divide by a product of symbols".into(),
                             offset: at,
                         });
@@ -137,10 +139,10 @@ impl Reader<'_> {
         self.rest()
             .chars()
             .next()
-            .is_some_and(|c| c == '(' || c.is_ascii_digit() || "SCscdwθω".contains(c))
+            .is_some_and(|c| c == '(' || c.is_ascii_digit() || "SCscdwWθωΩ".contains(c))
     }
 
-    fn power(&mut self) -> Result<Poly, ParseError> {
+    fn power(&mut self) -> Result<Poly, ParsePolyError> {
         let base = self.atom()?;
         if !self.eat("^") {
             return Ok(base);
@@ -154,7 +156,7 @@ impl Reader<'_> {
         })
     }
 
-    fn integer(&mut self) -> Result<i64, ParseError> {
+    fn integer(&mut self) -> Result<i64, ParsePolyError> {
         self.skip_ws();
         let digits = self.rest().len()
             - self
@@ -171,7 +173,7 @@ impl Reader<'_> {
         Ok(n)
     }
 
-    fn atom(&mut self) -> Result<Poly, ParseError> {
+    fn atom(&mut self) -> Result<Poly, ParsePolyError> {
         if self.eat("(") {
             let p = self.sum()?;
             if !self.eat(")") {
@@ -184,9 +186,13 @@ impl Reader<'_> {
             return Ok(Poly::constant(self.integer()?));
         }
         type Symbol = (&'static str, fn(u8) -> Var);
-        const SYMBOLS: [Symbol; 12] = [
+        const SYMBOLS: [Symbol; 16] = [
             ("ω\u{307}", Var::OmegaDot),
             ("wd", Var::OmegaDot),
+            ("Ω\u{307}", Var::OmegaDotBase),
+            ("Wd", Var::OmegaDotBase),
+            ("Ω", Var::OmegaBase),
+            ("W", Var::OmegaBase),
             ("θ\u{308}", Var::Accel),
             ("θ\u{307}", Var::Rate),
             ("dd", Var::Accel),

@@ -8,8 +8,8 @@
 //! `BTreeMap`, so iteration order, and with it every printed or emitted form,
 //! is deterministic.
 
+use kinematics_spec::SingularFactor;
 use std::collections::BTreeMap;
-use std::fmt;
 use std::ops::{Add, Mul, Neg, Sub};
 
 /// One symbol of the term language. The index `k` is 0-based (`Sin(0)` is S1).
@@ -23,15 +23,21 @@ pub enum Var {
     Rate(u8),
     /// The angle acceleration θ̈k+1.
     Accel(u8),
-    /// The component ωk+1 of the angular velocity, in whichever frame the
-    /// quantity says.
+    /// The body component ωk+1 of the angular velocity (along body axis
+    /// k+1), an input of `rates_from_omega_body`.
     Omega(u8),
-    /// The component ω̇k+1 of the angular acceleration, an input of the
-    /// second-order inverse maps.
+    /// The body component ω̇k+1 of the angular acceleration, an input of
+    /// `accels_from_omega_dot_body`.
     OmegaDot(u8),
+    /// The base component Ωk+1 of the angular velocity (along base axis
+    /// k+1), an input of `rates_from_omega_base`.
+    OmegaBase(u8),
+    /// The base component Ω̇k+1 of the angular acceleration, an input of
+    /// `accels_from_omega_dot_base`.
+    OmegaDotBase(u8),
 }
 
-const VARS: usize = 18;
+const VARS: usize = 24;
 
 impl Var {
     fn slot(self) -> usize {
@@ -42,6 +48,8 @@ impl Var {
             Var::Accel(k) => 9 + k as usize,
             Var::Omega(k) => 12 + k as usize,
             Var::OmegaDot(k) => 15 + k as usize,
+            Var::OmegaBase(k) => 18 + k as usize,
+            Var::OmegaDotBase(k) => 21 + k as usize,
         }
     }
 
@@ -53,13 +61,34 @@ impl Var {
             2 => Var::Rate(k),
             3 => Var::Accel(k),
             4 => Var::Omega(k),
-            _ => Var::OmegaDot(k),
+            5 => Var::OmegaDot(k),
+            6 => Var::OmegaBase(k),
+            _ => Var::OmegaDotBase(k),
         }
     }
 
     /// All symbols, in slot order.
     pub fn all() -> impl Iterator<Item = Var> {
         (0..VARS).map(Var::from_slot)
+    }
+
+    /// The symbol of a singular factor: `C2` for cos θ2, `S2` for sin θ2.
+    pub fn factor(f: SingularFactor) -> Var {
+        if f.is_sine() {
+            Var::Sin(1)
+        } else {
+            Var::Cos(1)
+        }
+    }
+
+    /// The other trigonometric function of θ2 than the singular factor: the
+    /// entry of `[R]` that θ2 is read from, against the factor.
+    pub fn cofactor(f: SingularFactor) -> Var {
+        if f.is_sine() {
+            Var::Cos(1)
+        } else {
+            Var::Sin(1)
+        }
     }
 
     /// The 0-based index of the angle (or component) this symbol belongs to.
@@ -70,7 +99,9 @@ impl Var {
             | Var::Rate(k)
             | Var::Accel(k)
             | Var::Omega(k)
-            | Var::OmegaDot(k) => k,
+            | Var::OmegaDot(k)
+            | Var::OmegaBase(k)
+            | Var::OmegaDotBase(k) => k,
         }
     }
 }
@@ -358,12 +389,6 @@ pub fn symbols(v: fn(u8) -> Var) -> PolyVector {
 
 /// Prints the polynomial in the engine's textbook notation (see
 /// [`crate::emit::text`]).
-impl fmt::Display for Poly {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&crate::emit::text::poly(self))
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,9 +1,93 @@
 //! The quantities a sequence provides, named as the runtime methods that
-//! compute them. Emitters and statistics iterate over this list, so every
-//! quantity is generated, printed and counted the same way.
+//! compute them, each with its [`Shape`]: what its outputs are and what they
+//! are called, independent of any notation. Emitters and statistics iterate
+//! over these lists and match on the shape, so every quantity is generated,
+//! printed and counted the same way, and adding one is a change here plus
+//! one arm per printer, which the compiler asks for.
 
 use crate::cse::{Dag, OpCount};
-use crate::{Kinematics, Poly};
+use crate::{Frame, Kinematics, Poly, Var};
+
+/// What a quantity's outputs are: the arrangement and the names of its
+/// entries. Each printer spells the names in its own notation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Shape {
+    /// Three components; component k (0-based) is the symbol
+    /// `component.var(k)`, e.g. Ω2 for the base components of ω.
+    Vector(Component),
+    /// One 3×3 matrix, outputs row-major.
+    Matrix(Matrix),
+    /// The Euler parameters q0, q1, q2, q3 (scalar first).
+    Quaternion,
+    /// The three 3×3 matrices ∂M/∂θ1, ∂M/∂θ2, ∂M/∂θ3 of matrix M, each
+    /// row-major, one after the other.
+    Partials(Matrix),
+}
+
+/// The entries of a vector quantity.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Component {
+    /// ω along body axes (ωk) or base axes (Ωk).
+    Omega(Frame),
+    /// The angle rates θ̇k.
+    Rate,
+    /// ω̇ along body axes (ω̇k) or base axes (Ω̇k).
+    OmegaDot(Frame),
+    /// The angle accelerations θ̈k.
+    Accel,
+}
+
+impl Component {
+    /// The symbol of component `k` (0-based), the one the engine writes for
+    /// the same quantity when it is an input.
+    pub fn var(self, k: u8) -> Var {
+        match self {
+            Component::Omega(Frame::Body) => Var::Omega(k),
+            Component::Omega(Frame::Space) => Var::OmegaBase(k),
+            Component::Rate => Var::Rate(k),
+            Component::OmegaDot(Frame::Body) => Var::OmegaDot(k),
+            Component::OmegaDot(Frame::Space) => Var::OmegaDotBase(k),
+            Component::Accel => Var::Accel(k),
+        }
+    }
+}
+
+/// The matrices the quantities are or differentiate. `Frame::Space` stands
+/// for the base frame here.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Matrix {
+    /// Kamman's `[R]`: body components = `[R]` · base components.
+    BaseToBody,
+    /// `[R]ᵀ`: base components = `[R]ᵀ` · body components.
+    BodyToBase,
+    /// `W` with ω along body (or base) axes = `W` θ̇.
+    OmegaMap(Frame),
+    /// `d[R]ᵀ/dt`.
+    BodyToBaseDot,
+}
+
+impl Shape {
+    /// The number of outputs: 3, 9, 4 or 27.
+    pub fn size(self) -> usize {
+        match self {
+            Shape::Vector(_) => 3,
+            Shape::Matrix(_) => 9,
+            Shape::Quaternion => 4,
+            Shape::Partials(_) => 27,
+        }
+    }
+
+    /// The dimensions of the outputs as an array: `[3]`, `[3, 3]`, `[4]` or
+    /// `[3, 3, 3]`.
+    pub fn dims(self) -> &'static [usize] {
+        match self {
+            Shape::Vector(_) => &[3],
+            Shape::Matrix(_) => &[3, 3],
+            Shape::Quaternion => &[4],
+            Shape::Partials(_) => &[3, 3, 3],
+        }
+    }
+}
 
 /// One generated method of a sequence type.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -41,9 +125,25 @@ pub enum Quantity {
 }
 
 impl Quantity {
-    /// The kinematic maps, in the order of the runtime API: what every output
-    /// format prints.
-    pub const ALL: [Quantity; 10] = [
+    /// Every generated method: [`Quantity::MAPS`] then
+    /// [`Quantity::SUPPLEMENTARY`].
+    pub const ALL: [Quantity; 15] = {
+        let mut all = [Quantity::BaseToBody; 15];
+        let mut i = 0;
+        while i < 15 {
+            all[i] = if i < 10 {
+                Quantity::MAPS[i]
+            } else {
+                Quantity::SUPPLEMENTARY[i - 10]
+            };
+            i += 1;
+        }
+        all
+    };
+
+    /// The kinematic maps, in the order of the runtime API: what the output
+    /// formats print by default.
+    pub const MAPS: [Quantity; 10] = [
         Quantity::BaseToBody,
         Quantity::BodyToBase,
         Quantity::OmegaMapBody,
@@ -56,9 +156,11 @@ impl Quantity {
         Quantity::OmegaDotBase,
     ];
 
-    /// The closed forms of the orientation toolkit, which the Rust printer
-    /// generates and the text table shows after the kinematic maps.
-    pub const TOOLKIT: [Quantity; 5] = [
+    /// The closed forms beyond the kinematic maps: the Euler parameters, the
+    /// matrix rate and Jacobians, and the second-order inverse maps. The text
+    /// table prints them after the angle-recovery recipe
+    /// (`--quantity supplementary`).
+    pub const SUPPLEMENTARY: [Quantity; 5] = [
         Quantity::Quaternion,
         Quantity::BodyToBaseDot,
         Quantity::BodyToBasePartials,
@@ -66,9 +168,27 @@ impl Quantity {
         Quantity::AccelsFromOmegaDotBase,
     ];
 
-    /// [`Quantity::ALL`] then [`Quantity::TOOLKIT`]: every generated method.
-    pub fn generated() -> impl Iterator<Item = Quantity> {
-        Quantity::ALL.into_iter().chain(Quantity::TOOLKIT)
+    /// What the outputs are and what they are called.
+    pub fn shape(self) -> Shape {
+        match self {
+            Quantity::BaseToBody => Shape::Matrix(Matrix::BaseToBody),
+            Quantity::BodyToBase => Shape::Matrix(Matrix::BodyToBase),
+            Quantity::OmegaMapBody => Shape::Matrix(Matrix::OmegaMap(Frame::Body)),
+            Quantity::OmegaMapBase => Shape::Matrix(Matrix::OmegaMap(Frame::Space)),
+            Quantity::OmegaBody => Shape::Vector(Component::Omega(Frame::Body)),
+            Quantity::OmegaBase => Shape::Vector(Component::Omega(Frame::Space)),
+            Quantity::RatesFromOmegaBody | Quantity::RatesFromOmegaBase => {
+                Shape::Vector(Component::Rate)
+            }
+            Quantity::OmegaDotBody => Shape::Vector(Component::OmegaDot(Frame::Body)),
+            Quantity::OmegaDotBase => Shape::Vector(Component::OmegaDot(Frame::Space)),
+            Quantity::Quaternion => Shape::Quaternion,
+            Quantity::BodyToBaseDot => Shape::Matrix(Matrix::BodyToBaseDot),
+            Quantity::BodyToBasePartials => Shape::Partials(Matrix::BodyToBase),
+            Quantity::AccelsFromOmegaDotBody | Quantity::AccelsFromOmegaDotBase => {
+                Shape::Vector(Component::Accel)
+            }
+        }
     }
 
     /// The method name, e.g. `"rates_from_omega_body"`.
@@ -127,15 +247,15 @@ impl Quantity {
             Quantity::OmegaMapBase => flat(&k.omega_map_base),
             Quantity::OmegaBody => k.omega_body.to_vec(),
             Quantity::OmegaBase => k.omega_base.to_vec(),
-            Quantity::RatesFromOmegaBody => k.rates_body.to_vec(),
-            Quantity::RatesFromOmegaBase => k.rates_base.to_vec(),
+            Quantity::RatesFromOmegaBody => k.rates_from_omega_body.to_vec(),
+            Quantity::RatesFromOmegaBase => k.rates_from_omega_base.to_vec(),
             Quantity::OmegaDotBody => k.omega_dot_body.to_vec(),
             Quantity::OmegaDotBase => k.omega_dot_base.to_vec(),
             Quantity::Quaternion => k.quaternion.to_vec(),
             Quantity::BodyToBaseDot => flat(&k.body_to_base_dot),
             Quantity::BodyToBasePartials => k.body_to_base_partials.iter().flat_map(flat).collect(),
-            Quantity::AccelsFromOmegaDotBody => k.accels_body.to_vec(),
-            Quantity::AccelsFromOmegaDotBase => k.accels_base.to_vec(),
+            Quantity::AccelsFromOmegaDotBody => k.accels_from_omega_dot_body.to_vec(),
+            Quantity::AccelsFromOmegaDotBase => k.accels_from_omega_dot_base.to_vec(),
         }
     }
 
@@ -151,7 +271,7 @@ impl Quantity {
     }
 
     /// The outputs as one shared DAG, with their root nodes.
-    pub fn dag(self, k: &Kinematics) -> (Dag, Vec<crate::cse::Id>) {
+    pub(crate) fn dag(self, k: &Kinematics) -> (Dag, Vec<crate::cse::Id>) {
         Dag::shared(&self.outputs(k))
     }
 
@@ -165,7 +285,7 @@ impl Quantity {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Sequence;
+    use crate::{Spec, derive};
 
     /// The cost of every quantity summed over the 24 sequences (arithmetic
     /// and divisions, after sharing): pinned, so a change to factoring or
@@ -175,7 +295,7 @@ mod tests {
     /// check what the code computes.
     #[test]
     fn totals_over_the_24_sequences() {
-        let ks: Vec<Kinematics> = Sequence::all().map(|s| s.derive()).collect();
+        let ks: Vec<Kinematics> = Spec::all().map(|s| derive(&s)).collect();
         let total = |q: Quantity| -> usize {
             ks.iter()
                 .map(|k| {
@@ -184,7 +304,8 @@ mod tests {
                 })
                 .sum()
         };
-        let got: Vec<(&str, usize)> = Quantity::generated()
+        let got: Vec<(&str, usize)> = Quantity::ALL
+            .into_iter()
             .map(|q| (q.name(), total(q)))
             .collect();
         assert_eq!(
@@ -207,5 +328,41 @@ mod tests {
                 ("accels_from_omega_dot_base", 555),
             ]
         );
+    }
+
+    #[test]
+    fn every_shape_fits_its_outputs() {
+        let ks: Vec<Kinematics> = Spec::all().map(|s| derive(&s)).collect();
+        for k in &ks {
+            for q in Quantity::ALL {
+                assert_eq!(q.outputs(k).len(), q.shape().size(), "{q:?}");
+                assert_eq!(q.shape().dims().iter().product::<usize>(), q.shape().size());
+            }
+        }
+        let mut names: Vec<&str> = Quantity::ALL.iter().map(|q| q.name()).collect();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), 15);
+        assert_eq!(
+            [
+                Quantity::MAPS.as_slice(),
+                Quantity::SUPPLEMENTARY.as_slice()
+            ]
+            .concat(),
+            Quantity::ALL
+        );
+    }
+
+    #[test]
+    fn components_name_their_frame() {
+        let vars = |q: Quantity| match q.shape() {
+            Shape::Vector(c) => [0, 1, 2].map(|k| c.var(k)),
+            other => panic!("{q:?} is {other:?}"),
+        };
+        assert_eq!(vars(Quantity::OmegaBody)[1], Var::Omega(1));
+        assert_eq!(vars(Quantity::OmegaBase)[1], Var::OmegaBase(1));
+        assert_eq!(vars(Quantity::OmegaDotBase)[2], Var::OmegaDotBase(2));
+        assert_eq!(vars(Quantity::RatesFromOmegaBase)[0], Var::Rate(0));
+        assert_eq!(vars(Quantity::AccelsFromOmegaDotBody)[0], Var::Accel(0));
     }
 }

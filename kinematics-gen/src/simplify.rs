@@ -86,15 +86,6 @@ impl Rule {
     /// All rules, in the order they are tried.
     pub const ALL: [Rule; 3] = [Rule::Pythagorean, Rule::OneMinusSinSq, Rule::OneMinusCosSq];
 
-    /// The rule's kebab-case name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Rule::Pythagorean => "pythagorean",
-            Rule::OneMinusSinSq => "one-minus-sin-sq",
-            Rule::OneMinusCosSq => "one-minus-cos-sq",
-        }
-    }
-
     /// Applies the rule once, at the first place it matches, or returns `None`.
     pub fn apply(self, p: &Poly) -> Option<Poly> {
         for (m, a) in p.terms() {
@@ -170,7 +161,6 @@ mod tests {
             Some(p("C3"))
         );
         assert_eq!(Rule::Pythagorean.apply(&p("S1^2 + 2C1^2")), None);
-        assert_eq!(Rule::Pythagorean.name(), "pythagorean");
     }
 
     #[test]
@@ -201,7 +191,6 @@ mod tests {
             Some(p("C2^2θ̇1"))
         );
         assert_eq!(Rule::OneMinusSinSq.apply(&p("θ̇1 + S2^2θ̇1")), None);
-        assert_eq!(Rule::OneMinusSinSq.name(), "one-minus-sin-sq");
     }
 
     #[test]
@@ -211,7 +200,6 @@ mod tests {
             Some(p("-S1S3^2"))
         );
         assert_eq!(Rule::OneMinusCosSq.apply(&p("S1 + S1C3^2")), None);
-        assert_eq!(Rule::OneMinusCosSq.name(), "one-minus-cos-sq");
     }
 
     #[test]

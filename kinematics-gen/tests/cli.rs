@@ -1,8 +1,8 @@
 //! The `kinematics-gen` command as a user runs it: arguments, exit codes,
 //! error reports and that each flag selects what it says.
 
-use kinematics_gen::emit::text;
-use kinematics_gen::{Quantity, Sequence};
+use kinematics_gen::emit::{latex, text};
+use kinematics_gen::{Quantity, Spec};
 use std::process::{Command, Output};
 
 fn run(args: &[&str]) -> Output {
@@ -24,7 +24,7 @@ fn stdout(args: &[&str]) -> String {
 
 #[test]
 fn the_readme_command_prints_the_table() {
-    let k = "3-2-1 body".parse::<Sequence>().unwrap().derive();
+    let k = kinematics_gen::derive(&"3-2-1 body".parse::<Spec>().unwrap());
     assert_eq!(stdout(&["3-2-1", "body"]), text::table(&k));
     assert_eq!(stdout(&["zyx", "intrinsic"]), text::table(&k));
     assert_eq!(stdout(&["3-2-1,", "body"]), text::table(&k));
@@ -49,16 +49,16 @@ fn a_bad_spec_is_reported_with_a_caret_and_exit_code_2() {
         err.starts_with("error: axis must be 1, 2 or 3 (or x, y, z); did you mean `3-2-1`?\n"),
         "{err}"
     );
-    assert!(err.contains("  | 3-4-1, body\n  |   ^\n"), "{err}");
+    assert!(err.contains("  | 3-4-1 body\n  |   ^\n"), "{err}");
     let err = String::from_utf8(run(&["3-2-1", "bdoy"]).stderr).unwrap();
     assert!(err.contains("did you mean `body`?"), "{err}");
-    assert!(err.contains("  | 3-2-1, bdoy\n  |        ^^^^\n"), "{err}");
+    assert!(err.contains("  | 3-2-1 bdoy\n  |       ^^^^\n"), "{err}");
     let err = String::from_utf8(run(&["3-3-1", "body"]).stderr).unwrap();
     assert!(
         err.contains("consecutive rotations must use different axes"),
         "{err}"
     );
-    assert!(err.contains("  | 3-3-1, body\n  |   ^\n"), "{err}");
+    assert!(err.contains("  | 3-3-1 body\n  |   ^\n"), "{err}");
     assert_eq!(run(&[]).status.code(), Some(2));
     assert_eq!(
         run(&["3-2-1", "body", "--format", "pdf"]).status.code(),
@@ -99,7 +99,7 @@ fn code_formats_get_the_omega_maps_and_both_matrices() {
     let text = stdout(&["3-2-1", "body", "--quantity", "omega"]);
     assert!(!text.contains("omega_map"), "{text}");
     let c = stdout(&["3-2-1", "body", "--format", "c"]);
-    for q in Quantity::ALL {
+    for q in Quantity::MAPS {
         assert!(
             c.contains(&format!("body_321_{}(", q.name())),
             "{}",
@@ -114,7 +114,7 @@ fn code_formats_get_the_omega_maps_and_both_matrices() {
 #[test]
 fn an_error_at_the_end_underlines_the_whole_spec() {
     let err = String::from_utf8(run(&["3-2-1"]).stderr).unwrap();
-    assert!(err.contains("expected `,` and a frame"), "{err}");
+    assert!(err.contains("expected a frame after the axes"), "{err}");
     assert!(err.contains("  | 3-2-1\n  | ^^^^^\n"), "{err}");
 }
 
@@ -137,30 +137,40 @@ fn every_format_is_produced() {
 }
 
 #[test]
-fn the_toolkit_table_is_text_only() {
-    let k = "3-1-3 space".parse::<Sequence>().unwrap().derive();
-    let out = stdout(&["3-1-3", "space", "--quantity", "toolkit"]);
-    assert_eq!(out, text::toolkit(&k));
+fn the_supplementary_quantities_print_in_every_format() {
+    let k = kinematics_gen::derive(&"3-1-3 space".parse::<Spec>().unwrap());
+    let out = stdout(&["3-1-3", "space", "--quantity", "supplementary"]);
+    assert_eq!(out, text::supplementary(&k));
     assert!(out.contains("angles_from_base_to_body") && out.contains("q0 = "));
-    let all = stdout(&["--all", "--quantity", "toolkit"]);
+    let all = stdout(&["--all", "--quantity", "supplementary"]);
     assert_eq!(all.matches("body_to_base_partials").count(), 24);
+    let latex = stdout(&[
+        "3-1-3",
+        "space",
+        "--quantity",
+        "supplementary",
+        "--format",
+        "latex",
+    ]);
+    assert_eq!(latex, latex::document(&k, &Quantity::SUPPLEMENTARY));
+    assert!(latex.contains(r"q_0 &= ") && latex.contains(r"\tfrac{\theta_1}{2}"));
     let refused = run(&[
         "3-1-3",
         "space",
         "--quantity",
-        "toolkit",
+        "supplementary",
         "--format",
-        "latex",
+        "rust",
     ]);
     assert_eq!(refused.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&refused.stderr).contains("text table only"));
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("drop --quantity"));
 }
 
 #[test]
 fn stats_report_the_engine_counts() {
     let out = stdout(&["3-2-1", "body", "--stats"]);
-    let k = "3-2-1 body".parse::<Sequence>().unwrap().derive();
-    for q in Quantity::generated() {
+    let k = kinematics_gen::derive(&"3-2-1 body".parse::<Spec>().unwrap());
+    for q in Quantity::ALL {
         let n = q.op_count(&k);
         let line = out
             .lines()
@@ -326,7 +336,7 @@ fn stats_in_another_format_are_refused() {
 
 #[test]
 fn matrix_without_a_matrix_quantity_is_refused() {
-    for quantity in ["omega", "rates", "omega-dot", "toolkit"] {
+    for quantity in ["omega", "rates", "omega-dot", "supplementary"] {
         refused(
             &[
                 "3-2-1",

@@ -12,17 +12,17 @@
 //! `KINEMATICS_REQUIRE_TOOLS=1` (which `.ci/run` sets) makes that a failure.
 
 use kinematics_gen::emit::{c, figure, json, latex, markdown, python, rust, text};
-use kinematics_gen::{Kinematics, Poly, Quantity, Sequence, Var};
+use kinematics_gen::{Kinematics, Poly, Quantity, Spec, Var};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
 fn all() -> Vec<Kinematics> {
-    Sequence::all().map(|s| s.derive()).collect()
+    Spec::all().map(|s| kinematics_gen::derive(&s)).collect()
 }
 
 fn body_321() -> Kinematics {
-    "3-2-1 body".parse::<Sequence>().unwrap().derive()
+    kinematics_gen::derive(&"3-2-1 body".parse::<Spec>().unwrap())
 }
 
 fn scratch(name: &str) -> PathBuf {
@@ -63,8 +63,10 @@ fn value(v: Var, p: &[f64; 12]) -> f64 {
         Var::Cos(_) => p[k].cos(),
         Var::Rate(_) => p[3 + k],
         Var::Accel(_) => p[6 + k],
-        Var::Omega(_) => p[9 + k],
-        Var::OmegaDot(_) => unreachable!("the printed kinematic maps do not read ω̇"),
+        Var::Omega(_) | Var::OmegaBase(_) => p[9 + k],
+        Var::OmegaDot(_) | Var::OmegaDotBase(_) => {
+            unreachable!("the printed kinematic maps do not read ω̇")
+        }
     }
 }
 
@@ -102,7 +104,7 @@ fn compare(output: &str, ks: &[Kinematics]) -> usize {
     let mut checked = 0;
     for k in ks {
         let s = k.sequence;
-        for q in Quantity::ALL {
+        for q in Quantity::MAPS {
             for p in points() {
                 let line = lines
                     .next()
@@ -204,7 +206,7 @@ fn c_header_compiles_strictly_and_matches_rust() {
     }
     let ks = all();
     let dir = scratch("c");
-    std::fs::write(dir.join("kinematics.h"), c::header(&ks, &Quantity::ALL)).unwrap();
+    std::fs::write(dir.join("kinematics.h"), c::header(&ks, &Quantity::MAPS)).unwrap();
     let mut driver = String::from(
         "#include <stdio.h>\n#include \"kinematics.h\"\n\nstatic void show(const double *x, int n) {\n    \
          for (int i = 0; i < n; i++) printf(\"%.17g \", x[i]);\n    printf(\"\\n\");\n}\n\n\
@@ -212,7 +214,7 @@ fn c_header_compiles_strictly_and_matches_rust() {
          for (int i = 0; i < n; i++) for (int j = 0; j < 12; j++) if (scanf(\"%lf\", &pts[i][j]) != 1) return 1;\n",
     );
     for k in &ks {
-        for q in Quantity::ALL {
+        for q in Quantity::MAPS {
             let width = if q.outputs(k).len() == 9 { 9 } else { 3 };
             let call = format!("{}_{}", c::prefix(k), q.name());
             let args = arguments(q)
@@ -281,7 +283,7 @@ fn python_module_runs_and_matches_rust() {
     let dir = scratch("python");
     std::fs::write(
         dir.join("kinematics_generated.py"),
-        python::module(&ks, &Quantity::ALL),
+        python::module(&ks, &Quantity::MAPS),
     )
     .unwrap();
     let mut script = String::from(
@@ -291,7 +293,7 @@ fn python_module_runs_and_matches_rust() {
          print(' '.join(repr(v) for v in flat))\n",
     );
     for kin in &ks {
-        for q in Quantity::ALL {
+        for q in Quantity::MAPS {
             script.push_str(&format!(
                 "for p in pts:\n    a, d, dd, w = p[0:3], p[3:6], p[6:9], p[9:12]\n    show(k.{}_{}({}))\n",
                 c::prefix(kin),
@@ -374,7 +376,7 @@ fn latex_and_markdown_math_render_in_katex() {
     let ks = all();
     let mut display: Vec<String> = Vec::new();
     for k in &ks {
-        for q in Quantity::ALL {
+        for q in Quantity::MAPS {
             let block = latex::block(q, k);
             let body: String = block
                 .lines()
@@ -384,7 +386,7 @@ fn latex_and_markdown_math_render_in_katex() {
             display.push(body);
         }
     }
-    let (md_display, md_inline) = math(&markdown::document(&ks, &Quantity::ALL));
+    let (md_display, md_inline) = math(&markdown::document(&ks, &Quantity::MAPS));
     assert_eq!(md_display.len(), 24 * 4);
     assert_eq!(md_inline.len(), 24 * 6 * 3 * 2);
     let n_display = display.len() + md_display.len();
@@ -415,11 +417,11 @@ fn katex_rejects_broken_math() {
 fn json_reads_back_exactly() {
     for k in all() {
         let v: serde_json::Value =
-            serde_json::from_str(&json::document(std::slice::from_ref(&k), &Quantity::ALL))
+            serde_json::from_str(&json::document(std::slice::from_ref(&k), &Quantity::MAPS))
                 .unwrap();
         assert_eq!(v["sequence"], k.sequence.to_string());
-        assert_eq!(v["singularity"], k.sequence.singularity());
-        for q in Quantity::ALL {
+        assert_eq!(v["singularity"], k.sequence.singular_factor().condition());
+        for q in Quantity::MAPS {
             let entry = &v["quantities"][q.name()];
             let outputs = q.outputs(&k);
             let texts = entry["text"].as_array().unwrap();
@@ -496,9 +498,9 @@ fn body_321_in_every_format() {
     insta::assert_snapshot!("latex", latex::document(&k, &text::TABLE));
     insta::assert_snapshot!("markdown", markdown::document(one, &text::TABLE));
     insta::assert_snapshot!("rust", rust::pretty(&k));
-    insta::assert_snapshot!("c", c::header(one, &Quantity::ALL));
-    insta::assert_snapshot!("python", python::module(one, &Quantity::ALL));
-    insta::assert_snapshot!("json", json::document(one, &Quantity::ALL));
+    insta::assert_snapshot!("c", c::header(one, &Quantity::MAPS));
+    insta::assert_snapshot!("python", python::module(one, &Quantity::MAPS));
+    insta::assert_snapshot!("json", json::document(one, &Quantity::MAPS));
     insta::assert_snapshot!(
         "figure",
         figure::figure(&k.sequence, [30.0, 20.0, 10.0]).to_string()
@@ -514,7 +516,7 @@ fn mathml_docs_are_well_formed_and_dot_every_rate() {
     use kinematics_gen::emit::mathml;
     for k in all() {
         let mut docs = vec![mathml::table(&k)];
-        for q in Quantity::generated() {
+        for q in Quantity::ALL {
             let block = mathml::block(q, &k);
             let xml = format!("<root>{block}</root>");
             let doc = roxmltree::Document::parse(&xml)
@@ -543,6 +545,64 @@ fn mathml_docs_are_well_formed_and_dot_every_rate() {
                 "{}: a combining dot in prose: {doc}",
                 k.sequence
             );
+        }
+    }
+}
+
+/// JSON lists each formula as the text prints it, in the same term order:
+/// matrix entries in their matrix's order (`C1S2S3 - S1C3`, as in the
+/// table), and the term list in the order of the text beside it.
+#[test]
+fn json_terms_read_in_the_order_of_the_text() {
+    for k in all() {
+        let v: serde_json::Value =
+            serde_json::from_str(&json::document(std::slice::from_ref(&k), &Quantity::ALL))
+                .unwrap();
+        let table = text::sections(&k, &Quantity::ALL);
+        for q in Quantity::ALL {
+            let entry = &v["quantities"][q.name()];
+            for (t, terms) in entry["text"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .zip(entry["terms"].as_array().unwrap())
+            {
+                let t = t.as_str().unwrap();
+                assert!(
+                    table.contains(t),
+                    "{} {}: `{t}` is not in the table",
+                    k.sequence,
+                    q.name()
+                );
+                if t.contains('/') || t == "0" {
+                    continue;
+                }
+                let rebuilt: String = terms
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .enumerate()
+                    .map(|(i, term)| {
+                        let c = term["coef"].as_i64().unwrap();
+                        let product: String = term["factors"]
+                            .as_object()
+                            .unwrap()
+                            .iter()
+                            .map(|(s, e)| format!("*{s}^{e}"))
+                            .collect();
+                        let one: Poly = format!("{}{product}", c.abs()).parse().unwrap();
+                        let magnitude = text::poly(&one);
+                        let sign = match (i, c < 0) {
+                            (0, true) => "-",
+                            (0, false) => "",
+                            (_, true) => " - ",
+                            (_, false) => " + ",
+                        };
+                        format!("{sign}{magnitude}")
+                    })
+                    .collect();
+                assert_eq!(rebuilt, t, "{} {}", k.sequence, q.name());
+            }
         }
     }
 }

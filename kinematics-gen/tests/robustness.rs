@@ -3,7 +3,7 @@
 //! argument lists for the command line. Each either succeeds with something
 //! consistent or fails with a message. `PROPTEST_CASES` raises the count.
 
-use kinematics_gen::{Poly, Sequence, cli};
+use kinematics_gen::{Poly, Spec, cli};
 use proc_macro2::{Delimiter, Group, Ident, Literal, Punct, Spacing, Span, TokenStream, TokenTree};
 use proptest::prelude::*;
 
@@ -70,19 +70,19 @@ proptest! {
 
     #[test]
     fn spec_strings_never_panic(s in "\\PC{0,24}") {
-        let _ = s.parse::<Sequence>();
+        let _ = s.parse::<Spec>();
     }
 
     #[test]
     fn spec_like_strings_parse_consistently(s in spec_like()) {
-        match s.parse::<Sequence>() {
-            Ok(seq) => prop_assert_eq!(seq.to_string().parse::<Sequence>().unwrap(), seq),
+        match s.parse::<Spec>() {
+            Ok(seq) => prop_assert_eq!(seq.to_string().parse::<Spec>().unwrap(), seq),
             Err(e) => prop_assert!(!e.to_string().is_empty()),
         }
     }
 
     #[test]
-    fn formula_strings_never_panic(s in "[SCcsdwθω\u{307}\u{308}0-9+*/^() -]{0,24}") {
+    fn formula_strings_never_panic(s in "[SCcsdwWθωΩ\u{307}\u{308}0-9+*/^() -]{0,24}") {
         if let Ok(p) = s.parse::<Poly>() {
             // What reads must print and read back to itself.
             prop_assert_eq!(p.to_string().parse::<Poly>().unwrap(), p);
@@ -95,8 +95,13 @@ proptest! {
         let out = kinematics_gen::seq(input.clone()).to_string();
         // Either a valid expansion or exactly the compile errors, never silence.
         prop_assert!(!out.is_empty());
-        let valid = syn::parse2::<kinematics_gen::SeqInput>(input).is_ok_and(|i| kinematics_gen::expand(&i).is_ok());
-        prop_assert_eq!(out.contains("compile_error"), !valid);
+        // Without an item head, the verdict is the string parser's on the
+        // same text: the macro and `Spec::from_str` read one language.
+        let text = input.to_string();
+        if !text.contains('=') && !text.contains('#') {
+            let valid = text.parse::<Spec>().is_ok();
+            prop_assert_eq!(out.contains("compile_error"), !valid, "{}", text);
+        }
     }
 
     #[test]

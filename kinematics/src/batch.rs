@@ -42,7 +42,7 @@ use nalgebra::{
 };
 pub use simba::simd::{WideF32x8, WideF64x4};
 
-use crate::{Singularity, singularity_threshold};
+use crate::{SingularFactor, Singularity, singularity_threshold};
 
 /// A scalar type with a SIMD lane type: `f32` runs 8 lanes
 /// ([`WideF32x8`]), `f64` 4 ([`WideF64x4`]).
@@ -234,7 +234,7 @@ pub(crate) fn run_checked<T, const K: usize>(
     out: &mut [Vector3<T>],
     simd: impl Fn(&[Vector3<T::Simd>; K]) -> (Vector3<T::Simd>, T::Simd),
     scalar: impl Fn(&[Vector3<T>; K]) -> Result<Vector3<T>, Singularity>,
-    (sequence, condition): (&'static str, &'static str),
+    (sequence, singular_factor): (&'static str, SingularFactor),
 ) -> Result<(), Singularity>
 where
     T: Lanes,
@@ -244,15 +244,15 @@ where
     let full = out.len() / n * n;
     let threshold = singularity_threshold::<T>();
     for (c, chunk) in out[..full].chunks_exact_mut(n).enumerate() {
-        let (values, factor) = simd(&gather(&inputs, c * n));
+        let (values, factors) = simd(&gather(&inputs, c * n));
         let mut singular = None;
-        T::spread(factor, |_, f| {
+        T::spread(factors, |_, f| {
             if singular.is_none() && f.abs() < threshold {
                 singular = Some(f);
             }
         });
         if let Some(f) = singular {
-            return Err(Singularity::new(sequence, condition, f));
+            return Err(Singularity::new(sequence, singular_factor, f));
         }
         Vector3::<T>::scatter(&values, chunk);
     }

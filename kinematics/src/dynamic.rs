@@ -5,12 +5,12 @@
 
 use crate::batch::Lanes;
 use crate::sequences::*;
-use crate::{Frame, NotARotation, RotationSequence, Singularity};
-use alloc::format;
+use crate::{Frame, NotARotation, RotationSequence, SingularFactor, Singularity};
 use alloc::string::String;
 use alloc::vec::Vec;
 use core::fmt;
 use core::str::FromStr;
+use kinematics_spec::{ParseSpecError, Problem, Spec};
 use nalgebra::{Isometry3, Matrix3, RealField, Rotation3, UnitQuaternion, Vector3};
 
 /// `match self { Sequence::X => X.method(args), … }` over the listed types.
@@ -97,9 +97,15 @@ macro_rules! dispatch {
                 match self { $(Sequence::$name => $name::FRAME),* }
             }
 
-            /// Where the rate maps are singular.
+            /// Where the rate maps are singular: `"cos θ2 = 0"` or `"sin θ2 = 0"`.
             pub fn singularity(self) -> &'static str {
                 match self { $(Sequence::$name => $name::SINGULARITY),* }
+            }
+
+            /// The factor the rate maps divide by: sin θ2 for symmetric
+            /// sequences, cos θ2 for the others.
+            pub fn singular_factor(self) -> SingularFactor {
+                match self { $(Sequence::$name => $name::SINGULAR_FACTOR),* }
             }
 
             /// Every formula, as a textbook table.
@@ -335,14 +341,6 @@ macro_rules! dispatch {
                 accels_from_omega_dot_base_batch(angles, rates, omega_dot);
             }
         }
-
-        $(
-            impl From<$name> for Sequence {
-                fn from(_: $name) -> Sequence {
-                    Sequence::$name
-                }
-            }
-        )*
     };
 }
 
@@ -402,73 +400,47 @@ impl fmt::Display for Sequence {
     }
 }
 
-/// Why a string is not a sequence.
+/// Why a string is not a sequence: the [`spec::Problem`](crate::spec::Problem),
+/// where it is, and the input.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ParseSequenceError {
-    message: String,
+    error: ParseSpecError,
+    input: String,
+}
+
+impl ParseSequenceError {
+    /// What is wrong, as `seq!` and the CLI would say it.
+    pub fn problem(&self) -> &Problem {
+        self.error.problem()
+    }
+
+    /// The byte range of the offending word in the input (empty at its end
+    /// when something is missing).
+    pub fn range(&self) -> core::ops::Range<usize> {
+        self.error.range()
+    }
 }
 
 impl fmt::Display for ParseSequenceError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.message)
+        write!(f, "{} (in `{}`)", self.error, self.input)
     }
 }
 
 impl core::error::Error for ParseSequenceError {}
 
-/// Reads the axes and the frame in either order, as `seq!` spells them:
-/// `"3-2-1 body"`, `"zyx intrinsic"`, `"ZYX, extrinsic"`, `"space 1-2-3"`,
-/// `"313 body"`.
+/// Reads the language `seq!` reads ([`crate::spec`]): axes and frame in either
+/// order, the comma optional, letters in any case: `"3-2-1 body"`,
+/// `"zyx intrinsic"`, `"ZYX, extrinsic"`, `"space 1-2-3"`, `"313 Body"`.
 impl FromStr for Sequence {
     type Err = ParseSequenceError;
 
     fn from_str(s: &str) -> Result<Sequence, ParseSequenceError> {
-        let fail = |message: String| ParseSequenceError { message };
-        let words: Vec<&str> = s
-            .split(|c: char| c.is_whitespace() || c == ',')
-            .filter(|w| !w.is_empty())
-            .collect();
-        let frame_of = |w: &str| match w.to_ascii_lowercase().as_str() {
-            "body" | "intrinsic" => Some(Frame::Body),
-            "space" | "extrinsic" => Some(Frame::Space),
-            _ => None,
-        };
-        let (axes, frame) = match words[..] {
-            [a, f] if frame_of(f).is_some() => (a, frame_of(f)),
-            [f, a] if frame_of(f).is_some() => (a, frame_of(f)),
-            [a, f] => {
-                return Err(fail(format!(
-                    "unknown frame `{f}` in `{a} {f}`: expected `body` (or `intrinsic`) or `space` (or `extrinsic`)"
-                )));
-            }
-            _ => {
-                return Err(fail(format!(
-                    "expected axes and a frame, such as `3-2-1 body` or `zyx intrinsic`, not `{s}`"
-                )));
-            }
-        };
-        let frame = frame.expect("checked above");
-        let chars: Vec<char> = axes.chars().filter(|c| *c != '-').collect();
-        let digits: Option<Vec<u8>> = chars
-            .iter()
-            .map(|c| match c.to_ascii_lowercase() {
-                '1' | 'x' => Some(1),
-                '2' | 'y' => Some(2),
-                '3' | 'z' => Some(3),
-                _ => None,
-            })
-            .collect();
-        match digits.as_deref() {
-            Some(&[a, b, c]) if a != b && b != c => {
-                Ok(Sequence::find([a, b, c], frame).expect("every valid pattern is listed"))
-            }
-            Some(&[_, _, _]) => Err(fail(format!(
-                "consecutive rotations must use different axes, which `{axes}` does not"
-            ))),
-            _ => Err(fail(format!(
-                "expected three axes, each 1, 2, 3 or x, y, z, such as `3-2-1` or `zyx`, not `{axes}`"
-            ))),
-        }
+        let spec: Spec = s.parse().map_err(|error| ParseSequenceError {
+            error,
+            input: s.into(),
+        })?;
+        Ok(Sequence::find(spec.axes(), spec.frame()).expect("every valid spec is listed"))
     }
 }
 
@@ -507,10 +479,28 @@ mod tests {
     fn refuses_with_a_reason() {
         let err = |s: &str| s.parse::<Sequence>().unwrap_err().to_string();
         assert!(err("3-3-1 body").contains("different axes"));
-        assert!(err("3-2-4 body").contains("three axes"));
+        assert!(err("3-2-4 body").contains("axis must be 1, 2 or 3"));
         assert!(err("3-2 body").contains("three axes"));
-        assert!(err("3-2-1 sideways").contains("unknown frame `sideways`"));
-        assert!(err("").contains("expected axes and a frame"));
-        assert!(err("3-2-1 body extra").contains("expected axes and a frame"));
+        assert!(err("3-2-1 sideways").starts_with("unknown frame `sideways`"));
+        assert!(err("3-2-1 sideways").ends_with("(in `3-2-1 sideways`)"));
+        assert!(err("").starts_with("expected a rotation sequence"));
+        assert!(err("3-2-1 body extra").starts_with("unexpected `extra`"));
+        let e = "3-2-1 sideways".parse::<Sequence>().unwrap_err();
+        assert_eq!(e.range(), 6..14);
+        assert!(matches!(e.problem(), Problem::UnknownFrame { .. }));
+    }
+
+    #[test]
+    fn the_singular_factor_follows_the_axes() {
+        for s in Sequence::ALL {
+            let [a, _, c] = s.axes();
+            let want = if a == c {
+                SingularFactor::SinTheta2
+            } else {
+                SingularFactor::CosTheta2
+            };
+            assert_eq!(s.singular_factor(), want, "{s}");
+            assert_eq!(s.singularity(), want.condition());
+        }
     }
 }

@@ -1,6 +1,7 @@
 //! The ways a kinematic map fails: a singular configuration, or a matrix
 //! that is not a rotation; and the thresholds that decide both.
 
+use crate::SingularFactor;
 use core::fmt;
 use nalgebra::{Matrix3, RealField};
 
@@ -133,23 +134,24 @@ impl core::error::Error for NotARotation {}
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Singularity {
     sequence: &'static str,
-    condition: &'static str,
+    factor: SingularFactor,
     value: f64,
     threshold: f64,
 }
 
 impl Singularity {
-    /// Used by generated code: `value` is the singular factor (cos θ2 or sin θ2).
+    /// Used by generated code: `value` is the value of the singular factor
+    /// (cos θ2 or sin θ2).
     #[doc(hidden)]
     pub fn new<T: RealField + Copy>(
         sequence: &'static str,
-        condition: &'static str,
+        factor: SingularFactor,
         value: T,
     ) -> Self {
         let f64_of = |x: T| nalgebra::try_convert::<T, f64>(x).unwrap_or(f64::NAN);
         Singularity {
             sequence,
-            condition,
+            factor,
             value: f64_of(value),
             threshold: f64_of(singularity_threshold::<T>()),
         }
@@ -162,7 +164,12 @@ impl Singularity {
 
     /// The condition that holds, e.g. `"cos θ2 = 0"`.
     pub fn condition(&self) -> &'static str {
-        self.condition
+        self.factor.condition()
+    }
+
+    /// The factor that vanished: cos θ2 or sin θ2.
+    pub fn factor(&self) -> SingularFactor {
+        self.factor
     }
 
     /// The value of the singular factor, e.g. cos θ2 ≈ 6.1e-17.
@@ -178,11 +185,14 @@ impl Singularity {
 
 impl fmt::Display for Singularity {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let factor = self.condition.trim_end_matches(" = 0");
         write!(
             f,
-            "{} is singular here: {} ({factor} = {:e}, below the threshold {:e})",
-            self.sequence, self.condition, self.value, self.threshold
+            "{} is singular here: {} ({} = {:e}, below the threshold {:e})",
+            self.sequence,
+            self.factor.condition(),
+            self.factor,
+            self.value,
+            self.threshold
         )
     }
 }
@@ -238,14 +248,19 @@ mod tests {
 
     #[test]
     fn message_says_which_condition_holds() {
-        let e = Singularity::new("body 3-2-1", "cos θ2 = 0", 6.123e-17f64);
+        let e = Singularity::new("body 3-2-1", SingularFactor::CosTheta2, 6.123e-17f64);
         assert_eq!(e.condition(), "cos θ2 = 0");
+        assert_eq!(e.factor(), SingularFactor::CosTheta2);
         assert_eq!(e.value(), 6.123e-17);
         assert_eq!(
             e.to_string(),
             "body 3-2-1 is singular here: cos θ2 = 0 (cos θ2 = 6.123e-17, below the threshold 1.4901161193847656e-8)"
         );
-        let e32 = Singularity::new("body 3-1-3", "sin θ2 = 0", 1e-5f32);
+        let e32 = Singularity::new("body 3-1-3", SingularFactor::SinTheta2, 1e-5f32);
+        assert!(
+            e32.to_string().contains("sin θ2 = 0 (sin θ2 = 9.99"),
+            "{e32}"
+        );
         assert_eq!(e32.threshold(), f64::from(f32::EPSILON.sqrt()));
     }
 }

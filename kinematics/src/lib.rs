@@ -12,7 +12,6 @@ pub mod continuous;
 mod dynamic;
 mod error;
 mod euler;
-mod frame;
 pub mod motion;
 pub mod propagate;
 pub mod quaternion;
@@ -29,7 +28,11 @@ pub use dynamic::{ParseSequenceError, Sequence};
 pub use error::{
     NotARotation, Singularity, gimbal_lock_threshold, rotation_tolerance, singularity_threshold,
 };
-pub use frame::Frame;
+/// The written language of sequences that [`Sequence::from_str`](core::str::FromStr)
+/// and `seq!` share (`"3-2-1 body"`, `"zyx, intrinsic"`): its grammar and
+/// messages.
+pub use kinematics_spec as spec;
+pub use kinematics_spec::{Frame, SingularFactor};
 pub use nalgebra;
 pub use rotation_sequence::RotationSequence;
 

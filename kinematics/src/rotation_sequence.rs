@@ -2,7 +2,7 @@
 //! the sequence.
 
 use crate::batch::Lanes;
-use crate::{Frame, NotARotation, Singularity};
+use crate::{Frame, NotARotation, SingularFactor, Singularity};
 use alloc::vec::Vec;
 use nalgebra::{Isometry3, Matrix3, RealField, Rotation3, SimdRealField, UnitQuaternion, Vector3};
 
@@ -47,7 +47,7 @@ macro_rules! checked_batch {
                 out,
                 |[$($arg),+]| self.$lanes($($arg),+),
                 |[$($arg),+]| self.$kernel($($arg),+),
-                (Self::NAME, Self::SINGULARITY),
+                (Self::NAME, Self::SINGULAR_FACTOR),
             )
         }
     };
@@ -72,8 +72,13 @@ pub trait RotationSequence: Copy {
     const AXES: [u8; 3];
     /// Body-fixed or space-fixed.
     const FRAME: Frame;
-    /// Where the rate maps are singular: `"cos θ2 = 0"` or `"sin θ2 = 0"`.
+    /// Where the rate maps are singular: `"cos θ2 = 0"` or `"sin θ2 = 0"`,
+    /// the condition of [`SINGULAR_FACTOR`](Self::SINGULAR_FACTOR).
     const SINGULARITY: &'static str;
+    /// The factor the rate maps divide by: [`SingularFactor::SinTheta2`] for
+    /// symmetric sequences (3-1-3), [`SingularFactor::CosTheta2`] for the
+    /// others (3-2-1).
+    const SINGULAR_FACTOR: SingularFactor;
     /// Every formula, as a textbook table.
     const FORMULAS: &'static str;
 

@@ -3,9 +3,9 @@
 //! before it was committed; `textbook.rs` pins the printed tables
 //! independently, and `numeric.rs` checks every formula numerically.
 
-use kinematics_gen::{Frame, Poly, Sequence, emit::text};
+use kinematics_gen::{Frame, Poly, Spec, emit::text};
 
-fn suffix(s: &Sequence) -> String {
+fn suffix(s: &Spec) -> String {
     let [a, b, c] = s.axes();
     let frame = match s.frame() {
         Frame::Body => "body",
@@ -16,25 +16,30 @@ fn suffix(s: &Sequence) -> String {
 
 #[test]
 fn formula_tables() {
-    for s in Sequence::all() {
+    for s in Spec::all() {
         let mut settings = insta::Settings::clone_current();
         settings.set_snapshot_suffix(suffix(&s));
         settings.set_description(format!("{s}: {}", text::description(&s)));
         settings.set_omit_expression(true);
-        settings.bind(|| insta::assert_snapshot!("table", s.derive().table()));
+        settings.bind(|| insta::assert_snapshot!("table", kinematics_gen::derive(&s).table()));
     }
 }
 
-/// The toolkit tables: extraction recipes, Euler parameters, the matrix rate
-/// and Jacobians, and the second-order inverse.
+/// The supplementary tables: the recipes that read the angles back, Euler
+/// parameters, the matrix rate and Jacobians, and the second-order inverse.
 #[test]
-fn toolkit_tables() {
-    for s in Sequence::all() {
+fn supplementary_tables() {
+    for s in Spec::all() {
         let mut settings = insta::Settings::clone_current();
         settings.set_snapshot_suffix(suffix(&s));
         settings.set_description(format!("{s}: {}", text::description(&s)));
         settings.set_omit_expression(true);
-        settings.bind(|| insta::assert_snapshot!("toolkit", text::toolkit(&s.derive())));
+        settings.bind(|| {
+            insta::assert_snapshot!(
+                "supplementary",
+                text::supplementary(&kinematics_gen::derive(&s))
+            )
+        });
     }
 }
 
@@ -43,15 +48,15 @@ fn toolkit_tables() {
 /// drift from the code it documents.
 #[test]
 fn printed_tables_read_back_as_the_derived_formulas() {
-    for s in Sequence::all() {
-        let k = s.derive();
+    for s in Spec::all() {
+        let k = kinematics_gen::derive(&s);
         let table = k.table();
         let mut expected: Vec<Poly> = k.base_to_body.iter().flatten().cloned().collect();
         for v in [
             &k.omega_body,
             &k.omega_base,
-            &k.rates_body,
-            &k.rates_base,
+            &k.rates_from_omega_body,
+            &k.rates_from_omega_base,
             &k.omega_dot_body,
             &k.omega_dot_base,
         ] {
@@ -80,7 +85,7 @@ fn printed_tables_read_back_as_the_derived_formulas() {
 #[test]
 fn the_runtime_constants_are_the_engine_tables() {
     for s in kinematics::Sequence::ALL {
-        let engine: Sequence = s.name().parse().unwrap();
-        assert_eq!(s.formulas(), engine.derive().table(), "{s}");
+        let engine: Spec = s.name().parse().unwrap();
+        assert_eq!(s.formulas(), kinematics_gen::derive(&engine).table(), "{s}");
     }
 }

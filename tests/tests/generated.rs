@@ -3,7 +3,7 @@
 //! builds depend on identical tokens, the two forms, the fallback after an
 //! error, and the operation counts.
 
-use kinematics_gen::{Quantity, Sequence};
+use kinematics_gen::{Quantity, Spec};
 use quote::quote;
 
 fn expand(tokens: proc_macro2::TokenStream) -> String {
@@ -12,7 +12,7 @@ fn expand(tokens: proc_macro2::TokenStream) -> String {
 
 #[test]
 fn expansion_is_deterministic() {
-    for s in Sequence::all() {
+    for s in Spec::all() {
         let [a, b, c] = s.axes().map(proc_macro2::Literal::u8_unsuffixed);
         let frame = proc_macro2::Ident::new(s.frame().name(), proc_macro2::Span::call_site());
         let input = quote!(pub S = #a-#b-#c, #frame);
@@ -50,10 +50,9 @@ fn a_malformed_spec_gives_one_error_and_a_stand_in() {
 /// sharing.
 #[test]
 fn body_321_operation_counts() {
-    let k = Sequence::new([3, 2, 1], kinematics_gen::Frame::Body)
-        .unwrap()
-        .derive();
-    let counts: String = Quantity::generated()
+    let k = kinematics_gen::derive(&Spec::new([3, 2, 1], kinematics_gen::Frame::Body).unwrap());
+    let counts: String = Quantity::ALL
+        .into_iter()
         .collect::<Vec<_>>()
         .iter()
         .map(|q| {
@@ -95,7 +94,7 @@ fn operation_counts_are_at_most_sympys() {
         let n = q.op_count(k);
         n.arithmetic() + n.div
     };
-    let kinematics: Vec<_> = Sequence::all().map(|s| s.derive()).collect();
+    let kinematics: Vec<_> = Spec::all().map(|s| kinematics_gen::derive(&s)).collect();
     let mut rows = 0;
     for line in table.lines() {
         let words: Vec<&str> = line.split_whitespace().collect();
@@ -108,8 +107,8 @@ fn operation_counts_are_at_most_sympys() {
                 println!("{name:<16} ours {ours:>4}  SymPy {sympy:>4}");
             }
             [frame, axes, name, sympy] => {
-                let s: Sequence = format!("{frame} {axes}").parse().unwrap();
-                let k = &kinematics[Sequence::all().position(|x| x == s).unwrap()];
+                let s: Spec = format!("{frame} {axes}").parse().unwrap();
+                let k = &kinematics[Spec::all().position(|x| x == s).unwrap()];
                 let ours = cost(quantity(name), k);
                 let sympy: usize = sympy.parse().unwrap();
                 assert!(ours <= sympy, "{s} {name}: {ours} > SymPy's {sympy}");

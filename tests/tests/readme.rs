@@ -1,7 +1,7 @@
 //! The repository README as a new user reads it: its two commands are the
 //! ones the project runs, and its sample output is what the first prints.
 
-use kinematics_gen::Sequence;
+use kinematics_gen::Spec;
 use kinematics_gen::emit::text;
 
 fn readme() -> String {
@@ -34,7 +34,7 @@ fn the_two_commands_are_the_ones_the_project_runs() {
 #[test]
 fn the_sample_output_is_what_the_first_command_prints() {
     let sample = block_after(&readme(), "The first prints");
-    let k = "3-2-1 body".parse::<Sequence>().unwrap().derive();
+    let k = kinematics_gen::derive(&"3-2-1 body".parse::<Spec>().unwrap());
     let real = text::table(&k);
     let real: Vec<&str> = real.split("\n\n").map(str::trim_end).collect();
     let mut from = 0;

@@ -4,7 +4,7 @@
 //!
 //! Two independent comparisons per entry:
 //! - symbolic: the engine's exact form and the book's are equal modulo
-//!   sin² + cos² = 1 (`kinematics_gen::simplify::equivalent`), never compared
+//!   sin² + cos² = 1 (`kinematics_gen::equivalent`), never compared
 //!   as strings;
 //! - numeric: the book's formula, evaluated in floating point at random
 //!   points, matches what the runtime crate's generated code computes.
@@ -13,7 +13,7 @@
 mod tables;
 
 use kinematics::nalgebra::{Matrix3, Vector3};
-use kinematics_gen::{Poly, Var, simplify::equivalent};
+use kinematics_gen::{Poly, Var, equivalent};
 use tables::{TABLES, Table};
 
 /// One point: angles, rates, accelerations and ω components.
@@ -33,8 +33,10 @@ impl Point {
             Var::Cos(_) => self.a[k].cos(),
             Var::Rate(_) => self.d[k],
             Var::Accel(_) => self.dd[k],
-            Var::Omega(_) => self.w[k],
-            Var::OmegaDot(_) => unreachable!("no textbook table reads ω̇"),
+            Var::Omega(_) | Var::OmegaBase(_) => self.w[k],
+            Var::OmegaDot(_) | Var::OmegaDotBase(_) => {
+                unreachable!("no textbook table reads ω̇")
+            }
         }
     }
 }
@@ -119,8 +121,8 @@ fn polys(m: &[[Poly; 3]; 3]) -> Vec<Poly> {
 fn generated_formulas_match_every_printed_table() {
     let mut pinned = 0;
     for table in TABLES {
-        let engine: kinematics_gen::Sequence = table.spec.parse().expect(table.spec);
-        let k = engine.derive();
+        let engine: kinematics_gen::Spec = table.spec.parse().expect(table.spec);
+        let k = kinematics_gen::derive(&engine);
         let s: kinematics::Sequence = table.spec.parse().expect(table.spec);
         let before = pinned;
         if let Some(m) = &table.base_to_body {
@@ -153,12 +155,12 @@ fn generated_formulas_match_every_printed_table() {
             });
         }
         if let Some(v) = &table.rates_body {
-            pinned += pin(table, "rates_body", v, &k.rates_body, &|p| {
+            pinned += pin(table, "rates_body", v, &k.rates_from_omega_body, &|p| {
                 vector(s.rates_from_omega_body(&p.a, &p.w).unwrap())
             });
         }
         if let Some(v) = &table.rates_base {
-            pinned += pin(table, "rates_base", v, &k.rates_base, &|p| {
+            pinned += pin(table, "rates_base", v, &k.rates_from_omega_base, &|p| {
                 vector(s.rates_from_omega_base(&p.a, &p.w).unwrap())
             });
         }
@@ -184,11 +186,7 @@ fn generated_formulas_match_every_printed_table() {
 #[test]
 fn generated_forms_are_no_longer_than_the_books() {
     for table in TABLES {
-        let k = table
-            .spec
-            .parse::<kinematics_gen::Sequence>()
-            .unwrap()
-            .derive();
+        let k = kinematics_gen::derive(&table.spec.parse::<kinematics_gen::Spec>().unwrap());
         let mut pairs: Vec<(&str, &Poly)> = Vec::new();
         if let Some(m) = &table.base_to_body {
             pairs.extend(rows(m).into_iter().zip(k.base_to_body.iter().flatten()));

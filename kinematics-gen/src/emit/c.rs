@@ -4,9 +4,9 @@
 //! `out[9]`, vectors to `out[3]`; the rate maps return 0, or -1 at the
 //! singularity (leaving `out` untouched).
 
-use super::program::{self, Program};
+use super::program::{self, Program, Setup};
 use super::text;
-use crate::{Kinematics, Quantity, Var};
+use crate::{Kinematics, Quantity};
 use std::fmt::Write;
 
 /// The function name prefix of a sequence, e.g. `body_321`.
@@ -45,31 +45,27 @@ pub fn function(q: Quantity, k: &Kinematics) -> String {
         parameters(q, p.roots.len())
     )
     .unwrap();
-    let half = if q.half_angles() { "0.5 * " } else { "" };
-    for a in 0..3u8 {
-        for (v, f) in [(Var::Sin(a), "sin"), (Var::Cos(a), "cos")] {
-            if p.uses(v) {
-                writeln!(
-                    s,
-                    "    const double {} = {f}({half}angles[{a}]);",
-                    program::name(v)
-                )
-                .unwrap();
+    let half = if p.half { "0.5 * " } else { "" };
+    for step in p.setup() {
+        match step {
+            Setup::Trig { angle, .. } => {
+                for (v, f) in step.trig_calls() {
+                    let name = program::name(v);
+                    writeln!(s, "    const double {name} = {f}({half}angles[{angle}]);").unwrap();
+                }
             }
+            Setup::Input(v) => {
+                let (array, i) = program::source(v);
+                writeln!(s, "    const double {} = {array}[{i}];", program::name(v)).unwrap();
+            }
+            Setup::Guard { v, factor } => writeln!(
+                s,
+                "    if (fabs({}) < KINEMATICS_SINGULARITY_THRESHOLD) {{\n        return -1; /* {} */\n    }}",
+                program::name(v),
+                factor.condition()
+            )
+            .unwrap(),
         }
-    }
-    for v in p.inputs() {
-        let (array, i) = program::source(v);
-        writeln!(s, "    const double {} = {array}[{i}];", program::name(v)).unwrap();
-    }
-    if let Some(d) = p.guard {
-        writeln!(
-            s,
-            "    if (fabs({}) < KINEMATICS_SINGULARITY_THRESHOLD) {{\n        return -1; /* {} */\n    }}",
-            program::name(d),
-            k.sequence.singularity()
-        )
-        .unwrap();
     }
     for (id, _) in p.steps() {
         let value = p.infix(id);

@@ -4,7 +4,7 @@
 //! base axes dashed behind for comparison. Drawn with the `svg` crate in a
 //! fixed orthographic view (z up, x toward the viewer's lower left).
 
-use crate::{Frame, Sequence};
+use crate::{Frame, Spec};
 use svg::Document;
 use svg::node::element::{Group, Line, Text as TextElement, Title};
 
@@ -27,7 +27,7 @@ fn mul(a: &M3, b: &M3) -> M3 {
 /// The body-to-base matrices of the base frame and of the frames after one,
 /// two and three rotations: their columns are the frames' axes in base
 /// components.
-pub fn frames(seq: &Sequence, angles: [f64; 3]) -> [M3; 4] {
+pub fn frames(seq: &Spec, angles: [f64; 3]) -> [M3; 4] {
     let [a, b, c] = seq.axes();
     let q = [
         rotation(a, angles[0]),
@@ -99,7 +99,7 @@ fn label(x: f64, y: f64, text: String) -> TextElement {
 }
 
 /// The captions of the four panels.
-pub fn captions(seq: &Sequence, degrees: [f64; 3]) -> [String; 4] {
+pub fn captions(seq: &Spec, degrees: [f64; 3]) -> [String; 4] {
     let axes = seq.axes();
     std::array::from_fn(|p| match p {
         0 => "N: base frame".to_owned(),
@@ -116,7 +116,7 @@ pub fn captions(seq: &Sequence, degrees: [f64; 3]) -> [String; 4] {
 }
 
 /// The figure for angles given in degrees.
-pub fn figure(seq: &Sequence, degrees: [f64; 3]) -> Document {
+pub fn figure(seq: &Spec, degrees: [f64; 3]) -> Document {
     let angles = degrees.map(f64::to_radians);
     let frames = frames(seq, angles);
     let captions = captions(seq, degrees);

@@ -1,16 +1,21 @@
 //! JSON for programs: per sequence its metadata (conventions, singularity)
-//! and per quantity the outputs, each as text in the engine's notation, as
-//! LaTeX, and as an exact term list (`coef` and the symbol exponents), with
-//! the operation counts of the emitted code.
+//! and per quantity its shape and outputs, each as text in the engine's
+//! notation, as LaTeX, and as an exact term list (`coef` and the symbol
+//! exponents, in the order the text writes the terms), with the operation
+//! counts of the emitted code.
 
+use super::layout::{Order, matrix_order, written_terms};
 use super::{latex, text};
 use crate::poly::Poly;
+use crate::quantity::Shape;
 use crate::{Kinematics, Quantity};
 use serde_json::{Map, Value, json};
 
-fn terms(p: &Poly) -> Value {
+/// The terms of `p` in the order the text writes them.
+fn terms(p: &Poly, order: Order) -> Value {
     Value::Array(
-        p.terms()
+        written_terms(p, order)
+            .into_iter()
             .map(|(m, c)| {
                 let factors: Map<String, Value> = m
                     .factors()
@@ -22,20 +27,37 @@ fn terms(p: &Poly) -> Value {
     )
 }
 
+/// The term order of each output, as the text printer chooses it: one order
+/// per matrix, the equation order for components.
+fn orders(q: Quantity, outputs: &[Poly]) -> Vec<Order> {
+    match q.shape() {
+        Shape::Matrix(_) | Shape::Partials(_) => outputs
+            .chunks(9)
+            .flat_map(|m| [matrix_order(m.iter()); 9])
+            .collect(),
+        Shape::Vector(_) | Shape::Quaternion => vec![Order::Equation; outputs.len()],
+    }
+}
+
 /// One sequence with the chosen quantities.
 pub fn sequence(k: &Kinematics, quantities: &[Quantity]) -> Value {
     let mut qs = Map::new();
     for q in quantities {
         let outputs = q.outputs(k);
+        let orders = orders(*q, &outputs);
+        let each = |f: &dyn Fn(&Poly, Order) -> Value| -> Vec<Value> {
+            outputs.iter().zip(&orders).map(|(p, o)| f(p, *o)).collect()
+        };
         let n = q.op_count(k);
         qs.insert(
             q.name().to_owned(),
             json!({
                 "description": text::heading(*q),
-                "shape": if outputs.len() == 9 { json!([3, 3]) } else { json!([3]) },
-                "text": outputs.iter().map(text::poly).collect::<Vec<_>>(),
-                "latex": outputs.iter().map(latex::poly).collect::<Vec<_>>(),
-                "terms": outputs.iter().map(terms).collect::<Vec<_>>(),
+                "shape": q.shape().dims(),
+                "text": each(&|p, o| json!(text::poly_in(p, o))),
+                "latex": each(&|p, o| json!(latex::formula_in(*q, p, o))),
+                "half_angles": q.half_angles(),
+                "terms": each(&terms),
                 "ops": { "mul": n.mul, "add": n.add, "neg": n.neg, "div": n.div, "sin_cos": n.sin_cos },
                 "fallible": q.is_fallible(),
             }),
@@ -46,12 +68,12 @@ pub fn sequence(k: &Kinematics, quantities: &[Quantity]) -> Value {
         "axes": k.sequence.axes(),
         "frame": k.sequence.frame().name(),
         "description": text::description(&k.sequence),
-        "singularity": k.sequence.singularity(),
+        "singularity": k.sequence.singular_factor().condition(),
         "convention": {
             "angles": "(θ1, θ2, θ3) in order of application",
             "base_to_body": "Kamman's [R]: body components = [R] · base components",
             "body_to_base": "[R]ᵀ: base components = [R]ᵀ · body components",
-            "notation": "Sk = sin θk, Ck = cos θk, θ̇k rates, θ̈k accelerations, ωk components of ω",
+            "notation": text::NOTATION,
         },
         "quantities": qs,
     })

@@ -1,15 +1,21 @@
-//! LaTeX, as SymPy's mechanics printer writes it: `\sin\theta_1`,
-//! `\dot{\theta}_2`, `\ddot{\theta}_3`, `\omega_1`, fractions with `\frac`,
-//! matrices as `bmatrix`, each quantity an `align` block that KaTeX and
-//! amsmath both render.
+//! LaTeX, as SymPy's mechanics printer writes it: `\sin(\theta_1)`,
+//! `\dot{\theta}_2`, `\ddot{\theta}_3`, `\omega_1` (body components),
+//! `\Omega_1` (base components), fractions with `\frac`, matrices as
+//! `bmatrix`, each quantity an `align` block that KaTeX and amsmath both
+//! render. Function arguments are parenthesised, so that a product such as
+//! `\sin(\theta_2) \dot{\theta}_1` cannot be read as sin(θ2 θ̇1).
 
 use super::layout::{Notation, layout};
 use super::text;
 use crate::poly::{Poly, Var};
-use crate::{Kinematics, Quantity};
+use crate::quantity::{Matrix, Shape};
+use crate::{Frame, Kinematics, Quantity};
 
-/// LaTeX math notation.
-pub struct Latex;
+/// LaTeX math notation; with `half`, the trigonometric symbols are of half
+/// the angles (the Euler parameters).
+pub struct Latex {
+    half: bool,
+}
 
 impl Notation for Latex {
     fn factor(&self, v: Var, e: i8) -> String {
@@ -20,12 +26,24 @@ impl Notation for Latex {
             format!("^{{{e}}}")
         };
         match v {
-            Var::Sin(_) => format!("\\sin{power}\\theta_{k}"),
-            Var::Cos(_) => format!("\\cos{power}\\theta_{k}"),
+            Var::Sin(_) | Var::Cos(_) => {
+                let f = if matches!(v, Var::Sin(_)) {
+                    "sin"
+                } else {
+                    "cos"
+                };
+                if self.half {
+                    format!("\\{f}{power}(\\tfrac{{\\theta_{k}}}{{2}})")
+                } else {
+                    format!("\\{f}{power}(\\theta_{k})")
+                }
+            }
             Var::Rate(_) => format!("\\dot{{\\theta}}_{k}{power}"),
             Var::Accel(_) => format!("\\ddot{{\\theta}}_{k}{power}"),
             Var::Omega(_) => format!("\\omega_{k}{power}"),
             Var::OmegaDot(_) => format!("\\dot{{\\omega}}_{k}{power}"),
+            Var::OmegaBase(_) => format!("\\Omega_{k}{power}"),
+            Var::OmegaDotBase(_) => format!("\\dot{{\\Omega}}_{k}{power}"),
         }
     }
 
@@ -51,62 +69,119 @@ impl Notation for Latex {
 /// ```
 /// use kinematics_gen::{Poly, emit::latex};
 /// let p: Poly = "(S3ω2 + C3ω3)/C2".parse().unwrap();
-/// assert_eq!(latex::poly(&p), r"\frac{\sin\theta_3 \omega_2 + \cos\theta_3 \omega_3}{\cos\theta_2}");
+/// assert_eq!(latex::poly(&p), r"\frac{\sin(\theta_3) \omega_2 + \cos(\theta_3) \omega_3}{\cos(\theta_2)}");
 /// ```
 pub fn poly(p: &Poly) -> String {
-    layout(p, &Latex)
+    layout(p, &Latex { half: false })
+}
+
+/// An output of quantity `q` in LaTeX: as [`poly`], but of half angles for
+/// the Euler parameters.
+pub fn formula(q: Quantity, p: &Poly) -> String {
+    layout(
+        p,
+        &Latex {
+            half: q.half_angles(),
+        },
+    )
+}
+
+/// [`formula`] with the term order `order` (a matrix's, see
+/// [`super::layout::matrix`]).
+#[cfg(feature = "cli")]
+pub(crate) fn formula_in(q: Quantity, p: &Poly, order: super::layout::Order) -> String {
+    super::layout::layout_in(
+        p,
+        &Latex {
+            half: q.half_angles(),
+        },
+        order,
+    )
 }
 
 /// The entries of a row-major matrix in LaTeX, ordered alike (see
 /// [`super::layout::matrix`]).
-pub fn matrix_cells(outputs: &[Poly]) -> [[String; 3]; 3] {
+pub(crate) fn matrix_cells(entries: &[Poly]) -> [[String; 3]; 3] {
     let m: [[Poly; 3]; 3] =
-        std::array::from_fn(|i| std::array::from_fn(|j| outputs[3 * i + j].clone()));
-    super::layout::matrix(&m, &Latex)
+        std::array::from_fn(|i| std::array::from_fn(|j| entries[3 * i + j].clone()));
+    super::layout::matrix(&m, &Latex { half: false })
 }
 
-/// The left-hand side of component `i` (0-based) of a vector quantity:
-/// `\omega_1`, `\dot{\theta}_2`, `\dot{\omega}_3`.
-pub fn lhs(q: Quantity, i: usize) -> String {
-    let k = i + 1;
-    match q {
-        Quantity::OmegaBody | Quantity::OmegaBase => format!("\\omega_{k}"),
-        Quantity::RatesFromOmegaBody | Quantity::RatesFromOmegaBase => {
-            format!("\\dot{{\\theta}}_{k}")
+/// The name a matrix is written with.
+pub(crate) fn matrix_name(m: Matrix) -> &'static str {
+    match m {
+        Matrix::BaseToBody => "[R]",
+        Matrix::BodyToBase => "[R]^{T}",
+        Matrix::OmegaMap(Frame::Body) => "W_{\\mathrm{body}}",
+        Matrix::OmegaMap(Frame::Space) => "W_{\\mathrm{base}}",
+        Matrix::BodyToBaseDot => "\\frac{\\mathrm{d}[R]^{T}}{\\mathrm{d}t}",
+    }
+}
+
+/// The labelled entries of a quantity: `(left-hand side, formula)` per
+/// component, or per matrix `(name, cells)`; shared with the Markdown printer.
+pub(crate) enum Entries {
+    /// Component equations.
+    Equations(Vec<(String, String)>),
+    /// Named matrices.
+    Matrices(Vec<(String, [[String; 3]; 3])>),
+}
+
+/// The entries of quantity `q` of `k`.
+pub(crate) fn entries(q: Quantity, k: &Kinematics) -> Entries {
+    let outputs = q.outputs(k);
+    match q.shape() {
+        Shape::Vector(c) => Entries::Equations(
+            (0..3u8)
+                .map(|i| {
+                    let lhs = Latex { half: false }.factor(c.var(i), 1);
+                    (lhs, poly(&outputs[usize::from(i)]))
+                })
+                .collect(),
+        ),
+        Shape::Quaternion => Entries::Equations(
+            (0..4)
+                .map(|i| (format!("q_{i}"), formula(q, &outputs[i])))
+                .collect(),
+        ),
+        Shape::Matrix(m) => {
+            Entries::Matrices(vec![(matrix_name(m).to_owned(), matrix_cells(&outputs))])
         }
-        Quantity::OmegaDotBody | Quantity::OmegaDotBase => format!("\\dot{{\\omega}}_{k}"),
-        _ => unreachable!("{q:?} is a matrix"),
+        Shape::Partials(m) => Entries::Matrices(
+            (0..3)
+                .map(|i| {
+                    let name = format!(
+                        "\\frac{{\\partial {}}}{{\\partial \\theta_{}}}",
+                        matrix_name(m),
+                        i + 1
+                    );
+                    (name, matrix_cells(&outputs[9 * i..9 * i + 9]))
+                })
+                .collect(),
+        ),
     }
 }
 
-fn matrix_name(q: Quantity) -> &'static str {
-    match q {
-        Quantity::BaseToBody => "[R]",
-        Quantity::BodyToBase => "[R]^{T}",
-        Quantity::OmegaMapBody => "W_{\\mathrm{body}}",
-        _ => "W_{\\mathrm{base}}",
-    }
+/// `\begin{bmatrix} … \end{bmatrix}` of the cells.
+pub(crate) fn bmatrix(cells: &[[String; 3]; 3]) -> String {
+    let rows: Vec<String> = cells.iter().map(|row| row.join(" & ")).collect();
+    format!(
+        "\\begin{{bmatrix}}\n{}\n\\end{{bmatrix}}",
+        rows.join(" \\\\\n")
+    )
 }
 
 /// One quantity as an `align` block, preceded by a comment naming it.
 pub fn block(q: Quantity, k: &Kinematics) -> String {
-    let outputs = q.outputs(k);
-    let rows: Vec<String> = if text::lhs(q).is_some() {
-        outputs
-            .iter()
-            .enumerate()
-            .map(|(i, p)| format!("{} &= {}", lhs(q, i), poly(p)))
-            .collect()
-    } else {
-        let cells: Vec<String> = matrix_cells(&outputs)
-            .iter()
-            .map(|row| row.join(" & "))
-            .collect();
-        vec![format!(
-            "{} &= \\begin{{bmatrix}}\n{}\n\\end{{bmatrix}}",
-            matrix_name(q),
-            cells.join(" \\\\\n")
-        )]
+    let rows: Vec<String> = match entries(q, k) {
+        Entries::Equations(rows) => rows
+            .into_iter()
+            .map(|(lhs, rhs)| format!("{lhs} &= {rhs}"))
+            .collect(),
+        Entries::Matrices(ms) => ms
+            .into_iter()
+            .map(|(name, cells)| format!("{name} &= {}", bmatrix(&cells)))
+            .collect(),
     };
     format!(
         "% {}: {}\n\\begin{{align}}\n{}\n\\end{{align}}\n",
@@ -123,7 +198,7 @@ pub fn document(k: &Kinematics, quantities: &[Quantity]) -> String {
         "% {}: {}\n% the rate maps are singular where {}\n",
         k.sequence,
         text::description(&k.sequence),
-        k.sequence.singularity()
+        k.sequence.singular_factor().condition()
     );
     for q in quantities {
         s.push_str(&block(*q, k));
@@ -141,31 +216,55 @@ mod tests {
 
     #[test]
     fn symbols_and_powers() {
-        assert_eq!(tex("S1"), r"\sin\theta_1");
-        assert_eq!(tex("C2^2"), r"\cos^{2}\theta_2");
+        assert_eq!(tex("S1"), r"\sin(\theta_1)");
+        assert_eq!(tex("C2^2"), r"\cos^{2}(\theta_2)");
         assert_eq!(tex("θ̇1θ̈2"), r"\dot{\theta}_1 \ddot{\theta}_2");
-        assert_eq!(tex("-2S1θ̇3^2"), r"-2 \sin\theta_1 \dot{\theta}_3^{2}");
+        assert_eq!(tex("-2S1θ̇3^2"), r"-2 \sin(\theta_1) \dot{\theta}_3^{2}");
+        assert_eq!(tex("Ω2 - Ω̇3"), r"-\dot{\Omega}_3 + \Omega_2");
         assert_eq!(
             tex("ω1 - C2(S3ω2 + C3ω3)/S2"),
-            r"\omega_1 - \cos\theta_2 \frac{\sin\theta_3 \omega_2 + \cos\theta_3 \omega_3}{\sin\theta_2}"
+            r"\omega_1 - \cos(\theta_2) \frac{\sin(\theta_3) \omega_2 + \cos(\theta_3) \omega_3}{\sin(\theta_2)}"
         );
     }
 
     #[test]
     fn matrices_are_bmatrix_in_align() {
-        let k = crate::Sequence::new([3, 2, 1], crate::Frame::Body)
-            .unwrap()
-            .derive();
+        let k = crate::derive(&crate::Spec::new([3, 2, 1], crate::Frame::Body).unwrap());
         let b = block(Quantity::BaseToBody, &k);
         assert!(b.starts_with("% body 3-2-1: base_to_body"));
-        assert!(b.contains("[R] &= \\begin{bmatrix}\n\\cos\\theta_1 \\cos\\theta_2 & "));
+        assert!(b.contains("[R] &= \\begin{bmatrix}\n\\cos(\\theta_1) \\cos(\\theta_2) & "));
         assert_eq!(b.matches(" \\\\\n").count(), 2);
         assert!(block(Quantity::BodyToBase, &k).contains("[R]^{T} &= "));
         assert!(block(Quantity::OmegaMapBody, &k).contains("W_{\\mathrm{body}} &= "));
         assert!(block(Quantity::OmegaMapBase, &k).contains("W_{\\mathrm{base}} &= "));
         let w = block(Quantity::OmegaBody, &k);
         assert!(
-            w.contains("\\omega_1 &= -\\sin\\theta_2 \\dot{\\theta}_1 + \\dot{\\theta}_3 \\\\\n")
+            w.contains("\\omega_1 &= -\\sin(\\theta_2) \\dot{\\theta}_1 + \\dot{\\theta}_3 \\\\\n")
+        );
+        assert!(block(Quantity::OmegaBase, &k).contains("\\Omega_1 &= "));
+        let r = block(Quantity::RatesFromOmegaBase, &k);
+        assert!(
+            r.contains("\\dot{\\theta}_1 &= ") && r.contains("\\Omega_3"),
+            "{r}"
+        );
+    }
+
+    #[test]
+    fn every_shape_has_its_block() {
+        let k = crate::derive(&crate::Spec::new([3, 1, 3], crate::Frame::Space).unwrap());
+        let q = block(Quantity::Quaternion, &k);
+        assert!(q.contains("q_0 &= ") && q.contains("q_3 &= "), "{q}");
+        assert!(q.contains(r"\cos(\tfrac{\theta_1}{2})"), "{q}");
+        assert!(!q.contains(r"(\theta_1)"), "{q}");
+        let j = block(Quantity::BodyToBasePartials, &k);
+        assert_eq!(j.matches(r"\begin{bmatrix}").count(), 3);
+        assert!(j.contains(r"\frac{\partial [R]^{T}}{\partial \theta_2} &= "));
+        let d = block(Quantity::BodyToBaseDot, &k);
+        assert!(d.contains(r"\frac{\mathrm{d}[R]^{T}}{\mathrm{d}t} &= "));
+        let a = block(Quantity::AccelsFromOmegaDotBase, &k);
+        assert!(
+            a.contains(r"\ddot{\theta}_2 &= ") && a.contains(r"\dot{\Omega}_1"),
+            "{a}"
         );
     }
 }

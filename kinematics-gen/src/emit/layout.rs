@@ -46,8 +46,8 @@ fn written_order(m: &Mono) -> Vec<(Var, i8)> {
             Var::Sin(_) | Var::Cos(_) => 0,
             Var::Rate(_) => 1,
             Var::Accel(_) => 2,
-            Var::Omega(_) => 3,
-            Var::OmegaDot(_) => 4,
+            Var::Omega(_) | Var::OmegaBase(_) => 3,
+            Var::OmegaDot(_) | Var::OmegaDotBase(_) => 4,
         };
         (group, v.index(), matches!(v, Var::Cos(_)))
     });
@@ -58,7 +58,14 @@ fn written_order(m: &Mono) -> Vec<(Var, i8)> {
 /// the trigonometric factors in angle order.
 fn term_key(m: &Mono) -> Vec<i8> {
     let mut key = Vec::new();
-    for family in [Var::OmegaDot, Var::Omega, Var::Accel, Var::Rate] {
+    for family in [
+        Var::OmegaDot,
+        Var::OmegaDotBase,
+        Var::Omega,
+        Var::OmegaBase,
+        Var::Accel,
+        Var::Rate,
+    ] {
         key.extend((0..3).map(|k| -m.exp(family(k))));
     }
     for k in 0..3 {
@@ -120,13 +127,19 @@ pub fn layout(p: &Poly, n: &impl Notation) -> String {
     layout_in(p, n, Order::Equation)
 }
 
-/// Lays out a polynomial with the term order `order`.
-pub fn layout_in(p: &Poly, n: &impl Notation, order: Order) -> String {
-    if p.is_zero() {
-        return n.number(0);
-    }
-    // Group by denominator: the monomial of negative powers, written positive.
-    let mut groups: Vec<(Mono, Vec<(Mono, i64)>)> = Vec::new();
+/// One signed part of a written formula: a term, or the terms over one
+/// denominator (numerators written positive, the denominator's exponents
+/// positive).
+enum Part {
+    Term(Mono, i64),
+    Over(Mono, Vec<(Mono, i64)>),
+}
+
+/// The parts of `p` in the order they are written, with term order `order`:
+/// terms by [`term_key`] (then by degree for a matrix entry), grouped by
+/// denominator with the undivided terms first; for a matrix entry a positive
+/// part is moved to the front.
+fn parts(p: &Poly, order: Order) -> Vec<Part> {
     let mut terms: Vec<(Mono, i64)> = p.terms().map(|(m, c)| (*m, c)).collect();
     terms.sort_by_key(|(m, _)| term_key(m));
     if let Order::Entry { longer_first } = order {
@@ -138,6 +151,8 @@ pub fn layout_in(p: &Poly, n: &impl Notation, order: Order) -> String {
             }
         });
     }
+    // Group by denominator: the monomial of negative powers, written positive.
+    let mut groups: Vec<(Mono, Vec<(Mono, i64)>)> = Vec::new();
     for (m, c) in terms {
         let mut denominator = Mono::ONE;
         for (v, e) in m.factors() {
@@ -152,15 +167,59 @@ pub fn layout_in(p: &Poly, n: &impl Notation, order: Order) -> String {
         }
     }
     groups.sort_by_key(|(d, _)| *d != Mono::ONE);
-    let mut parts = Vec::new();
+    let mut parts: Vec<Part> = Vec::new();
     for (d, g) in groups {
         if d == Mono::ONE {
-            parts.extend(g.iter().map(|(m, c)| (*c < 0, magnitude(m, *c, n))));
-            continue;
+            parts.extend(g.into_iter().map(|(m, c)| Part::Term(m, c)));
+        } else {
+            parts.push(Part::Over(d, g));
         }
+    }
+    let negative = |part: &Part| match part {
+        Part::Term(_, c) => *c < 0,
+        Part::Over(_, g) => g[0].1 < 0,
+    };
+    if let Order::Entry { .. } = order
+        && parts.first().is_some_and(negative)
+        && let Some(i) = parts.iter().position(|part| !negative(part))
+    {
+        let first = parts.remove(i);
+        parts.insert(0, first);
+    }
+    parts
+}
+
+/// The terms of `p` in the order [`layout_in`] writes them, each as stored
+/// (exponents of a denominator negative): what the JSON printer lists, so
+/// that its term lists read in the order of the text beside them.
+#[cfg(feature = "cli")]
+pub(crate) fn written_terms(p: &Poly, order: Order) -> Vec<(Mono, i64)> {
+    parts(p, order)
+        .into_iter()
+        .flat_map(|part| match part {
+            Part::Term(m, c) => vec![(m, c)],
+            Part::Over(d, g) => g.into_iter().map(|(m, c)| (m.over(&d), c)).collect(),
+        })
+        .collect()
+}
+
+/// Lays out a polynomial with the term order `order`.
+pub fn layout_in(p: &Poly, n: &impl Notation, order: Order) -> String {
+    if p.is_zero() {
+        return n.number(0);
+    }
+    let mut written = Vec::new();
+    for part in parts(p, order) {
+        let (d, g) = match part {
+            Part::Term(m, c) => {
+                written.push((c < 0, magnitude(&m, c, n)));
+                continue;
+            }
+            Part::Over(d, g) => (d, g),
+        };
         if let [(m, c)] = g[..] {
             let num = magnitude(&m, c, n);
-            parts.push((
+            written.push((
                 c < 0,
                 n.quotient("", &num, false, &factors(&d, n), d.degree() > 1),
             ));
@@ -180,7 +239,7 @@ pub fn layout_in(p: &Poly, n: &impl Notation, order: Order) -> String {
             })
             .collect();
         let front = factors(&common, n);
-        parts.push((
+        written.push((
             neg,
             n.quotient(
                 &front,
@@ -191,14 +250,7 @@ pub fn layout_in(p: &Poly, n: &impl Notation, order: Order) -> String {
             ),
         ));
     }
-    if let Order::Entry { .. } = order
-        && parts.first().is_some_and(|(neg, _)| *neg)
-        && let Some(i) = parts.iter().position(|(neg, _)| !neg)
-    {
-        let first = parts.remove(i);
-        parts.insert(0, first);
-    }
-    join(&parts, n)
+    join(&written, n)
 }
 
 /// Lays out the entries of a matrix with one term order for all of them: the
@@ -207,8 +259,14 @@ pub fn layout_in(p: &Poly, n: &impl Notation, order: Order) -> String {
 /// share a sign, so every entry of the matrix has the same shape (Kamman's
 /// body 3-2-1 `C1S2S3 − S1C3` beside `S1S2S3 + C1C3`).
 pub fn matrix(m: &[[Poly; 3]; 3], n: &impl Notation) -> [[String; 3]; 3] {
+    let order = matrix_order(m.iter().flatten());
+    std::array::from_fn(|i| std::array::from_fn(|j| layout_in(&m[i][j], n, order)))
+}
+
+/// The term order of a matrix's entries: see [`matrix`].
+pub(crate) fn matrix_order<'a>(entries: impl Iterator<Item = &'a Poly>) -> Order {
     let mut votes = 0i32;
-    for p in m.iter().flatten() {
+    for p in entries {
         let terms: Vec<(&Mono, i64)> = p.terms().collect();
         if let [(a, x), (b, y)] = terms[..]
             && (x < 0) != (y < 0)
@@ -222,8 +280,7 @@ pub fn matrix(m: &[[Poly; 3]; 3], n: &impl Notation) -> [[String; 3]; 3] {
             votes += if positive_is_longer { 1 } else { -1 };
         }
     }
-    let order = Order::Entry {
+    Order::Entry {
         longer_first: votes >= 0,
-    };
-    std::array::from_fn(|i| std::array::from_fn(|j| layout_in(&m[i][j], n, order)))
+    }
 }

@@ -2,7 +2,7 @@
 //! components with the math in `$…$` (matrices as a `$$` block), the LaTeX
 //! coming from [`super::latex`].
 
-use super::latex;
+use super::latex::{self, Entries};
 use super::text;
 use crate::{Kinematics, Quantity};
 use std::fmt::Write;
@@ -15,7 +15,7 @@ pub fn section(k: &Kinematics, quantities: &[Quantity]) -> String {
         s,
         "{}. The rate maps are singular where {}.\n",
         text::description(&k.sequence),
-        k.sequence.singularity()
+        k.sequence.singular_factor().condition()
     )
     .unwrap();
     for q in quantities {
@@ -26,24 +26,19 @@ pub fn section(k: &Kinematics, quantities: &[Quantity]) -> String {
             text::heading(*q).split_once(", ").map_or("", |(_, r)| r)
         )
         .unwrap();
-        let outputs = q.outputs(k);
-        if text::lhs(*q).is_some() {
-            s.push_str("| component | formula |\n| --- | --- |\n");
-            for (i, p) in outputs.iter().enumerate() {
-                writeln!(s, "| ${}$ | ${}$ |", latex::lhs(*q, i), latex::poly(p)).unwrap();
+        match latex::entries(*q, k) {
+            Entries::Equations(rows) => {
+                s.push_str("| component | formula |\n| --- | --- |\n");
+                for (lhs, rhs) in rows {
+                    writeln!(s, "| ${lhs}$ | ${rhs}$ |").unwrap();
+                }
+                s.push('\n');
             }
-            s.push('\n');
-        } else {
-            let rows: Vec<String> = latex::matrix_cells(&outputs)
-                .iter()
-                .map(|r| r.join(" & "))
-                .collect();
-            writeln!(
-                s,
-                "$$\n\\begin{{bmatrix}}\n{}\n\\end{{bmatrix}}\n$$\n",
-                rows.join(" \\\\\n")
-            )
-            .unwrap();
+            Entries::Matrices(ms) => {
+                for (name, cells) in ms {
+                    writeln!(s, "$$\n{name} = {}\n$$\n", latex::bmatrix(&cells)).unwrap();
+                }
+            }
         }
     }
     s

@@ -11,7 +11,8 @@
 use super::layout::{self, Notation, layout};
 use super::text;
 use crate::poly::{Poly, Var};
-use crate::{Kinematics, Quantity};
+use crate::quantity::{Matrix, Shape};
+use crate::{Frame, Kinematics, Quantity};
 
 /// MathML Core presentation markup.
 pub struct MathMl;
@@ -23,7 +24,7 @@ fn dotted(base: &str, accent: char) -> String {
     format!("<mover><mi>{base}</mi><mo>{accent}</mo></mover>")
 }
 
-/// A symbol without its index: `S`, `C`, `θ̇`, `θ̈`, `ω`, `ω̇`.
+/// A symbol without its index: `S`, `C`, `θ̇`, `θ̈`, `ω`, `ω̇`, `Ω`, `Ω̇`.
 fn base(v: Var) -> String {
     match v {
         Var::Sin(_) => "<mi>S</mi>".into(),
@@ -32,6 +33,10 @@ fn base(v: Var) -> String {
         Var::Accel(_) => dotted("θ", '\u{a8}'),
         Var::Omega(_) => "<mi>ω</mi>".into(),
         Var::OmegaDot(_) => dotted("ω", '\u{2d9}'),
+        Var::OmegaBase(_) => "<mi mathvariant=\"normal\">Ω</mi>".into(),
+        Var::OmegaDotBase(_) => {
+            "<mover><mi mathvariant=\"normal\">Ω</mi><mo>\u{2d9}</mo></mover>".into()
+        }
     }
 }
 
@@ -102,49 +107,18 @@ fn r_transposed() -> String {
     format!("<msup>{R}<mi mathvariant=\"normal\">T</mi></msup>")
 }
 
-/// The name a matrix quantity is written with, or `None` for a vector.
-fn matrix_name(q: Quantity) -> Option<String> {
+/// The name a matrix is written with.
+fn matrix_name(m: Matrix) -> String {
     let d = "<mi mathvariant=\"normal\">d</mi>";
-    match q {
-        Quantity::BaseToBody => Some(R.into()),
-        Quantity::BodyToBase => Some(r_transposed()),
-        Quantity::OmegaMapBody => Some("<msub><mi>W</mi><mtext>body</mtext></msub>".into()),
-        Quantity::OmegaMapBase => Some("<msub><mi>W</mi><mtext>base</mtext></msub>".into()),
-        Quantity::BodyToBaseDot => Some(format!(
+    match m {
+        Matrix::BaseToBody => R.into(),
+        Matrix::BodyToBase => r_transposed(),
+        Matrix::OmegaMap(Frame::Body) => "<msub><mi>W</mi><mtext>body</mtext></msub>".into(),
+        Matrix::OmegaMap(Frame::Space) => "<msub><mi>W</mi><mtext>base</mtext></msub>".into(),
+        Matrix::BodyToBaseDot => format!(
             "<mfrac><mrow>{d}{}</mrow><mrow>{d}<mi>t</mi></mrow></mfrac>",
             r_transposed()
-        )),
-        Quantity::BodyToBasePartials
-        | Quantity::OmegaBody
-        | Quantity::OmegaBase
-        | Quantity::RatesFromOmegaBody
-        | Quantity::RatesFromOmegaBase
-        | Quantity::OmegaDotBody
-        | Quantity::OmegaDotBase
-        | Quantity::Quaternion
-        | Quantity::AccelsFromOmegaDotBody
-        | Quantity::AccelsFromOmegaDotBase => None,
-    }
-}
-
-/// The left-hand side of component `i` (0-based) of a vector quantity:
-/// `ω1`, `θ̇2`, `ω̇3`, `θ̈1`, and `q0`…`q3` for the Euler parameters.
-fn component(q: Quantity, i: usize) -> Option<String> {
-    let symbol = |v: fn(u8) -> Var| MathMl.factor(v(i as u8), 1);
-    match q {
-        Quantity::OmegaBody | Quantity::OmegaBase => Some(symbol(Var::Omega)),
-        Quantity::RatesFromOmegaBody | Quantity::RatesFromOmegaBase => Some(symbol(Var::Rate)),
-        Quantity::OmegaDotBody | Quantity::OmegaDotBase => Some(symbol(Var::OmegaDot)),
-        Quantity::AccelsFromOmegaDotBody | Quantity::AccelsFromOmegaDotBase => {
-            Some(symbol(Var::Accel))
-        }
-        Quantity::Quaternion => Some(format!("<msub><mi>q</mi><mn>{i}</mn></msub>")),
-        Quantity::BaseToBody
-        | Quantity::BodyToBase
-        | Quantity::OmegaMapBody
-        | Quantity::OmegaMapBase
-        | Quantity::BodyToBaseDot
-        | Quantity::BodyToBasePartials => None,
+        ),
     }
 }
 
@@ -195,25 +169,25 @@ fn equations(rows: impl Iterator<Item = (String, String)>) -> String {
 /// (the Jacobians, one per angle) or component equations.
 pub fn block(q: Quantity, k: &Kinematics) -> String {
     let outputs = q.outputs(k);
-    if let Some(name) = matrix_name(q) {
-        return display(&matrix(&name, &outputs));
-    }
-    if q == Quantity::BodyToBasePartials {
-        return (0..3)
+    match q.shape() {
+        Shape::Matrix(m) => display(&matrix(&matrix_name(m), &outputs)),
+        Shape::Partials(m) => (0..3)
             .map(|i| {
                 let name = format!(
                     "<mfrac><mrow><mo>∂</mo>{}</mrow><mrow><mo>∂</mo><msub><mi>θ</mi><mn>{}</mn></msub></mrow></mfrac>",
-                    r_transposed(),
+                    matrix_name(m),
                     i + 1
                 );
                 display(&matrix(&name, &outputs[9 * i..9 * i + 9]))
             })
-            .collect();
+            .collect(),
+        Shape::Vector(c) => display(&equations(
+            (0..3u8).map(|i| (MathMl.factor(c.var(i), 1), poly(&outputs[usize::from(i)]))),
+        )),
+        Shape::Quaternion => display(&equations(
+            (0..4).map(|i| (format!("<msub><mi>q</mi><mn>{i}</mn></msub>"), poly(&outputs[i]))),
+        )),
     }
-    display(&equations(outputs.iter().enumerate().map(|(i, p)| {
-        let lhs = component(q, i).expect("every quantity without a matrix name has components");
-        (lhs, poly(p))
-    })))
 }
 
 /// Inline math.
@@ -340,9 +314,7 @@ mod tests {
 
     #[test]
     fn blocks_name_their_matrix_or_components() {
-        let k = crate::Sequence::new([3, 2, 1], crate::Frame::Body)
-            .unwrap()
-            .derive();
+        let k = crate::derive(&crate::Spec::new([3, 2, 1], crate::Frame::Body).unwrap());
         let b = block(Quantity::BaseToBody, &k);
         assert!(b.starts_with("<math display=\"block\">\n<mrow><mrow><mo>[</mo><mi>R</mi><mo>]</mo></mrow><mo>=</mo><mtable style=\"border: 1px solid;"));
         assert_eq!(b.matches("<mtr>").count(), 3);

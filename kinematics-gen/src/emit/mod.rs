@@ -11,11 +11,10 @@ pub mod figure;
 #[cfg(feature = "cli")]
 pub mod json;
 pub mod latex;
-pub mod layout;
+pub(crate) mod layout;
 pub mod markdown;
 pub mod mathml;
-pub mod program;
+pub(crate) mod program;
 pub mod python;
 pub mod rust;
 pub mod text;
-pub mod toolkit;

@@ -1,22 +1,52 @@
 //! A quantity as straight-line code, the shape every code printer (Rust, C,
-//! Python) writes out in its own syntax: which sines and cosines to compute,
-//! which inputs to read, the singularity guard, then one temporary per shared
-//! node of the [`Dag`] in topological order, and the outputs.
+//! Python) writes out in its own syntax: its set-up ([`Setup`]: which sines
+//! and cosines to compute, which inputs to read, the singularity guard), then
+//! one temporary per shared node of the [`Dag`] in topological order, and the
+//! outputs. The printers only spell these statements.
 
 use crate::cse::{Dag, Id, Node};
-use crate::{Kinematics, Quantity, Var};
+use crate::{Kinematics, Quantity, SingularFactor, Var};
+
+/// One statement of a program's set-up, in the order they are written.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Setup {
+    /// The sine and/or cosine of angle `angle` (0-based), or of half of it
+    /// when the program's `half` is set, bound to the names of `Var::Sin`
+    /// and `Var::Cos` of that angle.
+    Trig { angle: u8, sin: bool, cos: bool },
+    /// Read symbol `v` from its input array ([`source`]).
+    Input(Var),
+    /// Stop with the singularity error when `|v|` is below the threshold;
+    /// `v` is the symbol of `factor`.
+    Guard { v: Var, factor: SingularFactor },
+}
 
 /// The straight-line program of one quantity.
 pub struct Program {
-    /// What it computes.
-    pub quantity: Quantity,
     /// The shared expression graph.
     pub dag: Dag,
     /// One node per output, row-major for matrices.
     pub roots: Vec<Id>,
     /// For the rate maps, the singular factor to guard (`C2` or `S2`).
     pub guard: Option<Var>,
+    /// Whether `Sk`, `Ck` are of half the angles (the Euler parameters).
+    pub half: bool,
+    factor: SingularFactor,
     live: Vec<bool>,
+}
+
+impl Setup {
+    /// For [`Setup::Trig`], the symbols it binds with the function computing
+    /// each (`"sin"`, `"cos"`), for printers that call them one by one.
+    pub fn trig_calls(self) -> impl Iterator<Item = (Var, &'static str)> {
+        let (angle, sin, cos) = match self {
+            Setup::Trig { angle, sin, cos } => (angle, sin, cos),
+            Setup::Input(_) | Setup::Guard { .. } => (0, false, false),
+        };
+        [(sin, Var::Sin(angle), "sin"), (cos, Var::Cos(angle), "cos")]
+            .into_iter()
+            .filter_map(|(on, v, f)| on.then_some((v, f)))
+    }
 }
 
 impl Program {
@@ -24,18 +54,14 @@ impl Program {
     pub fn new(q: Quantity, k: &Kinematics) -> Program {
         let (dag, roots) = q.dag(k);
         let live = dag.live(&roots);
-        let guard = q.is_fallible().then(|| {
-            if k.sequence.is_symmetric() {
-                Var::Sin(1)
-            } else {
-                Var::Cos(1)
-            }
-        });
+        let factor = k.sequence.singular_factor();
+        let guard = q.is_fallible().then(|| Var::factor(factor));
         Program {
-            quantity: q,
             dag,
             roots,
             guard,
+            half: q.half_angles(),
+            factor,
             live,
         }
     }
@@ -57,11 +83,29 @@ impl Program {
             Var::Accel,
             Var::Omega,
             Var::OmegaDot,
+            Var::OmegaBase,
+            Var::OmegaDotBase,
         ]
         .into_iter()
         .flat_map(|f| (0..3).map(f))
         .filter(|v| self.uses(*v))
         .collect()
+    }
+
+    /// The set-up statements: every sine and cosine used, angle by angle;
+    /// the inputs read; then the guard, if the quantity has one.
+    pub fn setup(&self) -> Vec<Setup> {
+        let trig = (0..3u8).filter_map(|angle| {
+            let (sin, cos) = (self.uses(Var::Sin(angle)), self.uses(Var::Cos(angle)));
+            (sin || cos).then_some(Setup::Trig { angle, sin, cos })
+        });
+        let guard = self.guard.map(|v| Setup::Guard {
+            v,
+            factor: self.factor,
+        });
+        trig.chain(self.inputs().into_iter().map(Setup::Input))
+            .chain(guard)
+            .collect()
     }
 
     /// The operations to bind, children first: every live node that is not a
@@ -103,7 +147,8 @@ impl Program {
 }
 
 /// The conventional name of a symbol in generated code: `s1`, `c2`, `r3`
-/// (rate), `a1` (acceleration), `w2` (ω component).
+/// (rate), `a1` (acceleration), `w2` (ω component, body or base: a program
+/// reads only one of the two).
 pub fn name(v: Var) -> String {
     let k = v.index() + 1;
     match v {
@@ -111,8 +156,8 @@ pub fn name(v: Var) -> String {
         Var::Cos(_) => format!("c{k}"),
         Var::Rate(_) => format!("r{k}"),
         Var::Accel(_) => format!("a{k}"),
-        Var::Omega(_) => format!("w{k}"),
-        Var::OmegaDot(_) => format!("wd{k}"),
+        Var::Omega(_) | Var::OmegaBase(_) => format!("w{k}"),
+        Var::OmegaDot(_) | Var::OmegaDotBase(_) => format!("wd{k}"),
     }
 }
 
@@ -122,8 +167,8 @@ pub fn source(v: Var) -> (&'static str, usize) {
         Var::Sin(_) | Var::Cos(_) => "angles",
         Var::Rate(_) => "rates",
         Var::Accel(_) => "accels",
-        Var::Omega(_) => "omega",
-        Var::OmegaDot(_) => "omega_dot",
+        Var::Omega(_) | Var::OmegaBase(_) => "omega",
+        Var::OmegaDot(_) | Var::OmegaDotBase(_) => "omega_dot",
     };
     (array, usize::from(v.index()))
 }
@@ -131,11 +176,11 @@ pub fn source(v: Var) -> (&'static str, usize) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{Frame, Sequence};
+    use crate::{Frame, Spec};
 
     #[test]
     fn body_321_omega_body_needs_no_theta1() {
-        let k = Sequence::new([3, 2, 1], Frame::Body).unwrap().derive();
+        let k = crate::derive(&Spec::new([3, 2, 1], Frame::Body).unwrap());
         let p = Program::new(Quantity::OmegaBody, &k);
         assert!(!p.uses(Var::Sin(0)) && !p.uses(Var::Cos(0)));
         assert!(p.uses(Var::Sin(1)) && p.uses(Var::Cos(2)));
@@ -143,6 +188,33 @@ mod tests {
         assert_eq!(p.guard, None);
         let r = Program::new(Quantity::RatesFromOmegaBody, &k);
         assert_eq!(r.guard, Some(Var::Cos(1)));
+        assert_eq!(
+            r.setup(),
+            [
+                Setup::Trig {
+                    angle: 1,
+                    sin: true,
+                    cos: true
+                },
+                Setup::Trig {
+                    angle: 2,
+                    sin: true,
+                    cos: true
+                },
+                Setup::Input(Var::Omega(0)),
+                Setup::Input(Var::Omega(1)),
+                Setup::Input(Var::Omega(2)),
+                Setup::Guard {
+                    v: Var::Cos(1),
+                    factor: SingularFactor::CosTheta2
+                },
+            ]
+        );
+        let q = Program::new(Quantity::RatesFromOmegaBase, &k);
+        assert!(q.inputs().iter().all(|v| matches!(v, Var::OmegaBase(_))));
+        let s = crate::derive(&Spec::new([3, 1, 3], Frame::Space).unwrap());
+        let a = Program::new(Quantity::AccelsFromOmegaDotBase, &s);
+        assert_eq!(a.guard, Some(Var::Sin(1)));
         assert_eq!(
             r.steps()
                 .iter()

@@ -1,12 +1,14 @@
 //! Python: a module of plain functions on sequences of floats using only
 //! `math`, one per quantity, sharing subexpressions as the Rust code does.
-//! Matrices are returned as lists of rows; the rate maps raise
+//! Matrices are returned as lists of rows, the Jacobians as a list of three
+//! matrices, vectors and the Euler parameters as flat lists; the rate maps raise
 //! `Singularity` (a `ValueError`) at gimbal lock.
 
 use super::c::prefix;
-use super::program::{self, Program};
+use super::program::{self, Program, Setup};
 use super::text;
-use crate::{Kinematics, Quantity, Var};
+use crate::quantity::Shape;
+use crate::{Kinematics, Quantity};
 use std::fmt::Write;
 
 /// One function.
@@ -29,43 +31,50 @@ pub fn function(q: Quantity, k: &Kinematics) -> String {
     )
     .unwrap();
     writeln!(s, "    \"\"\"").unwrap();
-    let half = if q.half_angles() { "0.5 * " } else { "" };
-    for a in 0..3u8 {
-        for (v, f) in [(Var::Sin(a), "sin"), (Var::Cos(a), "cos")] {
-            if p.uses(v) {
-                writeln!(s, "    {} = math.{f}({half}angles[{a}])", program::name(v)).unwrap();
+    let half = if p.half { "0.5 * " } else { "" };
+    for step in p.setup() {
+        match step {
+            Setup::Trig { angle, .. } => {
+                for (v, f) in step.trig_calls() {
+                    let name = program::name(v);
+                    writeln!(s, "    {name} = math.{f}({half}angles[{angle}])").unwrap();
+                }
+            }
+            Setup::Input(v) => {
+                let (array, i) = program::source(v);
+                writeln!(s, "    {} = {array}[{i}]", program::name(v)).unwrap();
+            }
+            Setup::Guard { v, factor } => {
+                let d = program::name(v);
+                writeln!(
+                    s,
+                    "    if abs({d}) < SINGULARITY_THRESHOLD:\n        raise Singularity(\"{} is singular here: {} ({} = %r)\" % {d})",
+                    k.sequence,
+                    factor.condition(),
+                    factor.name(),
+                )
+                .unwrap();
             }
         }
-    }
-    for v in p.inputs() {
-        let (array, i) = program::source(v);
-        writeln!(s, "    {} = {array}[{i}]", program::name(v)).unwrap();
-    }
-    if let Some(d) = p.guard {
-        let d = program::name(d);
-        writeln!(
-            s,
-            "    if abs({d}) < SINGULARITY_THRESHOLD:\n        raise Singularity(\"{} is singular here: {} ({} = %r)\" % {d})",
-            k.sequence,
-            k.sequence.singularity(),
-            k.sequence.singularity().trim_end_matches(" = 0"),
-        )
-        .unwrap();
     }
     for (id, _) in p.steps() {
         let value = p.infix(id);
         writeln!(s, "    t{} = {value}", id.0).unwrap();
     }
     let outs: Vec<String> = p.roots.iter().map(|r| p.operand(*r)).collect();
-    if outs.len() == 9 {
-        let rows: Vec<String> = outs
-            .chunks(3)
-            .map(|r| format!("[{}]", r.join(", ")))
-            .collect();
-        writeln!(s, "    return [{}]", rows.join(", ")).unwrap();
-    } else {
-        writeln!(s, "    return [{}]", outs.join(", ")).unwrap();
-    }
+    let rows = |o: &[String]| -> String {
+        let rows: Vec<String> = o.chunks(3).map(|r| format!("[{}]", r.join(", "))).collect();
+        format!("[{}]", rows.join(", "))
+    };
+    let value = match q.shape() {
+        Shape::Vector(_) | Shape::Quaternion => format!("[{}]", outs.join(", ")),
+        Shape::Matrix(_) => rows(&outs),
+        Shape::Partials(_) => {
+            let ms: Vec<String> = outs.chunks(9).map(rows).collect();
+            format!("[{}]", ms.join(", "))
+        }
+    };
+    writeln!(s, "    return {value}").unwrap();
     s
 }
 

@@ -5,9 +5,10 @@
 //! it. [`crate::parse`] reads this notation back.
 
 use super::layout::{Notation, layout};
-use crate::extract::{Entry, Term};
 use crate::poly::{Poly, Var};
-use crate::{Kinematics, Quantity, Sequence};
+use crate::quantity::Shape;
+use crate::recipe::{Entry, Term};
+use crate::{Kinematics, Quantity, Spec};
 use std::fmt::Write;
 
 /// Kamman's notation, in plain Unicode text.
@@ -58,6 +59,20 @@ pub fn poly(p: &Poly) -> String {
     layout(p, &Text)
 }
 
+/// [`poly`] with the term order `order` (a matrix's, see [`matrix`]).
+#[cfg(feature = "cli")]
+pub(crate) fn poly_in(p: &Poly, order: super::layout::Order) -> String {
+    super::layout::layout_in(p, &Text, order)
+}
+
+/// A polynomial in this notation, which [`Poly::from_str`](std::str::FromStr)
+/// reads back.
+impl std::fmt::Display for Poly {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&poly(self))
+    }
+}
+
 /// The symbol's name: `S1`, `C2`, `θ̇3`, `θ̈1`, `ω2`.
 pub fn symbol(v: Var) -> String {
     let k = v.index() + 1;
@@ -68,6 +83,8 @@ pub fn symbol(v: Var) -> String {
         Var::Accel(_) => format!("θ\u{308}{k}"),
         Var::Omega(_) => format!("ω{k}"),
         Var::OmegaDot(_) => format!("ω\u{307}{k}"),
+        Var::OmegaBase(_) => format!("Ω{k}"),
+        Var::OmegaDotBase(_) => format!("Ω\u{307}{k}"),
     }
 }
 
@@ -115,7 +132,7 @@ fn numbered(lhs: &str, v: &[Poly], first: usize) -> String {
 }
 
 /// How the sequence applies its angles, in words.
-pub fn description(seq: &Sequence) -> String {
+pub fn description(seq: &Spec) -> String {
     let [a, b, c] = seq.axes();
     match seq.frame() {
         crate::Frame::Body => format!(
@@ -139,41 +156,35 @@ pub const TABLE: [Quantity; 7] = [
 ];
 
 /// What a section is headed with: the method name and what it gives, in the
-/// convention it uses.
+/// What a section is headed with: the method, and what it gives.
 pub fn heading(q: Quantity) -> &'static str {
     match q {
         Quantity::BaseToBody => "base_to_body [R], body components = [R] · base components",
         Quantity::BodyToBase => "body_to_base [R]ᵀ, base components = [R]ᵀ · body components",
-        Quantity::OmegaMapBody => "omega_map_body W, ω along body axes = W θ̇",
-        Quantity::OmegaMapBase => "omega_map_base W, ω along base axes = W θ̇",
-        Quantity::OmegaBody => "omega_body, ω along body axes",
-        Quantity::OmegaBase => "omega_base, ω along base axes",
-        Quantity::RatesFromOmegaBody => "rates_from_omega_body, ωk along body axes",
-        Quantity::RatesFromOmegaBase => "rates_from_omega_base, ωk along base axes",
-        Quantity::OmegaDotBody => "omega_dot_body, ω̇ along body axes",
-        Quantity::OmegaDotBase => "omega_dot_base, ω̇ along base axes",
+        Quantity::OmegaMapBody => "omega_map_body W_body, ω along body axes = W_body θ̇",
+        Quantity::OmegaMapBase => "omega_map_base W_base, ω along base axes = W_base θ̇",
+        Quantity::OmegaBody => "omega_body, ω along body axes (ωk)",
+        Quantity::OmegaBase => "omega_base, ω along base axes (Ωk)",
+        Quantity::RatesFromOmegaBody => "rates_from_omega_body, θ̇ from ωk along body axes",
+        Quantity::RatesFromOmegaBase => "rates_from_omega_base, θ̇ from Ωk along base axes",
+        Quantity::OmegaDotBody => "omega_dot_body, ω̇ along body axes (ω̇k)",
+        Quantity::OmegaDotBase => "omega_dot_base, ω̇ along base axes (Ω̇k)",
         Quantity::Quaternion => {
             "quaternion, Euler parameters of [R]ᵀ (here Sk = sin(θk/2), Ck = cos(θk/2))"
         }
         Quantity::BodyToBaseDot => "body_to_base_dot, d[R]ᵀ/dt",
         Quantity::BodyToBasePartials => "body_to_base_partials, ∂[R]ᵀ/∂θk",
-        Quantity::AccelsFromOmegaDotBody => "accels_from_omega_dot_body, ω̇k along body axes",
-        Quantity::AccelsFromOmegaDotBase => "accels_from_omega_dot_base, ω̇k along base axes",
+        Quantity::AccelsFromOmegaDotBody => {
+            "accels_from_omega_dot_body, θ̈ from θ̇ and ω̇k along body axes"
+        }
+        Quantity::AccelsFromOmegaDotBase => {
+            "accels_from_omega_dot_base, θ̈ from θ̇ and Ω̇k along base axes"
+        }
     }
 }
 
-/// The left-hand side of a quantity's component equations, if it is a vector.
-pub fn lhs(q: Quantity) -> Option<&'static str> {
-    match q {
-        Quantity::OmegaBody | Quantity::OmegaBase => Some("ω"),
-        Quantity::RatesFromOmegaBody | Quantity::RatesFromOmegaBase => Some("θ\u{307}"),
-        Quantity::OmegaDotBody | Quantity::OmegaDotBase => Some("ω\u{307}"),
-        Quantity::AccelsFromOmegaDotBody | Quantity::AccelsFromOmegaDotBase => Some("θ\u{308}"),
-        _ => None,
-    }
-}
-
-/// One section of a table: the heading, then the matrix or the equations.
+/// One quantity: its heading, then its matrix, matrices or numbered
+/// components.
 pub fn section(q: Quantity, k: &Kinematics) -> String {
     let outputs = q.outputs(k);
     let block = |o: &[Poly]| {
@@ -181,20 +192,30 @@ pub fn section(q: Quantity, k: &Kinematics) -> String {
             std::array::from_fn(|j| o[3 * i + j].clone())
         }))
     };
-    let body = match (q, lhs(q)) {
-        (Quantity::Quaternion, _) => numbered("q", &outputs, 0),
-        (Quantity::BodyToBasePartials, _) => (0..3)
+    let body = match q.shape() {
+        Shape::Matrix(_) => block(&outputs),
+        Shape::Partials(_) => (0..3)
             .map(|i| format!("  ∂/∂θ{}:\n{}", i + 1, block(&outputs[9 * i..9 * i + 9])))
             .collect(),
-        (_, Some(lhs)) => numbered(lhs, &outputs, 1),
-        (_, None) => block(&outputs),
+        Shape::Vector(c) => (0..3u8)
+            .map(|i| {
+                format!(
+                    "  {} = {}\n",
+                    symbol(c.var(i)),
+                    poly(&outputs[usize::from(i)])
+                )
+            })
+            .collect(),
+        Shape::Quaternion => (0..4)
+            .map(|i| format!("  q{i} = {}\n", poly(&outputs[i])))
+            .collect(),
     };
     format!("{}:\n{body}", heading(q))
 }
 
 /// The extraction recipe in words and formulas, on the entries `Rij` of `[R]`.
-pub fn extraction(k: &Kinematics) -> String {
-    let r = &k.extraction;
+pub fn recipe(k: &Kinematics) -> String {
+    let r = &k.angle_recipe;
     let entry = |e: Entry| {
         let name = format!("R{}{}", e.row + 1, e.col + 1);
         if e.sign < 0 { format!("-{name}") } else { name }
@@ -219,7 +240,7 @@ pub fn extraction(k: &Kinematics) -> String {
     let [y3, x3] = r.last.map(|e| entry(Entry { sign: 1, ..e }));
     let f = format!("√({y3}² + {x3}²)");
     let middle = entry(r.middle);
-    let theta2 = if k.sequence.is_symmetric() {
+    let theta2 = if k.sequence.singular_factor().is_sine() {
         format!("atan2(F, {middle})")
     } else {
         format!("atan2({middle}, F)")
@@ -236,25 +257,28 @@ pub fn extraction(k: &Kinematics) -> String {
     )
 }
 
-/// The toolkit table of a sequence: extraction, then the
-/// [`Quantity::TOOLKIT`] closed forms.
-pub fn toolkit(k: &Kinematics) -> String {
+/// The supplementary table of a sequence: the angle-recovery recipe, then
+/// the [`Quantity::SUPPLEMENTARY`] closed forms.
+pub fn supplementary(k: &Kinematics) -> String {
     let mut s = header(&k.sequence);
     s.push('\n');
-    s.push_str(&extraction(k));
-    for q in Quantity::TOOLKIT {
+    s.push_str(&recipe(k));
+    for q in Quantity::SUPPLEMENTARY {
         s.push('\n');
         s.push_str(&section(q, k));
     }
     s
 }
 
+/// The symbols, as the tables' second line states them.
+pub const NOTATION: &str = "Sk = sin θk, Ck = cos θk; ω along body axes ωk, along base axes Ωk";
+
 /// The two header lines of a table: the sequence in words and the notation.
-pub fn header(seq: &Sequence) -> String {
+pub fn header(seq: &Spec) -> String {
     format!(
-        "{seq}: {}\nSk = sin θk, Ck = cos θk; the rate maps are singular where {}\n",
+        "{seq}: {}\n{NOTATION}; the rate maps are singular where {}\n",
         description(seq),
-        seq.singularity()
+        seq.singular_factor().condition()
     )
 }
 

@@ -43,7 +43,7 @@
 
 mod adaptive;
 
-use crate::{RotationSequence, Sequence, Singularity};
+use crate::{Sequence, Singularity};
 use core::fmt;
 use nalgebra::{Quaternion, RealField, UnitQuaternion, Vector3, Vector4};
 
@@ -57,7 +57,8 @@ pub enum Along {
 }
 
 /// What the angle propagator needs of a sequence: θ̇ from ω. Implemented by
-/// every generated type and by the run-time [`Sequence`].
+/// every generated type (prebuilt or declared with `seq!`) and by the
+/// run-time [`Sequence`].
 pub trait AngleRates {
     /// `rates_from_omega_body` or `rates_from_omega_base`, as `along` says.
     ///
@@ -71,30 +72,20 @@ pub trait AngleRates {
     ) -> Result<Vector3<T>, Singularity>;
 }
 
-impl<S: RotationSequence> AngleRates for S {
+/// One impl for all: the prebuilt types, those `seq!` declares and
+/// [`Sequence`] itself all convert into [`Sequence`], and the conversion of a
+/// unit type is a constant, so the dispatch folds away.
+impl<S: Copy + Into<Sequence>> AngleRates for S {
     fn angle_rates<T: RealField + Copy>(
         &self,
         angles: &Vector3<T>,
         omega: &Vector3<T>,
         along: Along,
     ) -> Result<Vector3<T>, Singularity> {
+        let sequence: Sequence = (*self).into();
         match along {
-            Along::Body => self.rates_from_omega_body(angles, omega),
-            Along::Base => self.rates_from_omega_base(angles, omega),
-        }
-    }
-}
-
-impl AngleRates for Sequence {
-    fn angle_rates<T: RealField + Copy>(
-        &self,
-        angles: &Vector3<T>,
-        omega: &Vector3<T>,
-        along: Along,
-    ) -> Result<Vector3<T>, Singularity> {
-        match along {
-            Along::Body => self.rates_from_omega_body(angles, omega),
-            Along::Base => self.rates_from_omega_base(angles, omega),
+            Along::Body => sequence.rates_from_omega_body(angles, omega),
+            Along::Base => sequence.rates_from_omega_base(angles, omega),
         }
     }
 }

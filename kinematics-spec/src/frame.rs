@@ -1,0 +1,42 @@
+//! Body-fixed or space-fixed: the one `Frame` type of the project, shared by
+//! the engine and the runtime crate.
+
+use core::fmt;
+
+/// Whether a sequence rotates about axes fixed in the moving body (intrinsic)
+/// or in the base (extrinsic, "fixed angles").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Frame {
+    /// Body-fixed (intrinsic): θ1 about axis A of the base frame, θ2 about
+    /// axis B of the once-rotated frame, θ3 about axis C of the twice-rotated
+    /// frame.
+    Body,
+    /// Space-fixed (extrinsic): θ1, θ2, θ3 about base axes A, B, C in turn.
+    /// Space A-B-C is body C-B-A with the angles reversed.
+    Space,
+}
+
+impl Frame {
+    /// `"body"` or `"space"`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Frame::Body => "body",
+            Frame::Space => "space",
+        }
+    }
+
+    /// The other frame.
+    pub const fn other(self) -> Frame {
+        match self {
+            Frame::Body => Frame::Space,
+            Frame::Space => Frame::Body,
+        }
+    }
+}
+
+/// `body` or `space`.
+impl fmt::Display for Frame {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}

@@ -1,0 +1,247 @@
+//! What a rotation sequence is, independent of how it was written: three axes
+//! and a frame, checked. Every later stage of the engine takes this form.
+
+use crate::{At, Frame, Problem, SingularFactor, grammar};
+use alloc::string::String;
+use core::fmt;
+use core::ops::Range;
+use core::str::FromStr;
+
+/// A validated rotation sequence: the axes are 1, 2, 3 (x, y, z) and no two
+/// consecutive axes are equal.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Spec {
+    axes: [u8; 3],
+    frame: Frame,
+}
+
+impl Spec {
+    /// The 12 axis patterns: 6 asymmetric (Tait–Bryan), then 6 symmetric
+    /// (proper Euler).
+    pub const PATTERNS: [[u8; 3]; 12] = [
+        [1, 2, 3],
+        [1, 3, 2],
+        [2, 1, 3],
+        [2, 3, 1],
+        [3, 1, 2],
+        [3, 2, 1],
+        [1, 2, 1],
+        [1, 3, 1],
+        [2, 1, 2],
+        [2, 3, 2],
+        [3, 1, 3],
+        [3, 2, 3],
+    ];
+
+    /// Checks the axes and builds the sequence. The error is
+    /// [`Problem::AxisOutOfRange`] or [`Problem::RepeatedAxis`], with the
+    /// 0-based position of the offending axis.
+    ///
+    /// ```
+    /// use kinematics_spec::{Frame, Problem, Spec};
+    /// let s = Spec::new([3, 2, 1], Frame::Body).unwrap();
+    /// assert_eq!(s.to_string(), "body 3-2-1");
+    /// assert_eq!(
+    ///     Spec::new([3, 3, 1], Frame::Body),
+    ///     Err(Problem::RepeatedAxis { position: 1, axis: 3 })
+    /// );
+    /// ```
+    pub const fn new(axes: [u8; 3], frame: Frame) -> Result<Spec, Problem> {
+        let mut position = 0;
+        while position < 3 {
+            let axis = axes[position];
+            if axis < 1 || axis > 3 {
+                return Err(Problem::AxisOutOfRange { position, axis });
+            }
+            if position > 0 && axes[position - 1] == axis {
+                return Err(Problem::RepeatedAxis { position, axis });
+            }
+            position += 1;
+        }
+        Ok(Spec { axes, frame })
+    }
+
+    /// All 24 sequences: the 12 patterns body-fixed, then space-fixed.
+    pub fn all() -> impl Iterator<Item = Spec> {
+        [Frame::Body, Frame::Space].into_iter().flat_map(|frame| {
+            Spec::PATTERNS
+                .into_iter()
+                .map(move |axes| Spec { axes, frame })
+        })
+    }
+
+    /// The axes, 1-based, in order of application.
+    pub const fn axes(&self) -> [u8; 3] {
+        self.axes
+    }
+
+    /// Body- or space-fixed.
+    pub const fn frame(&self) -> Frame {
+        self.frame
+    }
+
+    /// Whether the first and last axes coincide (proper Euler angles, such as
+    /// 3-1-3).
+    pub const fn is_symmetric(&self) -> bool {
+        self.axes[0] == self.axes[2]
+    }
+
+    /// The factor the rate maps divide by: `sin θ2` for symmetric sequences,
+    /// `cos θ2` for the others. This is the one place that rule is written.
+    pub const fn singular_factor(&self) -> SingularFactor {
+        if self.is_symmetric() {
+            SingularFactor::SinTheta2
+        } else {
+            SingularFactor::CosTheta2
+        }
+    }
+
+    /// The type name the runtime crate gives this sequence, e.g. `Body321`.
+    pub fn type_name(&self) -> String {
+        let [a, b, c] = self.axes;
+        let frame = match self.frame {
+            Frame::Body => "Body",
+            Frame::Space => "Space",
+        };
+        alloc::format!("{frame}{a}{b}{c}")
+    }
+
+    /// The same rotation as the other kind of sequence: space A-B-C is body
+    /// C-B-A with the angles reversed, and the other way round.
+    pub const fn mirror(&self) -> Spec {
+        let [a, b, c] = self.axes;
+        Spec {
+            axes: [c, b, a],
+            frame: self.frame.other(),
+        }
+    }
+}
+
+/// `"body 3-2-1"`, which [`Spec::from_str`] reads back.
+impl fmt::Display for Spec {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let [a, b, c] = self.axes;
+        write!(f, "{} {a}-{b}-{c}", self.frame.name())
+    }
+}
+
+/// Why a string is not a spec: the [`Problem`] and the bytes of the input it
+/// concerns (empty at the end of the input, when something is missing).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ParseSpecError {
+    problem: Problem,
+    range: Range<usize>,
+}
+
+impl ParseSpecError {
+    /// What is wrong.
+    pub fn problem(&self) -> &Problem {
+        &self.problem
+    }
+
+    /// The byte range of the offending word in the input; `len..len` when
+    /// the input ended too soon.
+    pub fn range(&self) -> Range<usize> {
+        self.range.clone()
+    }
+}
+
+impl fmt::Display for ParseSpecError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.problem.fmt(f)
+    }
+}
+
+impl core::error::Error for ParseSpecError {}
+
+/// Reads the language of the [crate docs](crate): `"3-2-1 body"`,
+/// `"zyx, intrinsic"`, `"space 1-2-3"`, `"313 Body"`.
+impl FromStr for Spec {
+    type Err = ParseSpecError;
+
+    fn from_str(s: &str) -> Result<Spec, ParseSpecError> {
+        let (lexemes, ranges): (alloc::vec::Vec<_>, alloc::vec::Vec<_>) =
+            grammar::lex(s).into_iter().unzip();
+        grammar::parse(&lexemes).map_err(|e| ParseSpecError {
+            range: match e.at {
+                At::Lexeme(i) => ranges[i].clone(),
+                At::End => s.len()..s.len(),
+            },
+            problem: e.problem,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use alloc::string::ToString;
+    use alloc::vec::Vec;
+
+    #[test]
+    fn all_has_24_distinct_valid_sequences() {
+        let all: Vec<_> = Spec::all().collect();
+        assert_eq!(all.len(), 24);
+        let mut names: Vec<_> = all.iter().map(|s| s.type_name()).collect();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), 24);
+        assert_eq!(all.iter().filter(|s| s.is_symmetric()).count(), 12);
+        for s in all {
+            assert_eq!(Spec::new(s.axes(), s.frame()), Ok(s));
+            assert_eq!(s.mirror().mirror(), s);
+            assert_ne!(s.mirror(), s);
+            assert_eq!(s.to_string().parse::<Spec>(), Ok(s));
+        }
+    }
+
+    #[test]
+    fn new_locates_the_axis() {
+        assert_eq!(
+            Spec::new([1, 4, 2], Frame::Space),
+            Err(Problem::AxisOutOfRange {
+                position: 1,
+                axis: 4
+            })
+        );
+        assert_eq!(
+            Spec::new([0, 2, 1], Frame::Space),
+            Err(Problem::AxisOutOfRange {
+                position: 0,
+                axis: 0
+            })
+        );
+        assert_eq!(
+            Spec::new([1, 2, 2], Frame::Body),
+            Err(Problem::RepeatedAxis {
+                position: 2,
+                axis: 2
+            })
+        );
+        assert_eq!(
+            Spec::new([0, 2, 1], Frame::Body).unwrap_err().to_string(),
+            "axis must be 1, 2 or 3 (or x, y, z), not 0"
+        );
+    }
+
+    #[test]
+    fn the_singular_factor_follows_symmetry() {
+        let body = |axes| Spec::new(axes, Frame::Body).unwrap();
+        assert_eq!(body([3, 1, 3]).singular_factor(), SingularFactor::SinTheta2);
+        assert_eq!(body([3, 2, 1]).singular_factor(), SingularFactor::CosTheta2);
+        assert_eq!(body([1, 2, 1]).singular_factor().condition(), "sin θ2 = 0");
+        assert_eq!(body([1, 2, 3]).singular_factor().to_string(), "cos θ2");
+        assert_eq!(body([3, 2, 1]).mirror().to_string(), "space 1-2-3");
+        assert_eq!(body([3, 2, 1]).type_name(), "Body321");
+        assert_eq!(body([3, 2, 1]).mirror().type_name(), "Space123");
+    }
+
+    #[test]
+    fn errors_point_at_bytes() {
+        let at = |s: &str| s.parse::<Spec>().unwrap_err().range();
+        assert_eq!(at("3-2-1 bdy"), 6..9);
+        assert_eq!(at("3-2-1"), 5..5);
+        assert_eq!(at("x-w-z space"), 2..3);
+        assert_eq!(at("θ-2-1 body"), 0..2);
+    }
+}

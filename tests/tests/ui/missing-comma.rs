@@ -1,3 +1,0 @@
-fn main() {
-    let _ = kinematics::seq!(3-2-1 body);
-}
