@@ -60,34 +60,25 @@ pub fn spec(tokens: TokenStream) -> syn::Result<Spec> {
     })
 }
 
-/// Tokens as the lexemes of `kinematics_spec::lex`: identifiers and integer
-/// literals are words, `-` and `,` themselves, anything else `Other`.
-/// Invisible groups (a `$spec` passed through `macro_rules!`) are opened.
+/// Tokens as lexemes: each token's text through the string lexer
+/// `kinematics_spec::lex`, every lexeme spanned on its token, so that tokens
+/// give exactly the lexemes their text gives (`3.2` is `3`, `.`, `2` either
+/// way, and `"body"` is a quote, a word and a quote). Invisible groups (a
+/// `$spec` passed through `macro_rules!`) are opened.
 fn lex(tokens: TokenStream, out: &mut Vec<(Lexeme, Span)>) {
     for tree in tokens {
-        let span = tree.span();
-        let lexeme = match tree {
-            TokenTree::Group(g) if g.delimiter() == Delimiter::None => {
-                lex(g.stream(), out);
-                continue;
+        match tree {
+            TokenTree::Group(g) if g.delimiter() == Delimiter::None => lex(g.stream(), out),
+            tree => {
+                let span = tree.span();
+                let text = tree.to_string();
+                out.extend(
+                    kinematics_spec::lex(&text)
+                        .into_iter()
+                        .map(|(l, _)| (l, span)),
+                );
             }
-            TokenTree::Ident(id) => Lexeme::Word(id.to_string()),
-            TokenTree::Literal(lit) => {
-                let text = lit.to_string();
-                if text.chars().all(|c| c.is_alphanumeric() || c == '_') {
-                    Lexeme::Word(text)
-                } else {
-                    Lexeme::Other(text)
-                }
-            }
-            TokenTree::Punct(p) => match p.as_char() {
-                '-' => Lexeme::Dash,
-                ',' => Lexeme::Comma,
-                c => Lexeme::Other(c.to_string()),
-            },
-            TokenTree::Group(g) => Lexeme::Other(g.to_string()),
-        };
-        out.push((lexeme, span));
+        }
     }
 }
 
@@ -211,11 +202,11 @@ mod tests {
         );
         assert_eq!(
             error(quote!("321", body)),
-            "expected three axes, such as `3-2-1` or `zyx`, found `\"321\"`"
+            "expected three axes, such as `3-2-1` or `zyx`, found a quote: write the spec without quotes"
         );
         assert_eq!(
             error(quote!(3 - 2 - 1, "body")),
-            "expected `body` (or `intrinsic`) or `space` (or `extrinsic`), found `\"body\"`"
+            "expected `body` (or `intrinsic`) or `space` (or `extrinsic`), found a quote: write the spec without quotes"
         );
         assert_eq!(
             error(quote!(3 - 2 - 1, body, extra)),

@@ -32,7 +32,7 @@ fn scratch(name: &str) -> PathBuf {
 }
 
 /// Deterministic points away from every singularity: θ2 in [0.3, 1.2].
-fn points() -> Vec<[f64; 12]> {
+fn points() -> Vec<[f64; 15]> {
     let mut state = 0x9e37_79b9_7f4a_7c15u64;
     let mut next = move || {
         state ^= state << 13;
@@ -42,7 +42,7 @@ fn points() -> Vec<[f64; 12]> {
     };
     (0..20)
         .map(|_| {
-            let mut p = [0.0; 12];
+            let mut p = [0.0; 15];
             for (i, x) in p.iter_mut().enumerate() {
                 *x = if i == 1 {
                     0.3 + 0.9 * next()
@@ -55,46 +55,45 @@ fn points() -> Vec<[f64; 12]> {
         .collect()
 }
 
-/// The value of a symbol at a point (angles, rates, accels, omega).
-fn value(v: Var, p: &[f64; 12]) -> f64 {
+/// The value of a symbol at a point (angles, rates, accels, omega,
+/// omega_dot; ω and ω̇ are read in whichever frame the quantity takes them),
+/// with `Sk`, `Ck` of half the angles where `half`.
+fn value(v: Var, p: &[f64; 15], half: bool) -> f64 {
     let k = usize::from(v.index());
+    let angle = if half { p[k] / 2.0 } else { p[k] };
     match v {
-        Var::Sin(_) => p[k].sin(),
-        Var::Cos(_) => p[k].cos(),
+        Var::Sin(_) => angle.sin(),
+        Var::Cos(_) => angle.cos(),
         Var::Rate(_) => p[3 + k],
         Var::Accel(_) => p[6 + k],
         Var::Omega(_) | Var::OmegaBase(_) => p[9 + k],
-        Var::OmegaDot(_) | Var::OmegaDotBase(_) => {
-            unreachable!("the printed kinematic maps do not read ω̇")
-        }
+        Var::OmegaDot(_) | Var::OmegaDotBase(_) => p[12 + k],
     }
 }
 
 /// The exact formulas of a quantity evaluated at a point, row-major: what
 /// the emitted code must compute (the formulas themselves are checked against
 /// independent numerics in the workspace's `tests` crate).
-fn exact(k: &Kinematics, q: Quantity, p: &[f64; 12]) -> Vec<f64> {
+fn exact(k: &Kinematics, q: Quantity, p: &[f64; 15]) -> Vec<f64> {
     q.outputs(k)
         .iter()
-        .map(|poly| poly.eval(|v| value(v, p)))
+        .map(|poly| poly.eval(|v| value(v, p, q.half_angles())))
         .collect()
 }
 
-/// The call's arguments as short names: `a` angles, `d` rates, `dd`
-/// accelerations, `w` ω.
-fn arguments(q: Quantity) -> String {
-    let short: Vec<&str> = q
-        .inputs()
-        .iter()
-        .map(|n| match *n {
-            "angles" => "a",
-            "rates" => "d",
-            "accels" => "dd",
-            "omega" => "w",
-            other => unreachable!("the kinematic maps do not read {other}"),
-        })
-        .collect();
-    short.join(", ")
+/// The call's arguments, each input array as `name(offset)` of its place
+/// in a point: angles at 0, rates 3, accels 6, omega 9, omega_dot 12.
+fn arguments(q: Quantity, name: impl Fn(usize) -> String) -> String {
+    let offset = |input: &str| match input {
+        "angles" => 0,
+        "rates" => 3,
+        "accels" => 6,
+        "omega" => 9,
+        "omega_dot" => 12,
+        other => unreachable!("no quantity reads {other}"),
+    };
+    let args: Vec<String> = q.inputs().iter().map(|n| name(offset(n))).collect();
+    args.join(", ")
 }
 
 /// Compares lines of numbers printed by a foreign program with the formulas,
@@ -104,7 +103,7 @@ fn compare(output: &str, ks: &[Kinematics]) -> usize {
     let mut checked = 0;
     for k in ks {
         let s = k.sequence;
-        for q in Quantity::MAPS {
+        for q in Quantity::ALL {
             for p in points() {
                 let line = lines
                     .next()
@@ -206,22 +205,18 @@ fn c_header_compiles_strictly_and_matches_rust() {
     }
     let ks = all();
     let dir = scratch("c");
-    std::fs::write(dir.join("kinematics.h"), c::header(&ks, &Quantity::MAPS)).unwrap();
+    std::fs::write(dir.join("kinematics.h"), c::header(&ks, &Quantity::ALL)).unwrap();
     let mut driver = String::from(
         "#include <stdio.h>\n#include \"kinematics.h\"\n\nstatic void show(const double *x, int n) {\n    \
          for (int i = 0; i < n; i++) printf(\"%.17g \", x[i]);\n    printf(\"\\n\");\n}\n\n\
-         int main(void) {\n    int n;\n    if (scanf(\"%d\", &n) != 1) return 1;\n    double pts[64][12];\n    \
-         for (int i = 0; i < n; i++) for (int j = 0; j < 12; j++) if (scanf(\"%lf\", &pts[i][j]) != 1) return 1;\n",
+         int main(void) {\n    int n;\n    if (scanf(\"%d\", &n) != 1) return 1;\n    double pts[64][15];\n    \
+         for (int i = 0; i < n; i++) for (int j = 0; j < 15; j++) if (scanf(\"%lf\", &pts[i][j]) != 1) return 1;\n",
     );
     for k in &ks {
-        for q in Quantity::MAPS {
-            let width = if q.outputs(k).len() == 9 { 9 } else { 3 };
+        for q in Quantity::ALL {
+            let width = q.shape().size();
             let call = format!("{}_{}", c::prefix(k), q.name());
-            let args = arguments(q)
-                .replace("dd", "p + 6")
-                .replace('d', "p + 3")
-                .replace('w', "p + 9")
-                .replace('a', "p");
+            let args = arguments(q, |offset| format!("p + {offset}"));
             let check = if q.is_fallible() { "if (" } else { "" };
             let close = if q.is_fallible() {
                 " != 0) return 2"
@@ -229,7 +224,7 @@ fn c_header_compiles_strictly_and_matches_rust() {
                 ""
             };
             driver.push_str(&format!(
-                "    for (int i = 0; i < n; i++) {{ const double *p = pts[i]; double out[9]; {check}{call}({args}, out){close}; show(out, {width}); }}\n"
+                "    for (int i = 0; i < n; i++) {{ const double *p = pts[i]; double out[27]; {check}{call}({args}, out){close}; show(out, {width}); }}\n"
             ));
         }
     }
@@ -245,7 +240,7 @@ fn c_header_compiles_strictly_and_matches_rust() {
         .collect::<Vec<_>>()
         .join("\n");
     let checked = compare(&run(&mut Command::new(&exe), &input), &ks);
-    assert_eq!(checked, 24 * 10 * 20);
+    assert_eq!(checked, 24 * 15 * 20);
 }
 
 #[test]
@@ -283,22 +278,22 @@ fn python_module_runs_and_matches_rust() {
     let dir = scratch("python");
     std::fs::write(
         dir.join("kinematics_generated.py"),
-        python::module(&ks, &Quantity::MAPS),
+        python::module(&ks, &Quantity::ALL),
     )
     .unwrap();
     let mut script = String::from(
         "import sys\nsys.path.insert(0, sys.argv[1])\nimport kinematics_generated as k\n\
          pts = [list(map(float, l.split())) for l in sys.stdin if l.strip()]\n\
-         def show(x):\n    flat = [v for r in x for v in r] if isinstance(x[0], list) else x\n    \
-         print(' '.join(repr(v) for v in flat))\n",
+         def flat(x):\n    return [v for r in x for v in flat(r)] if isinstance(x, list) else [x]\n\
+         def show(x):\n    print(' '.join(repr(v) for v in flat(x)))\n",
     );
     for kin in &ks {
-        for q in Quantity::MAPS {
+        for q in Quantity::ALL {
             script.push_str(&format!(
-                "for p in pts:\n    a, d, dd, w = p[0:3], p[3:6], p[6:9], p[9:12]\n    show(k.{}_{}({}))\n",
+                "for p in pts:\n    show(k.{}_{}({}))\n",
                 c::prefix(kin),
                 q.name(),
-                arguments(q)
+                arguments(q, |offset| format!("p[{offset}:{}]", offset + 3))
             ));
         }
     }
@@ -316,7 +311,7 @@ fn python_module_runs_and_matches_rust() {
         Command::new("python3").arg(dir.join("check.py")).arg(&dir),
         &input,
     );
-    assert_eq!(compare(&out, &ks), 24 * 10 * 20);
+    assert_eq!(compare(&out, &ks), 24 * 15 * 20);
 }
 
 /// The KaTeX check's folder under the build directory, with KaTeX
@@ -376,7 +371,7 @@ fn latex_and_markdown_math_render_in_katex() {
     let ks = all();
     let mut display: Vec<String> = Vec::new();
     for k in &ks {
-        for q in Quantity::MAPS {
+        for q in Quantity::ALL {
             let block = latex::block(q, k);
             let body: String = block
                 .lines()
@@ -386,9 +381,12 @@ fn latex_and_markdown_math_render_in_katex() {
             display.push(body);
         }
     }
-    let (md_display, md_inline) = math(&markdown::document(&ks, &Quantity::MAPS));
-    assert_eq!(md_display.len(), 24 * 4);
-    assert_eq!(md_inline.len(), 24 * 6 * 3 * 2);
+    let (md_display, md_inline) = math(&markdown::document(&ks, &Quantity::ALL));
+    // Matrices: four maps, the matrix rate and three Jacobians; components:
+    // six vectors of three, four Euler parameters, two θ̈ maps of three,
+    // each a `$lhs$` and a `$formula$`.
+    assert_eq!(md_display.len(), 24 * 8);
+    assert_eq!(md_inline.len(), 24 * (6 * 3 + 4 + 2 * 3) * 2);
     let n_display = display.len() + md_display.len();
     display.extend(md_display);
     let out = katex(dir, &display, &md_inline);
@@ -474,7 +472,7 @@ fn figure_draws_each_frame_where_the_rotation_puts_it() {
                 .any(|t| t.starts_with("E: body: θ3 = 10° about"))
         );
         // The body frame's axes (last group) end where body_to_base sends them.
-        let mut p = [0.0; 12];
+        let mut p = [0.0; 15];
         p[..3].copy_from_slice(&degrees.map(f64::to_radians));
         let q = exact(&k, Quantity::BodyToBase, &p);
         let body = &lines[lines.len() - 3..];
@@ -605,4 +603,73 @@ fn json_terms_read_in_the_order_of_the_text() {
             }
         }
     }
+}
+
+/// Every printer on every quantity of every sequence: nothing panics, and
+/// each prints as many entries as the quantity's shape has.
+#[test]
+fn every_printer_prints_every_quantity() {
+    use kinematics_gen::Shape;
+    let ks = all();
+    for k in &ks {
+        for q in Quantity::ALL {
+            let shape = q.shape();
+            let (equations, matrices) = match shape {
+                Shape::Vector(_) => (3, 0),
+                Shape::Quaternion => (4, 0),
+                Shape::Matrix(_) => (1, 1),
+                Shape::Partials(_) => (3, 3),
+            };
+            let tex = latex::block(q, k);
+            assert_eq!(tex.matches(" &= ").count(), equations, "{q:?}\n{tex}");
+            assert_eq!(tex.matches("\\begin{bmatrix}").count(), matrices, "{q:?}");
+            let md = markdown::section(k, &[q]);
+            assert_eq!(md.matches("\\begin{bmatrix}").count(), matrices, "{q:?}");
+            if matrices == 0 {
+                assert_eq!(md.matches("\n| $").count(), equations, "{q:?}\n{md}");
+            }
+            let ml = kinematics_gen::emit::mathml::block(q, k);
+            assert_eq!(
+                ml.matches("<math display=\"block\">").count(),
+                matrices.max(1),
+                "{q:?}"
+            );
+            let txt = text::section(q, k);
+            let rows = txt
+                .lines()
+                .filter(|l| l.starts_with("  ") && l.contains(" = "));
+            let bracketed = txt.lines().filter(|l| l.starts_with("  [ ")).count();
+            assert_eq!(
+                rows.count(),
+                if matrices == 0 { equations } else { 0 },
+                "{q:?}\n{txt}"
+            );
+            assert_eq!(bracketed, 3 * matrices, "{q:?}\n{txt}");
+            let c = c::function(q, k);
+            assert!(
+                c.contains(&format!("double out[{}]", shape.size())),
+                "{q:?}"
+            );
+            let py = python::function(q, k);
+            assert!(py.contains("    return ["), "{q:?}");
+            assert!(!rust::doc(q, k).is_empty());
+        }
+        let every = json::document(std::slice::from_ref(k), &Quantity::ALL);
+        let v: serde_json::Value = serde_json::from_str(&every).unwrap();
+        for q in Quantity::ALL {
+            let dims: Vec<usize> =
+                serde_json::from_value(v["quantities"][q.name()]["shape"].clone()).unwrap();
+            assert_eq!(dims.iter().product::<usize>(), q.shape().size(), "{q:?}");
+        }
+        assert!(latex::document(k, &Quantity::ALL).contains("accels_from_omega_dot_base"));
+        assert!(text::supplementary(k).contains("body_to_base_partials"));
+    }
+    assert!(
+        markdown::document(&ks, &Quantity::ALL)
+            .matches("## ")
+            .count()
+            >= 24
+    );
+    assert!(c::header(&ks, &Quantity::ALL).contains("body_to_base_partials"));
+    assert!(python::module(&ks, &Quantity::ALL).contains("def space_323_quaternion("));
 }

@@ -65,7 +65,8 @@ impl fmt::Display for Problem {
                 "axis must be 1, 2 or 3 (or x, y, z)"
             })
         };
-        let found = |f: &mut fmt::Formatter<'_>, found: &Option<String>| match found {
+        let found = |f: &mut fmt::Formatter<'_>, found: &Option<String>| match found.as_deref() {
+            Some("\"") => f.write_str(", found a quote: write the spec without quotes"),
             Some(t) => write!(f, ", found `{t}`"),
             None => Ok(()),
         };
@@ -120,7 +121,10 @@ impl fmt::Display for Problem {
                 "consecutive rotations must use different axes: this rotates twice about axis {axis}"
             ),
             Problem::MissingFrame => write!(f, "expected a frame after the axes: {FRAMES}"),
-            Problem::ExpectedFrame { found } => write!(f, "expected {FRAMES}, found `{found}`"),
+            Problem::ExpectedFrame { found: what } => {
+                write!(f, "expected {FRAMES}")?;
+                found(f, &Some(what.clone()))
+            }
             Problem::UnknownFrame { word, suggestion } => {
                 write!(f, "unknown frame `{word}`: expected {FRAMES}")?;
                 match suggestion {
