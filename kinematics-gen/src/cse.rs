@@ -36,7 +36,7 @@ pub enum Node {
     Mul(Id, Id),
 }
 
-/// Arithmetic cost of evaluating some outputs of a [`Dag`], every shared node
+/// Arithmetic cost of evaluating some outputs of a shared expression graph, every shared node
 /// counted once.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct OpCount {

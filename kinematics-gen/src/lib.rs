@@ -15,7 +15,7 @@
 //! ```
 //!
 //! The stages are private; this page is the engine's whole interface:
-//! [`derive`] and [`Kinematics`], the macro entry points [`seq`] and
+//! [`derive()`] and [`Kinematics`], the macro entry points [`seq`] and
 //! [`spec_from_tokens`], the spec types of `kinematics-spec` ([`Spec`],
 //! [`Frame`], [`SingularFactor`], [`Problem`]), the polynomial types the
 //! formulas are written in ([`Poly`] and its parts, [`equivalent`]), the

@@ -1,4 +1,5 @@
-//! Angle extraction: which entries of `[R]` give each angle back, found by
+//! The angles from the matrix (the runtime's `angles_from_base_to_body`):
+//! which entries of `[R]` give each angle back, found by
 //! matching the symbolic matrix, so that every sequence gets its own closed
 //! form rather than a table copied from a book.
 //!

@@ -47,10 +47,17 @@ pub use rotation_sequence::RotationSequence;
 ///   [`RotationSequence`]. Outer attributes before the visibility go on the
 ///   struct.
 ///
-/// Axes are digits `1-2-3`, letters `x-y-z` or `X-Y-Z`, or one word `xyz` /
-/// `ZYX` (or literal `123`); consecutive axes must differ. The frame is `body`
-/// (alias `intrinsic`) or `space` (alias `extrinsic`). A malformed spec is a
-/// compile error on the offending token that says what is valid.
+/// The spec is the language [`Sequence::from_str`](core::str::FromStr) and
+/// the `kinematics-gen` tool read too, defined once in [`spec`]: three axes,
+/// as digits `3-2-1` or `321` or letters `z-y-x`, `zyx`, `ZYX` (all dashed or
+/// none, digits or letters, consecutive axes different), and a frame, `body`
+/// (alias `intrinsic`) or `space` (alias `extrinsic`), before or after the
+/// axes, the comma between them optional; letters in any case. A malformed
+/// spec is a compile error on the offending token that says what is valid.
+/// The item form must stand where an item can: `let s = seq!(A = …)` is
+/// refused by rustc's parser ("expected expression") before `seq!` could
+/// say more, since a macro cannot see where it is expanded; drop the name
+/// there.
 ///
 /// ```
 /// use kinematics::nalgebra::Vector3;
@@ -73,6 +80,7 @@ pub use rotation_sequence::RotationSequence;
 ///     pub const AXES: [u8; 3] = [3, 2, 1];
 ///     pub const FRAME: Frame = Frame::Body;
 ///     pub const SINGULARITY: &'static str = "cos θ2 = 0";
+///     pub const SINGULAR_FACTOR: SingularFactor = SingularFactor::CosTheta2;
 ///     pub const FORMULAS: &'static str = "…the textbook table…";
 ///     pub fn base_to_body<T: SimdRealField + Copy>(&self, angles: &Vector3<T>) -> Matrix3<T> {
 ///         let (s1, c1) = <T as ComplexField>::sin_cos(angles[0]);
@@ -83,6 +91,17 @@ pub use rotation_sequence::RotationSequence;
 ///     // rates_from_omega_body, rates_from_omega_base, omega_dot_body, omega_dot_base
 /// }
 /// impl RotationSequence for Aircraft { … }
+/// impl From<Aircraft> for Sequence { … } // Sequence::Body321
+/// ```
+///
+/// A declared type converts into the run-time [`Sequence`] of the same axes
+/// and frame, as the prebuilt ones do, so it works wherever a `Sequence` or
+/// an `impl Into<Sequence>` is taken (the propagators, for one):
+///
+/// ```
+/// kinematics::seq!(pub Gimbal = 3-1-3, body);
+/// assert_eq!(kinematics::Sequence::from(Gimbal), kinematics::Sequence::Body313);
+/// assert_eq!(Gimbal::SINGULAR_FACTOR, kinematics::SingularFactor::SinTheta2);
 /// ```
 pub use kinematics_macros::seq;
 

@@ -198,7 +198,7 @@ fn f32_is_accurate_to_a_few_ulps() {
         println!("  {name:<22} {w:6.2} ulp");
     }
     // The documented bounds (TESTING.md): about 1.5x the worst case of a
-    // 100 000-point run (1.4, 0.7, 2.3, 8.9, 3.7; toolkit 1.5, 4.3, 1.3 and
+    // 100 000-point run (1.4, 0.7, 2.3, 8.9, 3.7; supplementary 1.5, 4.3, 1.3 and
     // 14.6 ulp).
     let bounds = [
         2.0, 2.0, 1.0, 1.0, 4.0, 4.0, 12.0, 12.0, 6.0, 6.0, 2.5, 6.5, 2.0, 22.0, 22.0,

@@ -2,8 +2,8 @@
 //! same [`crate::Kinematics`] as Rust tokens for `seq!`, as a textbook table
 //! for people and snapshots, as MathML for the rendered documentation of the
 //! generated types, and as LaTeX, Markdown, C, Python and JSON for the
-//! `kinematics-gen` tool. [`layout`] holds what the human notations
-//! share, [`program`] what the code printers share.
+//! `kinematics-gen` tool. `layout` holds what the human notations
+//! share, `program` what the code printers share.
 
 pub mod c;
 #[cfg(feature = "cli")]

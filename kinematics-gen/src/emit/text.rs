@@ -2,7 +2,7 @@
 //! `θ̇1`, `θ̈2`, `ω3`, `Sk = sin θk`, `Ck = cos θk`). Factors are written side
 //! by side, trigonometric factors first in angle order, then rates,
 //! accelerations and ω components; terms with a denominator are grouped over
-//! it. [`crate::parse`] reads this notation back.
+//! it. `Poly::from_str` reads this notation back.
 
 use super::layout::{Notation, layout};
 use crate::poly::{Poly, Var};
@@ -213,7 +213,8 @@ pub fn section(q: Quantity, k: &Kinematics) -> String {
     format!("{}:\n{body}", heading(q))
 }
 
-/// The extraction recipe in words and formulas, on the entries `Rij` of `[R]`.
+/// The recipe that reads the angles back from `[R]`, in words and formulas, on
+/// its entries `Rij`.
 pub fn recipe(k: &Kinematics) -> String {
     let r = &k.angle_recipe;
     let entry = |e: Entry| {

@@ -2,7 +2,7 @@
 //!
 //! Every generated method is generic over `T: RealField + Copy`, computes one
 //! `sin_cos` per angle it needs (a plain `sin` or `cos` when it needs only
-//! one), binds each shared subexpression of [`crate::cse`] once as `tN`, and
+//! one), binds each shared subexpression of the `cse` stage once as `tN`, and
 //! names everything by absolute path through `::kinematics::__private`, so the
 //! expansion compiles in a crate that depends on `kinematics` alone and under
 //! `#![no_implicit_prelude]`.

@@ -1,4 +1,4 @@
-//! The orientation toolkit against independent numerics, for all 24
+//! The quaternion, matrix rate, Jacobians, θ̈ maps, conversions, point kinematics and propagation against independent numerics, for all 24
 //! sequences, in f64 and f32: the closed-form quaternion against nalgebra's
 //! axis-angle quaternions, the matrix rate and Jacobians against central
 //! differences, the second-order inverse against `omega_dot`, sequence
@@ -181,7 +181,7 @@ fn accels_stop_at_the_singularity() {
 }
 
 #[test]
-fn f32_toolkit_agrees_with_f64() {
+fn f32_supplementary_forms_agree_with_f64() {
     let a = Vector3::new(0.7, -0.3, 2.1);
     let d = Vector3::new(0.4, -1.2, 0.9);
     let (a32, d32) = (a.cast::<f32>(), d.cast::<f32>());
