@@ -2,9 +2,12 @@
 //! (and the fuzzing of its argument parser) can run it without a process:
 //! [`run`] takes the arguments and two writers and returns the exit code.
 
+use crate::derivation::Kinematics;
 use crate::emit::{c, figure, json, latex, markdown, python, rust, text};
-use crate::{Kinematics, ParseSpecError, Quantity, Spec};
+use crate::quantity::Quantity;
 use clap::{Parser, ValueEnum};
+use kinematics_spec::ParseSpecError;
+use kinematics_spec::Spec;
 use std::io::Write;
 use std::time::Instant;
 
@@ -342,7 +345,7 @@ fn execute(args: &Args, out: &mut dyn Write) -> Result<(), Failure> {
         .iter()
         .map(|s| {
             let t = Instant::now();
-            let k = crate::derive(s);
+            let k = crate::derivation::derive(s);
             (k, t.elapsed().as_secs_f64() * 1e6)
         })
         .collect();

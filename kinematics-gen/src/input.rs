@@ -11,7 +11,7 @@
 //! string `"3-2-1"` lexes), and that crate's parser gives the verdict, spanned
 //! here on the offending token.
 
-use crate::Spec;
+use kinematics_spec::Spec;
 use kinematics_spec::{At, Lexeme};
 use proc_macro2::{Delimiter, Span, TokenStream, TokenTree};
 use syn::parse::{Parse, ParseStream, Parser};
@@ -135,7 +135,7 @@ fn parse_head(input: ParseStream) -> syn::Result<Option<ItemHead>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Frame;
+    use kinematics_spec::Frame;
     use quote::quote;
 
     fn parse(tokens: TokenStream) -> syn::Result<SeqInput> {

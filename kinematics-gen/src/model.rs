@@ -11,7 +11,8 @@
 use crate::diff::{angle_partial, time_derivative};
 use crate::poly::{Poly, PolyMatrix, PolyVector, Var, matmul, matvec, symbols, transpose};
 use crate::simplify::simplify;
-use crate::{Frame, Spec};
+use kinematics_spec::Frame;
+use kinematics_spec::Spec;
 
 /// The passive simple rotation by angle number `k` (0-based) about `axis`
 /// (1-based): it maps components in the frame before the rotation to the

@@ -6,7 +6,10 @@
 //! one arm per printer, which the compiler asks for.
 
 use crate::cse::{Dag, OpCount};
-use crate::{Frame, Kinematics, Poly, Var};
+use crate::derivation::Kinematics;
+use crate::poly::Poly;
+use crate::poly::Var;
+use kinematics_spec::Frame;
 
 /// What a quantity's outputs are: the arrangement and the names of its
 /// entries. Each printer spells the names in its own notation.
@@ -285,7 +288,8 @@ impl Quantity {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{Spec, derive};
+    use crate::derivation::derive;
+    use kinematics_spec::Spec;
 
     /// The cost of every quantity summed over the 24 sequences (arithmetic
     /// and divisions, after sharing): pinned, so a change to factoring or

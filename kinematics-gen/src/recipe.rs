@@ -23,7 +23,8 @@
 use crate::model::{base_to_body, simple_rotation};
 use crate::poly::{Mono, Poly, PolyMatrix, Var};
 use crate::simplify::equivalent;
-use crate::{Frame, Spec};
+use kinematics_spec::Frame;
+use kinematics_spec::Spec;
 
 /// `sign · R[row][col]`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

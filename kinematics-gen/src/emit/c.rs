@@ -6,7 +6,8 @@
 
 use super::program::{self, Program, Setup};
 use super::text;
-use crate::{Kinematics, Quantity};
+use crate::derivation::Kinematics;
+use crate::quantity::Quantity;
 use std::fmt::Write;
 
 /// The function name prefix of a sequence, e.g. `body_321`.

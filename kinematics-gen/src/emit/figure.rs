@@ -4,7 +4,8 @@
 //! base axes dashed behind for comparison. Drawn with the `svg` crate in a
 //! fixed orthographic view (z up, x toward the viewer's lower left).
 
-use crate::{Frame, Spec};
+use kinematics_spec::Frame;
+use kinematics_spec::Spec;
 use svg::Document;
 use svg::node::element::{Group, Line, Text as TextElement, Title};
 
@@ -27,7 +28,7 @@ fn mul(a: &M3, b: &M3) -> M3 {
 /// The body-to-base matrices of the base frame and of the frames after one,
 /// two and three rotations: their columns are the frames' axes in base
 /// components.
-pub fn frames(seq: &Spec, angles: [f64; 3]) -> [M3; 4] {
+pub(crate) fn frames(seq: &Spec, angles: [f64; 3]) -> [M3; 4] {
     let [a, b, c] = seq.axes();
     let q = [
         rotation(a, angles[0]),
@@ -46,7 +47,7 @@ pub fn frames(seq: &Spec, angles: [f64; 3]) -> [M3; 4] {
 }
 
 /// The view: screen coordinates (right, up) of a vector in base components.
-pub fn project(v: [f64; 3]) -> (f64, f64) {
+pub(crate) fn project(v: [f64; 3]) -> (f64, f64) {
     let (azimuth, elevation) = (40f64.to_radians(), 20f64.to_radians());
     let right = [-azimuth.sin(), azimuth.cos(), 0.0];
     let up = [
@@ -59,9 +60,9 @@ pub fn project(v: [f64; 3]) -> (f64, f64) {
 }
 
 /// Panel size and axis length, in SVG user units.
-pub const PANEL: f64 = 220.0;
+pub(crate) const PANEL: f64 = 220.0;
 /// Length of a drawn unit axis.
-pub const SCALE: f64 = 80.0;
+pub(crate) const SCALE: f64 = 80.0;
 const TOP: f64 = 150.0;
 const COLOURS: [&str; 3] = ["#c0392b", "#27ae60", "#2e6fd8"];
 const NAMES: [&str; 4] = ["n", "a", "b", "e"];
@@ -99,7 +100,7 @@ fn label(x: f64, y: f64, text: String) -> TextElement {
 }
 
 /// The captions of the four panels.
-pub fn captions(seq: &Spec, degrees: [f64; 3]) -> [String; 4] {
+pub(crate) fn captions(seq: &Spec, degrees: [f64; 3]) -> [String; 4] {
     let axes = seq.axes();
     std::array::from_fn(|p| match p {
         0 => "N: base frame".to_owned(),

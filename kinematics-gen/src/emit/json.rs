@@ -6,9 +6,10 @@
 
 use super::layout::{Order, matrix_order, written_terms};
 use super::{latex, text};
+use crate::derivation::Kinematics;
 use crate::poly::Poly;
+use crate::quantity::Quantity;
 use crate::quantity::Shape;
-use crate::{Kinematics, Quantity};
 use serde_json::{Map, Value, json};
 
 /// The terms of `p` in the order the text writes them.
@@ -40,7 +41,7 @@ fn orders(q: Quantity, outputs: &[Poly]) -> Vec<Order> {
 }
 
 /// One sequence with the chosen quantities.
-pub fn sequence(k: &Kinematics, quantities: &[Quantity]) -> Value {
+pub(crate) fn sequence(k: &Kinematics, quantities: &[Quantity]) -> Value {
     let mut qs = Map::new();
     for q in quantities {
         let outputs = q.outputs(k);

@@ -7,13 +7,15 @@
 
 use super::layout::{Notation, layout};
 use super::text;
+use crate::derivation::Kinematics;
 use crate::poly::{Poly, Var};
+use crate::quantity::Quantity;
 use crate::quantity::{Matrix, Shape};
-use crate::{Frame, Kinematics, Quantity};
+use kinematics_spec::Frame;
 
 /// LaTeX math notation; with `half`, the trigonometric symbols are of half
 /// the angles (the Euler parameters).
-pub struct Latex {
+pub(crate) struct Latex {
     half: bool,
 }
 
@@ -77,7 +79,7 @@ pub fn poly(p: &Poly) -> String {
 
 /// An output of quantity `q` in LaTeX: as [`poly`], but of half angles for
 /// the Euler parameters.
-pub fn formula(q: Quantity, p: &Poly) -> String {
+pub(crate) fn formula(q: Quantity, p: &Poly) -> String {
     layout(
         p,
         &Latex {
@@ -229,7 +231,8 @@ mod tests {
 
     #[test]
     fn matrices_are_bmatrix_in_align() {
-        let k = crate::derive(&crate::Spec::new([3, 2, 1], crate::Frame::Body).unwrap());
+        let k =
+            crate::derivation::derive(&crate::Spec::new([3, 2, 1], crate::Frame::Body).unwrap());
         let b = block(Quantity::BaseToBody, &k);
         assert!(b.starts_with("% body 3-2-1: base_to_body"));
         assert!(b.contains("[R] &= \\begin{bmatrix}\n\\cos(\\theta_1) \\cos(\\theta_2) & "));
@@ -251,7 +254,8 @@ mod tests {
 
     #[test]
     fn every_shape_has_its_block() {
-        let k = crate::derive(&crate::Spec::new([3, 1, 3], crate::Frame::Space).unwrap());
+        let k =
+            crate::derivation::derive(&crate::Spec::new([3, 1, 3], crate::Frame::Space).unwrap());
         let q = block(Quantity::Quaternion, &k);
         assert!(q.contains("q_0 &= ") && q.contains("q_3 &= "), "{q}");
         assert!(q.contains(r"\cos(\tfrac{\theta_1}{2})"), "{q}");

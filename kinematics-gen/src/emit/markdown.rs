@@ -4,7 +4,8 @@
 
 use super::latex::{self, Entries};
 use super::text;
-use crate::{Kinematics, Quantity};
+use crate::derivation::Kinematics;
+use crate::quantity::Quantity;
 use std::fmt::Write;
 
 /// The chosen quantities of one sequence.

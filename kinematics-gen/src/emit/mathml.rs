@@ -10,12 +10,14 @@
 
 use super::layout::{self, Notation, layout};
 use super::text;
+use crate::derivation::Kinematics;
 use crate::poly::{Poly, Var};
+use crate::quantity::Quantity;
 use crate::quantity::{Matrix, Shape};
-use crate::{Frame, Kinematics, Quantity};
+use kinematics_spec::Frame;
 
 /// MathML Core presentation markup.
-pub struct MathMl;
+pub(crate) struct MathMl;
 
 /// The dot over a rate (`˙`), or the two over an acceleration (`¨`), as an
 /// over-script rather than an accent: without a math font an accent is
@@ -238,7 +240,7 @@ pub fn prose(s: &str) -> String {
 
 /// What a section is headed with in the rendered documentation: the method
 /// and what it gives, through [`prose`].
-pub fn caption(q: Quantity) -> String {
+pub(crate) fn caption(q: Quantity) -> String {
     let what = match q {
         Quantity::BaseToBody => "body components = `[R]` · base components",
         Quantity::BodyToBase => "base components = `[R]ᵀ` · body components",
@@ -314,7 +316,8 @@ mod tests {
 
     #[test]
     fn blocks_name_their_matrix_or_components() {
-        let k = crate::derive(&crate::Spec::new([3, 2, 1], crate::Frame::Body).unwrap());
+        let k =
+            crate::derivation::derive(&crate::Spec::new([3, 2, 1], crate::Frame::Body).unwrap());
         let b = block(Quantity::BaseToBody, &k);
         assert!(b.starts_with("<math display=\"block\">\n<mrow><mrow><mo>[</mo><mi>R</mi><mo>]</mo></mrow><mo>=</mo><mtable style=\"border: 1px solid;"));
         assert_eq!(b.matches("<mtr>").count(), 3);

@@ -1,5 +1,5 @@
 //! Printers, one module per target, in the manner of SymPy's printers: the
-//! same [`crate::Kinematics`] as Rust tokens for `seq!`, as a textbook table
+//! same [`crate::derivation::Kinematics`] as Rust tokens for `seq!`, as a textbook table
 //! for people and snapshots, as MathML for the rendered documentation of the
 //! generated types, and as LaTeX, Markdown, C, Python and JSON for the
 //! `kinematics-gen` tool. `layout` holds what the human notations

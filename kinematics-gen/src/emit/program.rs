@@ -5,7 +5,10 @@
 //! outputs. The printers only spell these statements.
 
 use crate::cse::{Dag, Id, Node};
-use crate::{Kinematics, Quantity, SingularFactor, Var};
+use crate::derivation::Kinematics;
+use crate::poly::Var;
+use crate::quantity::Quantity;
+use kinematics_spec::SingularFactor;
 
 /// One statement of a program's set-up, in the order they are written.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -176,11 +179,12 @@ pub fn source(v: Var) -> (&'static str, usize) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{Frame, Spec};
+    use kinematics_spec::Frame;
+    use kinematics_spec::Spec;
 
     #[test]
     fn body_321_omega_body_needs_no_theta1() {
-        let k = crate::derive(&Spec::new([3, 2, 1], Frame::Body).unwrap());
+        let k = crate::derivation::derive(&Spec::new([3, 2, 1], Frame::Body).unwrap());
         let p = Program::new(Quantity::OmegaBody, &k);
         assert!(!p.uses(Var::Sin(0)) && !p.uses(Var::Cos(0)));
         assert!(p.uses(Var::Sin(1)) && p.uses(Var::Cos(2)));
@@ -212,7 +216,7 @@ mod tests {
         );
         let q = Program::new(Quantity::RatesFromOmegaBase, &k);
         assert!(q.inputs().iter().all(|v| matches!(v, Var::OmegaBase(_))));
-        let s = crate::derive(&Spec::new([3, 1, 3], Frame::Space).unwrap());
+        let s = crate::derivation::derive(&Spec::new([3, 1, 3], Frame::Space).unwrap());
         let a = Program::new(Quantity::AccelsFromOmegaDotBase, &s);
         assert_eq!(a.guard, Some(Var::Sin(1)));
         assert_eq!(

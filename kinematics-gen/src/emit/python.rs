@@ -7,8 +7,9 @@
 use super::c::prefix;
 use super::program::{self, Program, Setup};
 use super::text;
+use crate::derivation::Kinematics;
+use crate::quantity::Quantity;
 use crate::quantity::Shape;
-use crate::{Kinematics, Quantity};
 use std::fmt::Write;
 
 /// One function.

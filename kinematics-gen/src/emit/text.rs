@@ -5,14 +5,16 @@
 //! it. `Poly::from_str` reads this notation back.
 
 use super::layout::{Notation, layout};
+use crate::derivation::Kinematics;
 use crate::poly::{Poly, Var};
+use crate::quantity::Quantity;
 use crate::quantity::Shape;
 use crate::recipe::{Entry, Term};
-use crate::{Kinematics, Quantity, Spec};
-use std::fmt::Write;
+use kinematics_spec::Frame;
+use kinematics_spec::Spec;
 
 /// Kamman's notation, in plain Unicode text.
-pub struct Text;
+pub(crate) struct Text;
 
 impl Notation for Text {
     fn factor(&self, v: Var, e: i8) -> String {
@@ -65,6 +67,14 @@ pub(crate) fn poly_in(p: &Poly, order: super::layout::Order) -> String {
     super::layout::layout_in(p, &Text, order)
 }
 
+/// The textbook tables are this printer's.
+impl Kinematics {
+    /// The textbook table of every quantity.
+    pub fn table(&self) -> String {
+        table(self)
+    }
+}
+
 /// A polynomial in this notation, which [`Poly::from_str`](std::str::FromStr)
 /// reads back.
 impl std::fmt::Display for Poly {
@@ -74,7 +84,7 @@ impl std::fmt::Display for Poly {
 }
 
 /// The symbol's name: `S1`, `C2`, `θ̇3`, `θ̈1`, `ω2`.
-pub fn symbol(v: Var) -> String {
+pub(crate) fn symbol(v: Var) -> String {
     let k = v.index() + 1;
     match v {
         Var::Sin(_) => format!("S{k}"),
@@ -89,7 +99,7 @@ pub fn symbol(v: Var) -> String {
 }
 
 /// A matrix as aligned rows in brackets, one line a row.
-pub fn matrix(m: &[[Poly; 3]; 3]) -> String {
+pub(crate) fn matrix(m: &[[Poly; 3]; 3]) -> String {
     let mut out = String::new();
     let cells = super::layout::matrix(m, &Text);
     let width: Vec<usize> = (0..3)
@@ -117,28 +127,14 @@ pub fn matrix(m: &[[Poly; 3]; 3]) -> String {
     out
 }
 
-/// Component equations `lhs1 = …`, one line each.
-pub fn equations(lhs: &str, v: &[Poly; 3]) -> String {
-    numbered(lhs, v, 1)
-}
-
-/// Component equations numbered from `first`: `q0 = …` for Euler parameters.
-fn numbered(lhs: &str, v: &[Poly], first: usize) -> String {
-    let mut out = String::new();
-    for (k, e) in v.iter().enumerate() {
-        writeln!(out, "  {lhs}{} = {}", k + first, poly(e)).expect("writing to a String");
-    }
-    out
-}
-
 /// How the sequence applies its angles, in words.
 pub fn description(seq: &Spec) -> String {
     let [a, b, c] = seq.axes();
     match seq.frame() {
-        crate::Frame::Body => format!(
+        Frame::Body => format!(
             "θ1 about base axis {a}, then θ2 about the once-rotated axis {b}, then θ3 about the body axis {c}"
         ),
-        crate::Frame::Space => format!(
+        Frame::Space => format!(
             "θ1 about base axis {a}, then θ2 about base axis {b}, then θ3 about base axis {c}"
         ),
     }
@@ -215,7 +211,7 @@ pub fn section(q: Quantity, k: &Kinematics) -> String {
 
 /// The recipe that reads the angles back from `[R]`, in words and formulas, on
 /// its entries `Rij`.
-pub fn recipe(k: &Kinematics) -> String {
+pub(crate) fn recipe(k: &Kinematics) -> String {
     let r = &k.angle_recipe;
     let entry = |e: Entry| {
         let name = format!("R{}{}", e.row + 1, e.col + 1);
@@ -272,10 +268,11 @@ pub fn supplementary(k: &Kinematics) -> String {
 }
 
 /// The symbols, as the tables' second line states them.
-pub const NOTATION: &str = "Sk = sin θk, Ck = cos θk; ω along body axes ωk, along base axes Ωk";
+pub(crate) const NOTATION: &str =
+    "Sk = sin θk, Ck = cos θk; ω along body axes ωk, along base axes Ωk";
 
 /// The two header lines of a table: the sequence in words and the notation.
-pub fn header(seq: &Spec) -> String {
+pub(crate) fn header(seq: &Spec) -> String {
     format!(
         "{seq}: {}\n{NOTATION}; the rate maps are singular where {}\n",
         description(seq),

@@ -10,24 +10,28 @@
 mod templates;
 
 use crate::cse::{Dag, Id, Node};
+use crate::derivation::Kinematics;
 use crate::emit::mathml;
 use crate::emit::program::{self, Program, Setup};
 use crate::emit::text;
 use crate::input::ItemHead;
+use crate::poly::Var;
 use crate::quantity::{Matrix, Quantity, Shape};
-use crate::{Frame, Kinematics, SingularFactor, Spec, Var};
+use kinematics_spec::Frame;
+use kinematics_spec::SingularFactor;
+use kinematics_spec::Spec;
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 /// The expression form: the pre-generated type of `kinematics::sequences`.
-pub fn path(seq: &Spec) -> TokenStream {
+pub(crate) fn path(seq: &Spec) -> TokenStream {
     let name = format_ident!("{}", seq.type_name());
     quote!(::kinematics::sequences::#name)
 }
 
 /// The item form: a unit struct with inherent consts and methods, and its
 /// `RotationSequence` impl.
-pub fn item(head: &ItemHead, k: &Kinematics) -> TokenStream {
+pub(crate) fn item(head: &ItemHead, k: &Kinematics) -> TokenStream {
     let ItemHead { attrs, vis, name } = head;
     let seq = &k.sequence;
     let seq_name = seq.to_string();

@@ -4,9 +4,10 @@
 //! methods built on generated ones and on the runtime crate (`try_` forms,
 //! angles from a quaternion, the singularity test, the rigid transform).
 
+use crate::derivation::Kinematics;
 use crate::emit::text;
+use crate::poly::Var;
 use crate::recipe::{Entry, Term};
-use crate::{Kinematics, Var};
 use proc_macro2::TokenStream;
 use quote::quote;
 
