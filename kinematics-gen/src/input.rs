@@ -210,12 +210,25 @@ mod tests {
         );
         assert_eq!(
             error(quote!(3 - 2 - 1, body, extra)),
-            "unexpected `extra`: a spec ends with its frame; only a `,` may follow it"
+            "unexpected `extra`: the axes and the frame are complete; only a `,` may follow them"
         );
         assert_eq!(
             error(quote!(pub 3-2-1, body)),
             "expected a type name and `=`, as in `pub Aircraft = 3-2-1, body`"
         );
+    }
+
+    #[test]
+    fn invisible_groups_are_opened_and_others_are_not() {
+        // `(3-2-1)` is a group the user wrote: not axes.
+        assert!(parse(quote!((3 - 2 - 1), body)).is_err());
+        assert!(parse(quote!([zyx], body)).is_err());
+        // A `$spec` from `macro_rules!` arrives in an invisible group, whose
+        // tokens keep their own spans for the error.
+        let inner: TokenStream = "3-3-1, body".parse().unwrap();
+        let group = proc_macro2::Group::new(Delimiter::None, inner);
+        let e = spec(quote!(#group)).unwrap_err();
+        assert_eq!(e.span().start().column, 2);
     }
 
     #[test]

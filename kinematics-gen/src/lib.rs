@@ -4,7 +4,8 @@
 //! every kinematic quantity, then prints them as Rust tokens or as a textbook
 //! table. Nothing here uses floating point: each quantity is a polynomial with
 //! integer coefficients in `Sk = sin θk`, `Ck = cos θk`, the rates θ̇k, the
-//! accelerations θ̈k and the components ωk (see [`Poly`]).
+//! accelerations θ̈k, and the components of ω and ω̇ along body axes (ωk,
+//! ω̇k) or base axes (Ωk, Ω̇k) (see [`Poly`]).
 //!
 //! The pipeline, one module a stage:
 //!
@@ -17,10 +18,12 @@
 //! The stages are private; this page is the engine's whole interface:
 //! [`derive()`] and [`Kinematics`], the macro entry points [`seq`] and
 //! [`spec_from_tokens`], the spec types of `kinematics-spec` ([`Spec`],
-//! [`Frame`], [`SingularFactor`], [`Problem`]), the polynomial types the
-//! formulas are written in ([`Poly`] and its parts, [`equivalent`]), the
-//! [`Quantity`] model, the printers in [`emit`], and the command line in
-//! `cli`.
+//! [`Frame`], [`SingularFactor`], [`Problem`], [`ParseSpecError`]), the
+//! polynomial types the formulas are written in ([`Poly`] and its parts,
+//! [`ParsePolyError`], [`equivalent`]), the [`Quantity`] model ([`Shape`],
+//! [`Component`], [`Matrix`]) and the cost of the generated code
+//! ([`OpCount`]), the printers in [`emit`] (public modules, their helpers
+//! private), and the command line in `cli`.
 //!
 //! Conventions, used throughout:
 //! - angles `(θ1, θ2, θ3)` are numbered in order of application;
@@ -58,7 +61,7 @@ pub use derivation::{Kinematics, derive};
 pub use kinematics_spec::{Frame, ParseSpecError, Problem, SingularFactor, Spec};
 pub use parse::ParsePolyError;
 pub use poly::{Mono, Poly, PolyMatrix, PolyVector, Var};
-pub use quantity::{Quantity, Shape};
+pub use quantity::{Component, Matrix, Quantity, Shape};
 pub use simplify::equivalent;
 
 use proc_macro2::TokenStream;

@@ -37,14 +37,6 @@ impl SingularFactor {
     pub const fn is_sine(self) -> bool {
         matches!(self, SingularFactor::SinTheta2)
     }
-
-    /// A value of θ2 where the factor vanishes: π/2 or 0.
-    pub const fn root(self) -> f64 {
-        match self {
-            SingularFactor::CosTheta2 => core::f64::consts::FRAC_PI_2,
-            SingularFactor::SinTheta2 => 0.0,
-        }
-    }
 }
 
 /// `cos θ2` or `sin θ2`.

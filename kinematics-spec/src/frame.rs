@@ -40,3 +40,17 @@ impl fmt::Display for Frame {
         f.write_str(self.name())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use alloc::string::ToString;
+
+    #[test]
+    fn names_and_the_other_frame() {
+        assert_eq!(Frame::Body.to_string(), "body");
+        assert_eq!(Frame::Space.to_string(), "space");
+        assert_eq!(Frame::Body.other(), Frame::Space);
+        assert_eq!(Frame::Space.other(), Frame::Body);
+    }
+}

@@ -17,7 +17,7 @@ pub enum Lexeme {
     Dash,
     /// `,`.
     Comma,
-    /// Anything else, as written: `.`, `"321"`, `(3-2-1)`.
+    /// Any other single character, as written: `.`, `"`, `(`.
     Other(String),
 }
 
@@ -304,11 +304,11 @@ fn frame_word(word: &str) -> Option<Frame> {
 }
 
 /// Whether a first word is meant as the frame: a frame word, or a plausible
-/// misspelling of one that cannot be axes.
+/// misspelling of one. No axes are such a misspelling: a word of one or three
+/// of `123xyz` is at least three edits from `body` and five from the others,
+/// past [`suggest_frame`]'s bound.
 fn reads_as_frame(word: &str) -> bool {
-    let count = word.chars().count();
-    let axis_shaped = (count == 1 || count == 3) && word.chars().all(|c| axis_value(c).is_some());
-    frame_word(word).is_some() || (!axis_shaped && suggest_frame(word).is_some())
+    frame_word(word).is_some() || suggest_frame(word).is_some()
 }
 
 fn axis_value(c: char) -> Option<u8> {
@@ -412,7 +412,26 @@ mod tests {
             error("3u8 body"),
             "an axis is a plain digit 1, 2 or 3, without a suffix: not `3u8`"
         );
-        assert!(error("3-2-1u8 body").ends_with("not `1u8`"));
+        assert_eq!(
+            error("3-2-1u8 body"),
+            "an axis is a plain digit 1, 2 or 3, without a suffix: not `1u8`"
+        );
+        assert_eq!(
+            error("32 body"),
+            "a rotation sequence has three axes, such as `3-2-1` or `zyx`; `32` has 2 characters"
+        );
+        let mixed =
+            "write a dash between every two axes (`3-2-1`) or none (`321`), not between some";
+        assert_eq!(error("32-1 body"), mixed);
+        assert_eq!(error("3-21 body"), mixed);
+        assert_eq!(
+            error("3-2-13 body"),
+            "each axis between dashes is one digit or letter, not `13`"
+        );
+        assert_eq!(
+            error("3-y-1 body"),
+            "write the axes all as digits (`3-2-1`) or all as letters (`z-y-x`), not mixed"
+        );
     }
 
     #[test]
@@ -425,6 +444,20 @@ mod tests {
         assert!(error("3-2-1 intrnsc").ends_with("did you mean `intrinsic`?"));
         assert!(error("bdy 3-2-1").ends_with("did you mean `body`?"));
         assert!(!error("3-2-1 fixed").contains("did you mean"));
+    }
+
+    #[test]
+    fn no_axes_read_as_a_misspelt_frame() {
+        let axes = ['1', '2', '3', 'x', 'y', 'z', 'X', 'Y', 'Z'];
+        for a in axes {
+            assert!(!reads_as_frame(&a.to_string()));
+            for b in axes {
+                for c in axes {
+                    assert!(!reads_as_frame(&format!("{a}{b}{c}")), "{a}{b}{c}");
+                }
+            }
+        }
+        assert!(reads_as_frame("bdy") && reads_as_frame("Body") && !reads_as_frame("3-2"));
     }
 
     #[test]

@@ -49,7 +49,7 @@ pub enum Problem {
         word: String,
         suggestion: Option<&'static str>,
     },
-    /// Something after the frame (other than one trailing comma).
+    /// Something after the complete spec (other than one trailing comma).
     Trailing { found: String },
 }
 
@@ -134,7 +134,7 @@ impl fmt::Display for Problem {
             }
             Problem::Trailing { found } => write!(
                 f,
-                "unexpected `{found}`: a spec ends with its frame; only a `,` may follow it"
+                "unexpected `{found}`: the axes and the frame are complete; only a `,` may follow them"
             ),
         }
     }

@@ -87,7 +87,9 @@ impl Spec {
     }
 
     /// The factor the rate maps divide by: `sin θ2` for symmetric sequences,
-    /// `cos θ2` for the others. This is the one place that rule is written.
+    /// `cos θ2` for the others. This is the one place that rule is written;
+    /// the runtime reads it through `SINGULAR_FACTOR` and
+    /// `Sequence::singular_factor`.
     pub const fn singular_factor(&self) -> SingularFactor {
         if self.is_symmetric() {
             SingularFactor::SinTheta2
@@ -243,5 +245,7 @@ mod tests {
         assert_eq!(at("3-2-1"), 5..5);
         assert_eq!(at("x-w-z space"), 2..3);
         assert_eq!(at("θ-2-1 body"), 0..2);
+        assert_eq!(at("3-2-1 body extra"), 11..16);
+        assert_eq!(at("3-2- body"), 5..9);
     }
 }

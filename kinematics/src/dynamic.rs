@@ -355,11 +355,8 @@ impl Sequence {
     /// C-B-A with the angles reversed, and the other way round.
     pub fn mirror(self) -> Sequence {
         let [a, b, c] = self.axes();
-        let frame = match self.frame() {
-            Frame::Body => Frame::Space,
-            Frame::Space => Frame::Body,
-        };
-        Sequence::find([c, b, a], frame).expect("the mirror of a valid sequence is valid")
+        Sequence::find([c, b, a], self.frame().other())
+            .expect("the mirror of a valid sequence is valid")
     }
 
     /// The angles of sequence `to` that give the same orientation as

@@ -79,7 +79,7 @@ where
 
 /// The singular factor of the rate maps: cos θ2 or sin θ2.
 pub fn singular_factor(s: Sequence, theta2: f64) -> f64 {
-    if s.singularity() == "sin θ2 = 0" {
+    if s.singular_factor().is_sine() {
         theta2.sin()
     } else {
         theta2.cos()

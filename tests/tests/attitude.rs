@@ -162,7 +162,7 @@ proptest! {
 #[test]
 fn accels_stop_at_the_singularity() {
     for s in Sequence::ALL {
-        let theta2 = if s.singularity() == "sin θ2 = 0" {
+        let theta2 = if s.singular_factor().is_sine() {
             0.0
         } else {
             FRAC_PI_2

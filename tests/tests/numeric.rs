@@ -138,7 +138,7 @@ proptest! {
 
 /// The middle angles at which each kind of sequence locks.
 fn singular_middles(s: Sequence) -> [f64; 2] {
-    if s.singularity() == "sin θ2 = 0" {
+    if s.singular_factor().is_sine() {
         [0.0, PI]
     } else {
         [FRAC_PI_2, -FRAC_PI_2]
@@ -175,7 +175,7 @@ fn near_singular_rates_are_finite_and_consistent() {
     for s in Sequence::ALL {
         for margin in [1e-7f64, 1e-5, 1e-3] {
             // θ2 chosen so that the singular factor equals `margin` in magnitude.
-            let t2 = if s.singularity() == "sin θ2 = 0" {
+            let t2 = if s.singular_factor().is_sine() {
                 margin.asin()
             } else {
                 margin.acos()
@@ -213,7 +213,7 @@ fn the_threshold_separates_ok_from_err() {
     let threshold = kinematics::singularity_threshold::<f64>();
     for s in Sequence::ALL {
         let theta = |factor: f64| {
-            if s.singularity() == "sin θ2 = 0" {
+            if s.singular_factor().is_sine() {
                 factor.asin()
             } else {
                 factor.acos()

@@ -99,7 +99,7 @@ fn measure(points: usize) -> [f64; 15] {
                 dd.cast::<f64>(),
                 w.cast::<f64>(),
             );
-            let factor = if s.singularity() == "sin θ2 = 0" {
+            let factor = if s.singular_factor().is_sine() {
                 a6[1].sin()
             } else {
                 a6[1].cos()
@@ -219,7 +219,7 @@ fn f32_rates_near_the_singularity_are_ok_and_accurate() {
     assert!(1e-3 > singularity_threshold::<f32>());
     let w = Vector3::new(0.3f32, -0.2, 0.5);
     for s in Sequence::ALL {
-        let middle = if s.singularity() == "sin θ2 = 0" {
+        let middle = if s.singular_factor().is_sine() {
             1e-3f32
         } else {
             std::f32::consts::FRAC_PI_2 - 1e-3
@@ -234,7 +234,7 @@ fn f32_rates_near_the_singularity_are_ok_and_accurate() {
         let relative = (r32.cast::<f64>() - r64).amax() / r64.amax();
         assert!(relative < 1e-3, "{s}: relative error {relative}");
         // Well below the threshold it is an error, in f32 as in f64.
-        let locked = if s.singularity() == "sin θ2 = 0" {
+        let locked = if s.singular_factor().is_sine() {
             1e-5f32
         } else {
             std::f32::consts::FRAC_PI_2 - 1e-5

@@ -6,7 +6,8 @@
 //! with no script and no network, so the same tables render on docs.rs and
 //! offline: rates are `θ` with a dot over it, products sit side by
 //! side, quotients are fractions and matrices are tables in brackets.
-//! Symbols are Kamman's (`S1`, `C2`, `θ̇3`, `ω1`), as in the text table.
+//! Symbols are Kamman's (`S1`, `C2`, `θ̇3`, `ω1`, and `Ω1` for base
+//! components), as in the text table.
 
 use super::layout::{self, Notation, layout};
 use super::text;

@@ -1,6 +1,7 @@
 //! The human printer: textbook notation as in Kamman's tables (`C1S2C3 + S1S3`,
-//! `θ̇1`, `θ̈2`, `ω3`, `Sk = sin θk`, `Ck = cos θk`). Factors are written side
-//! by side, trigonometric factors first in angle order, then rates,
+//! `θ̇1`, `θ̈2`, `ω3`, `Sk = sin θk`, `Ck = cos θk`), with the base
+//! components of ω and ω̇ written `Ω3`, `Ω̇3`. Factors are written side by
+//! side, trigonometric factors first in angle order, then rates,
 //! accelerations and ω components; terms with a denominator are grouped over
 //! it. `Poly::from_str` reads this notation back.
 
@@ -83,7 +84,7 @@ impl std::fmt::Display for Poly {
     }
 }
 
-/// The symbol's name: `S1`, `C2`, `θ̇3`, `θ̈1`, `ω2`.
+/// The symbol's name: `S1`, `C2`, `θ̇3`, `θ̈1`, `ω2`, `Ω2`.
 pub(crate) fn symbol(v: Var) -> String {
     let k = v.index() + 1;
     match v {
@@ -151,7 +152,6 @@ pub const TABLE: [Quantity; 7] = [
     Quantity::OmegaDotBase,
 ];
 
-/// What a section is headed with: the method name and what it gives, in the
 /// What a section is headed with: the method, and what it gives.
 pub fn heading(q: Quantity) -> &'static str {
     match q {

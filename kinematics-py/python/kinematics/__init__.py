@@ -113,8 +113,12 @@ class Sequence:
     >>> kinematics.Sequence("zyx intrinsic") == s
     True
 
-    Axes are ``3-2-1``, ``z-y-x``, ``Z-Y-X``, ``zyx`` or ``321``; the frame
-    ``body`` (``intrinsic``) or ``space`` (``extrinsic``).
+    Axes are ``3-2-1``, ``z-y-x``, ``Z-Y-X``, ``zyx`` or ``321`` (all dashed
+    or none, digits or letters); the frame ``body`` (``intrinsic``) or
+    ``space`` (``extrinsic``), before or after the axes, a comma between
+    optional, letters in any case: ``Sequence("ZYX body")`` is body 3-2-1,
+    since here the frame word, not the case, says intrinsic or extrinsic
+    (use ``from_scipy`` for SciPy's case rule).
     """
 
     __slots__ = ("_core",)
