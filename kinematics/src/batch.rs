@@ -42,7 +42,7 @@ use nalgebra::{
 };
 pub use simba::simd::{WideF32x8, WideF64x4};
 
-use crate::{SingularFactor, Singularity, singularity_threshold};
+use crate::{Sequence, Singularity, singularity_threshold};
 
 /// A scalar type with a SIMD lane type: `f32` runs 8 lanes
 /// ([`WideF32x8`]), `f64` 4 ([`WideF64x4`]).
@@ -234,7 +234,7 @@ pub(crate) fn run_checked<T, const K: usize>(
     out: &mut [Vector3<T>],
     simd: impl Fn(&[Vector3<T::Simd>; K]) -> (Vector3<T::Simd>, T::Simd),
     scalar: impl Fn(&[Vector3<T>; K]) -> Result<Vector3<T>, Singularity>,
-    (sequence, singular_factor): (&'static str, SingularFactor),
+    sequence: Sequence,
 ) -> Result<(), Singularity>
 where
     T: Lanes,
@@ -252,7 +252,7 @@ where
             }
         });
         if let Some(f) = singular {
-            return Err(Singularity::new(sequence, singular_factor, f));
+            return Err(Singularity::new(sequence, f));
         }
         Vector3::<T>::scatter(&values, chunk);
     }

@@ -26,7 +26,7 @@
 //! to rounding, and where the rotation no longer separates θ1 from θ3 the
 //! split follows the previous triple instead of jumping.
 
-use crate::Frame;
+use crate::{Frame, Sequence};
 use alloc::vec::Vec;
 use nalgebra::{RealField, Vector3};
 
@@ -46,10 +46,11 @@ fn squared_distance<T: RealField + Copy>(a: &Vector3<T>, b: &Vector3<T>) -> T {
 
 /// σ of the combination θ1 + σθ3 that a rotation at (or near) gimbal lock
 /// determines, for a triple on the branch of `theta2`.
-fn lock_sign<T: RealField + Copy>(axes: [u8; 3], frame: Frame, theta2: T) -> T {
+fn lock_sign<T: RealField + Copy>(sequence: Sequence, theta2: T) -> T {
     let sign = |x: T| if x < T::zero() { -T::one() } else { T::one() };
-    let [a, b, c] = axes;
-    if a == c {
+    let [a, b, _] = sequence.axes();
+    let frame = sequence.frame();
+    if sequence.singular_factor().is_sine() {
         return sign(theta2.cos());
     }
     // The sign of the permutation (a, b, c) of (1, 2, 3).
@@ -64,13 +65,12 @@ fn lock_sign<T: RealField + Copy>(axes: [u8; 3], frame: Frame, theta2: T) -> T {
 /// The triple nearest `previous` among those that give the rotation whose
 /// plain extraction is `primary` (see the module docs).
 pub(crate) fn nearest<T: RealField + Copy>(
-    axes: [u8; 3],
-    frame: Frame,
+    sequence: Sequence,
     primary: &Vector3<T>,
     previous: &Vector3<T>,
 ) -> Vector3<T> {
     let pi = T::pi();
-    let symmetric = axes[0] == axes[2];
+    let symmetric = sequence.singular_factor().is_sine();
     let other_middle = if symmetric {
         -primary[1]
     } else {
@@ -93,7 +93,7 @@ pub(crate) fn nearest<T: RealField + Copy>(
         // How far the split may move: while F·|t| stays within the
         // tolerance (infinite at F = 0).
         let limit = nalgebra::convert::<f64, T>(SPLIT_TOLERANCE) * epsilon / factor;
-        let sigma = lock_sign(axes, frame, theta2);
+        let sigma = lock_sign(sequence, theta2);
         let theta1 = nearest_turn(branch[0], previous[0]);
         let theta3 = nearest_turn(branch[2], previous[2]);
         // θ3 one turn either way can bring the nearest line θ1 + σθ3 = const
@@ -121,8 +121,7 @@ pub(crate) fn nearest<T: RealField + Copy>(
 /// The angles of a series of rotations, each nearest the one before: the
 /// first nearest `start`, or, without one, the first's plain extraction.
 pub(crate) fn series<R, T: RealField + Copy>(
-    axes: [u8; 3],
-    frame: Frame,
+    sequence: Sequence,
     rotations: &[R],
     start: Option<&Vector3<T>>,
     extract: impl Fn(&R) -> Vector3<T>,
@@ -132,7 +131,7 @@ pub(crate) fn series<R, T: RealField + Copy>(
     for r in rotations {
         let primary = extract(r);
         let angles = match &previous {
-            Some(p) => nearest(axes, frame, &primary, p),
+            Some(p) => nearest(sequence, &primary, p),
             None => primary,
         };
         out.push(angles);
@@ -156,11 +155,11 @@ mod tests {
     #[test]
     fn lock_signs_follow_the_axes_and_the_branch() {
         // Body 3-2-1 at θ2 = π/2: θ1 − θ3 is determined.
-        assert_eq!(lock_sign([3, 2, 1], Frame::Body, 1.5), -1.0);
-        assert_eq!(lock_sign([3, 2, 1], Frame::Body, -1.5), 1.0);
-        assert_eq!(lock_sign([1, 2, 3], Frame::Body, 1.5), 1.0);
-        assert_eq!(lock_sign([3, 2, 1], Frame::Space, 1.5), 1.0);
-        assert_eq!(lock_sign([3, 1, 3], Frame::Body, 0.0), 1.0);
-        assert_eq!(lock_sign([3, 1, 3], Frame::Space, 3.0), -1.0);
+        assert_eq!(lock_sign(Sequence::Body321, 1.5), -1.0);
+        assert_eq!(lock_sign(Sequence::Body321, -1.5), 1.0);
+        assert_eq!(lock_sign(Sequence::Body123, 1.5), 1.0);
+        assert_eq!(lock_sign(Sequence::Space321, 1.5), 1.0);
+        assert_eq!(lock_sign(Sequence::Body313, 0.0), 1.0);
+        assert_eq!(lock_sign(Sequence::Space313, 3.0), -1.0);
     }
 }

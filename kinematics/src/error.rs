@@ -1,7 +1,7 @@
 //! The ways a kinematic map fails: a singular configuration, or a matrix
 //! that is not a rotation; and the thresholds that decide both.
 
-use crate::SingularFactor;
+use crate::{Sequence, SingularFactor};
 use core::fmt;
 use nalgebra::{Matrix3, RealField};
 
@@ -130,28 +130,26 @@ impl core::error::Error for NotARotation {}
 /// A rate map was asked for rates at a singular configuration (gimbal lock).
 ///
 /// It names the sequence, the condition that holds, and the value of the
-/// singular factor that triggered it.
+/// singular factor that triggered it. It is 24 bytes, so the `Result` of a
+/// rate map is barely larger than its `Vector3`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Singularity {
-    sequence: &'static str,
-    factor: SingularFactor,
+    sequence: Sequence,
     value: f64,
     threshold: f64,
 }
 
 impl Singularity {
     /// Used by generated code: `value` is the value of the singular factor
-    /// (cos θ2 or sin θ2).
+    /// (cos θ2 or sin θ2). Cold and out of line, so that the rate maps'
+    /// regular path carries only the test.
     #[doc(hidden)]
-    pub fn new<T: RealField + Copy>(
-        sequence: &'static str,
-        factor: SingularFactor,
-        value: T,
-    ) -> Self {
+    #[cold]
+    #[inline(never)]
+    pub fn new<T: RealField + Copy>(sequence: Sequence, value: T) -> Self {
         let f64_of = |x: T| nalgebra::try_convert::<T, f64>(x).unwrap_or(f64::NAN);
         Singularity {
             sequence,
-            factor,
             value: f64_of(value),
             threshold: f64_of(singularity_threshold::<T>()),
         }
@@ -159,17 +157,17 @@ impl Singularity {
 
     /// The sequence, e.g. `"body 3-2-1"`.
     pub fn sequence(&self) -> &'static str {
-        self.sequence
+        self.sequence.name()
     }
 
     /// The condition that holds, e.g. `"cos θ2 = 0"`.
     pub fn condition(&self) -> &'static str {
-        self.factor.condition()
+        self.sequence.singularity()
     }
 
     /// The factor that vanished: cos θ2 or sin θ2.
     pub fn factor(&self) -> SingularFactor {
-        self.factor
+        self.sequence.singular_factor()
     }
 
     /// The value of the singular factor, e.g. cos θ2 ≈ 6.1e-17.
@@ -189,8 +187,8 @@ impl fmt::Display for Singularity {
             f,
             "{} is singular here: {} ({} = {:e}, below the threshold {:e})",
             self.sequence,
-            self.factor.condition(),
-            self.factor,
+            self.factor().condition(),
+            self.factor(),
             self.value,
             self.threshold
         )
@@ -248,7 +246,8 @@ mod tests {
 
     #[test]
     fn message_says_which_condition_holds() {
-        let e = Singularity::new("body 3-2-1", SingularFactor::CosTheta2, 6.123e-17f64);
+        let e = Singularity::new(Sequence::Body321, 6.123e-17f64);
+        assert_eq!(e.sequence(), "body 3-2-1");
         assert_eq!(e.condition(), "cos θ2 = 0");
         assert_eq!(e.factor(), SingularFactor::CosTheta2);
         assert_eq!(e.value(), 6.123e-17);
@@ -256,7 +255,11 @@ mod tests {
             e.to_string(),
             "body 3-2-1 is singular here: cos θ2 = 0 (cos θ2 = 6.123e-17, below the threshold 1.4901161193847656e-8)"
         );
-        let e32 = Singularity::new("body 3-1-3", SingularFactor::SinTheta2, 1e-5f32);
+        let e32 = Singularity::new(Sequence::Body313, 1e-5f32);
+        assert_eq!(e32.factor(), SingularFactor::SinTheta2);
+        assert_eq!(core::mem::size_of::<Singularity>(), 24);
+        let result = core::mem::size_of::<Result<nalgebra::Vector3<f64>, Singularity>>();
+        assert_eq!(result, 32, "the Result of a rate map");
         assert!(
             e32.to_string().contains("sin θ2 = 0 (sin θ2 = 9.99"),
             "{e32}"

@@ -47,7 +47,7 @@ macro_rules! checked_batch {
                 out,
                 |[$($arg),+]| self.$lanes($($arg),+),
                 |[$($arg),+]| self.$kernel($($arg),+),
-                (Self::NAME, Self::SINGULAR_FACTOR),
+                (*self).into(),
             )
         }
     };
@@ -65,7 +65,10 @@ macro_rules! checked_batch {
 ///
 /// Angles are `(θ1, θ2, θ3)` in order of application, rates `θ̇`, accelerations
 /// `θ̈`; ω is the angular velocity of the body relative to the base.
-pub trait RotationSequence: Copy {
+///
+/// Every implementor converts into the run-time [`Sequence`](crate::Sequence)
+/// of its axes and frame (`seq!` writes the `From` impl).
+pub trait RotationSequence: Copy + Into<crate::Sequence> {
     /// The sequence in words, e.g. `"body 3-2-1"`.
     const NAME: &'static str;
     /// The axes, 1-based, in order of application.
@@ -333,7 +336,7 @@ pub trait RotationSequence: Copy {
         T: RealField + Copy,
     {
         let primary = self.angles_from_base_to_body(r);
-        crate::continuous::nearest(Self::AXES, Self::FRAME, &primary, previous)
+        crate::continuous::nearest((*self).into(), &primary, previous)
     }
     /// `angles_from_body_to_base`, continued from `previous` as
     /// [`angles_from_base_to_body_near`](Self::angles_from_base_to_body_near)
@@ -347,7 +350,7 @@ pub trait RotationSequence: Copy {
         T: RealField + Copy,
     {
         let primary = self.angles_from_body_to_base(rotation);
-        crate::continuous::nearest(Self::AXES, Self::FRAME, &primary, previous)
+        crate::continuous::nearest((*self).into(), &primary, previous)
     }
     /// `angles_from_quaternion`, continued from `previous` as
     /// [`angles_from_base_to_body_near`](Self::angles_from_base_to_body_near)
@@ -371,7 +374,7 @@ pub trait RotationSequence: Copy {
         T: RealField + Copy,
     {
         let primary = self.angles_from_quaternion(q);
-        crate::continuous::nearest(Self::AXES, Self::FRAME, &primary, previous)
+        crate::continuous::nearest((*self).into(), &primary, previous)
     }
     /// The angles of a series of base-to-body matrices, each continued from
     /// the one before by
@@ -385,7 +388,7 @@ pub trait RotationSequence: Copy {
     where
         T: RealField + Copy,
     {
-        crate::continuous::series(Self::AXES, Self::FRAME, rs, start, |r| {
+        crate::continuous::series((*self).into(), rs, start, |r| {
             self.angles_from_base_to_body(r)
         })
     }
@@ -400,7 +403,7 @@ pub trait RotationSequence: Copy {
     where
         T: RealField + Copy,
     {
-        crate::continuous::series(Self::AXES, Self::FRAME, rotations, start, |r| {
+        crate::continuous::series((*self).into(), rotations, start, |r| {
             self.angles_from_body_to_base(r)
         })
     }
@@ -425,7 +428,7 @@ pub trait RotationSequence: Copy {
     where
         T: RealField + Copy,
     {
-        crate::continuous::series(Self::AXES, Self::FRAME, qs, start, |q| {
+        crate::continuous::series((*self).into(), qs, start, |q| {
             self.angles_from_quaternion(q)
         })
     }

@@ -1,6 +1,7 @@
 //! The Rust printer: the items `seq!` expands to.
 //!
-//! Every generated method is generic over `T: RealField + Copy`, computes one
+//! Every generated method is generic over `T: SimdRealField + Copy` (over
+//! `RealField + Copy` where it branches on the singularity), computes one
 //! `sin_cos` per angle it needs (a plain `sin` or `cos` when it needs only
 //! one), binds each shared subexpression of the `cse` stage once as `tN`, and
 //! names everything by absolute path through `::kinematics::__private`, so the
@@ -29,8 +30,8 @@ pub(crate) fn path(seq: &Spec) -> TokenStream {
     quote!(::kinematics::sequences::#name)
 }
 
-/// The item form: a unit struct with inherent consts and methods, and its
-/// `RotationSequence` impl.
+/// The item form: a unit struct with inherent consts and methods, its
+/// `RotationSequence` impl, and `From` it into `kinematics::Sequence`.
 pub(crate) fn item(head: &ItemHead, k: &Kinematics) -> TokenStream {
     let ItemHead { attrs, vis, name } = head;
     let seq = &k.sequence;
@@ -355,6 +356,7 @@ fn body(q: Quantity, k: &Kinematics, lanes: bool) -> TokenStream {
     let simd = quote!(<T as #na::SimdComplexField>);
     let program = Program::new(q, k);
     let dag = &program.dag;
+    let variant = format_ident!("{}", k.sequence.type_name());
     let mut stmts = Vec::new();
     let half = program
         .half
@@ -387,7 +389,7 @@ fn body(q: Quantity, k: &Kinematics, lanes: bool) -> TokenStream {
                 quote! {
                     if #complex::abs(#d) < ::kinematics::singularity_threshold::<T>() {
                         return ::core::result::Result::Err(
-                            ::kinematics::Singularity::new(Self::NAME, Self::SINGULAR_FACTOR, #d),
+                            ::kinematics::Singularity::new(::kinematics::Sequence::#variant, #d),
                         );
                     }
                 }
