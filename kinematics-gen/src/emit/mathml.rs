@@ -265,7 +265,8 @@ pub(crate) fn caption(q: Quantity) -> String {
 /// The formula table of a sequence for rustdoc: the [`text::TABLE`]
 /// quantities, each a caption and its display math.
 pub fn table(k: &Kinematics) -> String {
-    let mut s = String::from("Sk = sin θk, Ck = cos θk.\n");
+    let mut s =
+        String::from("Sk = sin θk, Ck = cos θk; ω along body axes ωk, along base axes Ωk.\n");
     for q in text::TABLE {
         s.push_str(&format!("\n{}\n\n{}", caption(q), block(q, k)));
     }
