@@ -1,7 +1,8 @@
 //! The batch API against the scalar kernel looped over the same slice, for
 //! body 3-2-1 matrices over 2^20 random orientations, in f64 and f32: the
 //! plain-slice entry point (`generated`, gathering into lanes and scattering
-//! back), the lane layout used directly (`lanes`), glam's `from_euler` (f32),
+//! back), the column entry point (`columns`, one slice per component in and
+//! out), the lane layout used directly (`lanes`), glam's `from_euler` (f32),
 //! and the memory floor (only storing the outputs). Build with and without
 //! `RUSTFLAGS="-C target-cpu=native"` to compare targets;
 //! `python3 kinematics/benches/ratios.py` prints the ratios.
@@ -64,6 +65,18 @@ macro_rules! group {
                 }
             })
         });
+        let columns: [Vec<$t>; 3] = [0, 1, 2].map(|c| a.iter().map(|x| x[c]).collect());
+        let mut out_columns: Vec<Vec<$t>> = vec![vec![0.0; N]; 9];
+        g.bench_function(BenchmarkId::new("columns", case), |b| {
+            b.iter(|| {
+                let mut slots = out_columns.iter_mut().map(|c| c.as_mut_slice());
+                let slots: [&mut [$t]; 9] = core::array::from_fn(|_| slots.next().unwrap());
+                Body321.base_to_body_columns(
+                    black_box([&columns[0][..], &columns[1][..], &columns[2][..]]),
+                    slots,
+                )
+            })
+        });
         g.bench_function(BenchmarkId::new("lanes", case), |b| {
             b.iter(|| {
                 for (o, x) in out_lanes.iter_mut().zip(black_box(&a_lanes)) {
@@ -103,7 +116,7 @@ macro_rules! group {
         });
         $extra(&mut g, &a);
         g.finish();
-        black_box((&out, &out_lanes));
+        black_box((&out, &out_lanes, &out_columns));
     }};
 }
 

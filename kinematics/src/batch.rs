@@ -14,6 +14,12 @@
 //!   `f64`) and write `&mut [Matrix3<f32>]`: they gather each chunk of 8 (or
 //!   4) inputs into lanes, run the same kernel, and scatter the results; the
 //!   remainder runs the scalar kernel.
+//! - **Columns (SoA), for data kept one slice per component.** The
+//!   `*_columns` methods take each input vector as three slices (`[&θ1,
+//!   &θ2, &θ3]`) and write each output entry to its own slice (matrices
+//!   row-major `r11, r12, …, r33`, the Euler parameters scalar first, the
+//!   Jacobians one matrix after the other): a chunk of lanes is a plain load
+//!   or store per component, with no transposing.
 //!
 //! The lanes compute `sin_cos` with the `wide` crate's polynomial (through
 //! simba), not the platform's libm, so results can differ from the scalar
@@ -29,6 +35,14 @@
 //! let mut out = vec![Matrix3::zeros(); angles.len()];
 //! Body321.base_to_body_batch(&angles, &mut out);
 //! assert!((out[42] - Body321.base_to_body(&angles[42])).abs().max() < 1e-6);
+//!
+//! // Columns: one slice per angle in, one per entry of [R] out (row-major).
+//! let (yaw, pitch, roll): (Vec<f32>, Vec<f32>, Vec<f32>) =
+//!     (angles.iter().map(|a| a[0]).collect(), vec![0.2; 100], vec![-0.3; 100]);
+//! let mut r = vec![vec![0.0f32; 100]; 9];
+//! let [r11, r12, r13, r21, r22, r23, r31, r32, r33] = &mut r[..] else { unreachable!() };
+//! Body321.base_to_body_columns([&yaw, &pitch, &roll], [r11, r12, r13, r21, r22, r23, r31, r32, r33]);
+//! assert!((r[2][42] - out[42][(0, 2)]).abs() < 1e-6); // r13 = −sin θ2
 //!
 //! // Lanes: eight orientations in one call.
 //! let lanes = Vector3::new(WideF32x8::splat(0.1), WideF32x8::splat(0.2), WideF32x8::splat(-0.3));
@@ -176,6 +190,173 @@ impl<T: Lanes> Scatter<T> for [Matrix3<T>; 3] {
             }
         }
     }
+}
+
+/// An output written as columns: entry `k` of every element to column `k`.
+pub(crate) trait Columns<T: Lanes>: Sized {
+    /// The same output over lanes.
+    type Simd;
+    /// How many entries (columns) it has.
+    const N: usize;
+    /// Entry `k`: row-major for matrices, scalar first for quaternions.
+    fn entry(&self, k: usize) -> T;
+    /// Entry `k` of each lane.
+    fn lane_entry(v: &Self::Simd, k: usize) -> T::Simd;
+}
+
+impl<T: Lanes, const R: usize, const C: usize> Columns<T> for SMatrix<T, R, C> {
+    type Simd = SMatrix<T::Simd, R, C>;
+    const N: usize = R * C;
+    #[inline]
+    fn entry(&self, k: usize) -> T {
+        self[(k / C, k % C)]
+    }
+    #[inline]
+    fn lane_entry(v: &Self::Simd, k: usize) -> T::Simd {
+        v[(k / C, k % C)]
+    }
+}
+
+impl<T: Lanes> Columns<T> for Rotation3<T> {
+    type Simd = Rotation3<T::Simd>;
+    const N: usize = 9;
+    #[inline]
+    fn entry(&self, k: usize) -> T {
+        self.matrix()[(k / 3, k % 3)]
+    }
+    #[inline]
+    fn lane_entry(v: &Self::Simd, k: usize) -> T::Simd {
+        v.matrix()[(k / 3, k % 3)]
+    }
+}
+
+impl<T: Lanes> Columns<T> for UnitQuaternion<T> {
+    type Simd = UnitQuaternion<T::Simd>;
+    const N: usize = 4;
+    #[inline]
+    fn entry(&self, k: usize) -> T {
+        self.coords[(k + 3) % 4]
+    }
+    #[inline]
+    fn lane_entry(v: &Self::Simd, k: usize) -> T::Simd {
+        v.coords[(k + 3) % 4]
+    }
+}
+
+impl<T: Lanes> Columns<T> for [Matrix3<T>; 3] {
+    type Simd = [Matrix3<T::Simd>; 3];
+    const N: usize = 27;
+    #[inline]
+    fn entry(&self, k: usize) -> T {
+        self[k / 9][((k % 9) / 3, k % 3)]
+    }
+    #[inline]
+    fn lane_entry(v: &Self::Simd, k: usize) -> T::Simd {
+        v[k / 9][((k % 9) / 3, k % 3)]
+    }
+}
+
+/// Panics unless every column, in and out, has the same length; returns it.
+fn column_length<T, const K: usize, const M: usize>(
+    inputs: &[[&[T]; 3]; K],
+    out: &[&mut [T]; M],
+) -> usize {
+    let n = out.first().map_or(0, |c| c.len());
+    let same = inputs.iter().flatten().all(|c| c.len() == n) && out.iter().all(|c| c.len() == n);
+    assert!(same, "every column, in and out, must have the same length");
+    n
+}
+
+/// Element `i` of column-wise vectors.
+#[inline]
+fn row<T: Copy, const K: usize>(inputs: &[[&[T]; 3]; K], i: usize) -> [Vector3<T>; K] {
+    core::array::from_fn(|k| Vector3::new(inputs[k][0][i], inputs[k][1][i], inputs[k][2][i]))
+}
+
+/// The lanes of elements `start..start + LANES` of column-wise vectors: one
+/// contiguous load per component.
+#[inline]
+fn lanes_of<T: Lanes, const K: usize>(
+    inputs: &[[&[T]; 3]; K],
+    start: usize,
+) -> [Vector3<T::Simd>; K] {
+    core::array::from_fn(|k| Vector3::from_fn(|c, _| T::gather(|l| inputs[k][c][start + l])))
+}
+
+/// [`run`] over columns: inputs three slices a vector, outputs one slice an
+/// entry ([`Columns`]).
+///
+/// # Panics
+/// If the columns differ in length.
+#[inline]
+pub(crate) fn run_columns<T, O, const K: usize, const M: usize>(
+    inputs: [[&[T]; 3]; K],
+    mut out: [&mut [T]; M],
+    simd: impl Fn(&[Vector3<T::Simd>; K]) -> O::Simd,
+    scalar: impl Fn(&[Vector3<T>; K]) -> O,
+) where
+    T: Lanes,
+    O: Columns<T>,
+{
+    const { assert!(M == O::N, "one output column per entry") };
+    let len = column_length(&inputs, &out);
+    let n = <T as Lanes>::LANES;
+    let full = len / n * n;
+    for start in (0..full).step_by(n) {
+        let v = simd(&lanes_of(&inputs, start));
+        for (k, column) in out.iter_mut().enumerate() {
+            T::spread(O::lane_entry(&v, k), |i, y| column[start + i] = y);
+        }
+    }
+    for i in full..len {
+        let o = scalar(&row(&inputs, i));
+        for (k, column) in out.iter_mut().enumerate() {
+            column[i] = o.entry(k);
+        }
+    }
+}
+
+/// [`run_checked`] over columns.
+///
+/// # Panics
+/// If the columns differ in length.
+#[inline]
+pub(crate) fn run_columns_checked<T, const K: usize>(
+    inputs: [[&[T]; 3]; K],
+    mut out: [&mut [T]; 3],
+    simd: impl Fn(&[Vector3<T::Simd>; K]) -> (Vector3<T::Simd>, T::Simd),
+    scalar: impl Fn(&[Vector3<T>; K]) -> Result<Vector3<T>, Singularity>,
+    sequence: Sequence,
+) -> Result<(), Singularity>
+where
+    T: Lanes,
+{
+    let len = column_length(&inputs, &out);
+    let n = <T as Lanes>::LANES;
+    let full = len / n * n;
+    let threshold = singularity_threshold::<T>();
+    for start in (0..full).step_by(n) {
+        let (v, factors) = simd(&lanes_of(&inputs, start));
+        let mut singular = None;
+        T::spread(factors, |_, f| {
+            if singular.is_none() && f.abs() < threshold {
+                singular = Some(f);
+            }
+        });
+        if let Some(f) = singular {
+            return Err(Singularity::new(sequence, f));
+        }
+        for (k, column) in out.iter_mut().enumerate() {
+            T::spread(v[k], |i, y| column[start + i] = y);
+        }
+    }
+    for i in full..len {
+        let o = scalar(&row(&inputs, i))?;
+        for (k, column) in out.iter_mut().enumerate() {
+            column[i] = o[k];
+        }
+    }
+    Ok(())
 }
 
 /// The lanes of the `LANES` elements from `start` of each input.

@@ -58,6 +58,43 @@ macro_rules! checked_batch {
     };
 }
 
+/// The `*_columns` methods, dispatched on the variant.
+macro_rules! columns {
+    ($names:tt ; $($method:ident($($arg:ident),+) -> $n:literal;)*) => {
+        $(
+            #[doc = concat!("[`RotationSequence::", stringify!($method), "`](crate::RotationSequence::", stringify!($method), ") for this sequence.")]
+            ///
+            /// # Panics
+            /// If the columns, in and out, differ in length.
+            pub fn $method<T: Lanes>(self, $($arg: [&[T]; 3],)+ out: [&mut [T]; $n]) {
+                on_each!($names, self, $method, ($($arg,)+ out))
+            }
+        )*
+    };
+}
+
+/// The checked `*_columns` methods of the rate maps, dispatched on the variant.
+macro_rules! checked_columns {
+    ($names:tt ; $($method:ident($($arg:ident),+);)*) => {
+        $(
+            #[doc = concat!("[`RotationSequence::", stringify!($method), "`](crate::RotationSequence::", stringify!($method), ") for this sequence.")]
+            ///
+            /// # Errors
+            /// [`Singularity`] for the first chunk holding a singular element.
+            ///
+            /// # Panics
+            /// If the columns, in and out, differ in length.
+            pub fn $method<T: Lanes>(
+                self,
+                $($arg: [&[T]; 3],)+
+                out: [&mut [T]; 3],
+            ) -> Result<(), Singularity> {
+                on_each!($names, self, $method, ($($arg,)+ out))
+            }
+        )*
+    };
+}
+
 macro_rules! dispatch {
     ($($name:ident),* $(,)?) => {
         /// One of the 24 rotation sequences, chosen at run time.
@@ -339,6 +376,27 @@ macro_rules! dispatch {
                 rates_from_omega_base_batch(angles, omega);
                 accels_from_omega_dot_body_batch(angles, rates, omega_dot);
                 accels_from_omega_dot_base_batch(angles, rates, omega_dot);
+            }
+
+            columns! { [$($name),*] ;
+                base_to_body_columns(angles) -> 9;
+                body_to_base_columns(angles) -> 9;
+                omega_map_body_columns(angles) -> 9;
+                omega_map_base_columns(angles) -> 9;
+                omega_body_columns(angles, rates) -> 3;
+                omega_base_columns(angles, rates) -> 3;
+                omega_dot_body_columns(angles, rates, accels) -> 3;
+                omega_dot_base_columns(angles, rates, accels) -> 3;
+                quaternion_columns(angles) -> 4;
+                body_to_base_dot_columns(angles, rates) -> 9;
+                body_to_base_partials_columns(angles) -> 27;
+            }
+
+            checked_columns! { [$($name),*] ;
+                rates_from_omega_body_columns(angles, omega);
+                rates_from_omega_base_columns(angles, omega);
+                accels_from_omega_dot_body_columns(angles, rates, omega_dot);
+                accels_from_omega_dot_base_columns(angles, rates, omega_dot);
             }
         }
     };

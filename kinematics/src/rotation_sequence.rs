@@ -53,6 +53,60 @@ macro_rules! checked_batch {
     };
 }
 
+/// A `*_columns` method: the kernel over columns (one slice per component),
+/// in SIMD lanes.
+macro_rules! columns {
+    ($(#[$doc:meta])* $name:ident => $kernel:ident($($arg:ident),+) -> $out:ty, $n:literal) => {
+        $(#[$doc])*
+        ///
+        /// Each input vector is three columns, `[&x1, &x2, &x3]`; each of the
+        #[doc = concat!(stringify!($n), " output entries has its own column (see")]
+        /// [`crate::batch`] for the order).
+        ///
+        /// # Panics
+        /// If the columns, in and out, differ in length.
+        fn $name<T: Lanes>(&self, $($arg: [&[T]; 3],)+ out: [&mut [T]; $n]) {
+            crate::batch::run_columns::<T, $out, _, $n>(
+                [$($arg),+],
+                out,
+                |[$($arg),+]| self.$kernel($($arg),+),
+                |[$($arg),+]| self.$kernel($($arg),+),
+            )
+        }
+    };
+}
+
+/// A `*_columns` method of a rate map, stopping at the first singular
+/// element.
+macro_rules! checked_columns {
+    ($(#[$doc:meta])* $name:ident => $lanes:ident, $kernel:ident($($arg:ident),+)) => {
+        $(#[$doc])*
+        ///
+        /// Each input vector is three columns, `[&x1, &x2, &x3]`, and so is the
+        /// output.
+        ///
+        /// # Errors
+        /// [`Singularity`] for the first chunk of lanes (or remainder element)
+        /// holding a singular element; `out` then holds the chunks before it.
+        ///
+        /// # Panics
+        /// If the columns, in and out, differ in length.
+        fn $name<T: Lanes>(
+            &self,
+            $($arg: [&[T]; 3],)+
+            out: [&mut [T]; 3],
+        ) -> Result<(), Singularity> {
+            crate::batch::run_columns_checked(
+                [$($arg),+],
+                out,
+                |[$($arg),+]| self.$lanes($($arg),+),
+                |[$($arg),+]| self.$kernel($($arg),+),
+                (*self).into(),
+            )
+        }
+    };
+}
+
 /// A rotation sequence with closed-form kinematics. Implemented by the types
 /// `kinematics::seq!` generates; see [`crate::sequences`] for the conventions.
 ///
@@ -462,45 +516,89 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
         /// [`base_to_body`](Self::base_to_body) of every element, in SIMD lanes.
         base_to_body_batch => base_to_body(angles) -> Matrix3<T>
     }
+    columns! {
+        /// [`base_to_body`](Self::base_to_body) of every element, in SIMD lanes, over columns.
+        base_to_body_columns => base_to_body(angles) -> Matrix3<T>, 9
+    }
     batch! {
         /// [`body_to_base`](Self::body_to_base) of every element, in SIMD lanes.
         body_to_base_batch => body_to_base(angles) -> Rotation3<T>
+    }
+    columns! {
+        /// [`body_to_base`](Self::body_to_base) of every element, in SIMD lanes, over columns.
+        body_to_base_columns => body_to_base(angles) -> Rotation3<T>, 9
     }
     batch! {
         /// [`omega_map_body`](Self::omega_map_body) of every element, in SIMD lanes.
         omega_map_body_batch => omega_map_body(angles) -> Matrix3<T>
     }
+    columns! {
+        /// [`omega_map_body`](Self::omega_map_body) of every element, in SIMD lanes, over columns.
+        omega_map_body_columns => omega_map_body(angles) -> Matrix3<T>, 9
+    }
     batch! {
         /// [`omega_map_base`](Self::omega_map_base) of every element, in SIMD lanes.
         omega_map_base_batch => omega_map_base(angles) -> Matrix3<T>
+    }
+    columns! {
+        /// [`omega_map_base`](Self::omega_map_base) of every element, in SIMD lanes, over columns.
+        omega_map_base_columns => omega_map_base(angles) -> Matrix3<T>, 9
     }
     batch! {
         /// [`omega_body`](Self::omega_body) of every element, in SIMD lanes.
         omega_body_batch => omega_body(angles, rates) -> Vector3<T>
     }
+    columns! {
+        /// [`omega_body`](Self::omega_body) of every element, in SIMD lanes, over columns.
+        omega_body_columns => omega_body(angles, rates) -> Vector3<T>, 3
+    }
     batch! {
         /// [`omega_base`](Self::omega_base) of every element, in SIMD lanes.
         omega_base_batch => omega_base(angles, rates) -> Vector3<T>
+    }
+    columns! {
+        /// [`omega_base`](Self::omega_base) of every element, in SIMD lanes, over columns.
+        omega_base_columns => omega_base(angles, rates) -> Vector3<T>, 3
     }
     batch! {
         /// [`omega_dot_body`](Self::omega_dot_body) of every element, in SIMD lanes.
         omega_dot_body_batch => omega_dot_body(angles, rates, accels) -> Vector3<T>
     }
+    columns! {
+        /// [`omega_dot_body`](Self::omega_dot_body) of every element, in SIMD lanes, over columns.
+        omega_dot_body_columns => omega_dot_body(angles, rates, accels) -> Vector3<T>, 3
+    }
     batch! {
         /// [`omega_dot_base`](Self::omega_dot_base) of every element, in SIMD lanes.
         omega_dot_base_batch => omega_dot_base(angles, rates, accels) -> Vector3<T>
+    }
+    columns! {
+        /// [`omega_dot_base`](Self::omega_dot_base) of every element, in SIMD lanes, over columns.
+        omega_dot_base_columns => omega_dot_base(angles, rates, accels) -> Vector3<T>, 3
     }
     batch! {
         /// [`quaternion`](Self::quaternion) of every element, in SIMD lanes.
         quaternion_batch => quaternion(angles) -> UnitQuaternion<T>
     }
+    columns! {
+        /// [`quaternion`](Self::quaternion) of every element, in SIMD lanes, over columns.
+        quaternion_columns => quaternion(angles) -> UnitQuaternion<T>, 4
+    }
     batch! {
         /// [`body_to_base_dot`](Self::body_to_base_dot) of every element, in SIMD lanes.
         body_to_base_dot_batch => body_to_base_dot(angles, rates) -> Matrix3<T>
     }
+    columns! {
+        /// [`body_to_base_dot`](Self::body_to_base_dot) of every element, in SIMD lanes, over columns.
+        body_to_base_dot_columns => body_to_base_dot(angles, rates) -> Matrix3<T>, 9
+    }
     batch! {
         /// [`body_to_base_partials`](Self::body_to_base_partials) of every element, in SIMD lanes.
         body_to_base_partials_batch => body_to_base_partials(angles) -> [Matrix3<T>; 3]
+    }
+    columns! {
+        /// [`body_to_base_partials`](Self::body_to_base_partials) of every element, in SIMD lanes, over columns.
+        body_to_base_partials_columns => body_to_base_partials(angles) -> [Matrix3<T>; 3], 27
     }
     /// `rates_from_omega_body` without the singularity test, for SIMD lanes:
     /// the rates and each lane's singular factor.
@@ -541,16 +639,32 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
         /// [`rates_from_omega_body`](Self::rates_from_omega_body) of every element, in SIMD lanes.
         rates_from_omega_body_batch => rates_from_omega_body_lanes, rates_from_omega_body(angles, omega)
     }
+    checked_columns! {
+        /// [`rates_from_omega_body`](Self::rates_from_omega_body) of every element, in SIMD lanes, over columns.
+        rates_from_omega_body_columns => rates_from_omega_body_lanes, rates_from_omega_body(angles, omega)
+    }
     checked_batch! {
         /// [`rates_from_omega_base`](Self::rates_from_omega_base) of every element, in SIMD lanes.
         rates_from_omega_base_batch => rates_from_omega_base_lanes, rates_from_omega_base(angles, omega)
+    }
+    checked_columns! {
+        /// [`rates_from_omega_base`](Self::rates_from_omega_base) of every element, in SIMD lanes, over columns.
+        rates_from_omega_base_columns => rates_from_omega_base_lanes, rates_from_omega_base(angles, omega)
     }
     checked_batch! {
         /// [`accels_from_omega_dot_body`](Self::accels_from_omega_dot_body) of every element, in SIMD lanes.
         accels_from_omega_dot_body_batch => accels_from_omega_dot_body_lanes, accels_from_omega_dot_body(angles, rates, omega_dot)
     }
+    checked_columns! {
+        /// [`accels_from_omega_dot_body`](Self::accels_from_omega_dot_body) of every element, in SIMD lanes, over columns.
+        accels_from_omega_dot_body_columns => accels_from_omega_dot_body_lanes, accels_from_omega_dot_body(angles, rates, omega_dot)
+    }
     checked_batch! {
         /// [`accels_from_omega_dot_base`](Self::accels_from_omega_dot_base) of every element, in SIMD lanes.
         accels_from_omega_dot_base_batch => accels_from_omega_dot_base_lanes, accels_from_omega_dot_base(angles, rates, omega_dot)
+    }
+    checked_columns! {
+        /// [`accels_from_omega_dot_base`](Self::accels_from_omega_dot_base) of every element, in SIMD lanes, over columns.
+        accels_from_omega_dot_base_columns => accels_from_omega_dot_base_lanes, accels_from_omega_dot_base(angles, rates, omega_dot)
     }
 }

@@ -380,3 +380,226 @@ fn batched_extraction_matches_the_scalar_one() {
     println!("batched extraction vs scalar: f32 {w32:.2}, f64 {w64:.2} ULPs of π");
     assert!(w32 <= 4.0 && w64 <= 4.0, "f32 {w32}, f64 {w64}");
 }
+
+/// Three columns as slices.
+fn refs<T>(c: &[Vec<T>; 3]) -> [&[T]; 3] {
+    [c[0].as_slice(), c[1].as_slice(), c[2].as_slice()]
+}
+
+/// The `*_columns` forms compute exactly what the `*_batch` forms compute
+/// (the same kernels on the same lanes, and the scalar kernel for the
+/// remainder), laid out as documented: one column per component in, one per
+/// entry out, matrices row-major, the Euler parameters scalar first, the
+/// Jacobians one matrix after another. For all 24 sequences, f32 and f64.
+fn columns_equal_batches<T: Lanes>() {
+    let n = 8 * 13 + 5;
+    let (a, d, dd) = (
+        inputs::<T>(n, 3.1, 4),
+        inputs::<T>(n, 2.0, 5),
+        inputs::<T>(n, 2.0, 6),
+    );
+    let cols =
+        |v: &[Vector3<T>]| -> [Vec<T>; 3] { [0, 1, 2].map(|c| v.iter().map(|x| x[c]).collect()) };
+    let (ca, cd, cdd) = (cols(&a), cols(&d), cols(&dd));
+    let row_major = |m: &Matrix3<T>| -> Vec<T> { (0..9).map(|k| m[(k / 3, k % 3)]).collect() };
+    for s in kinematics::Sequence::ALL {
+        macro_rules! same {
+            ($columns:ident, $batch:ident, $zero:expr, $entries:expr, $width:literal, $($arg:ident / $col:ident),+) => {{
+                let mut batch = vec![$zero; n];
+                s.$batch($(&$arg),+, &mut batch);
+                let mut out: Vec<Vec<T>> = vec![vec![T::zero(); n]; $width];
+                let mut slots: Vec<&mut [T]> = out.iter_mut().map(|c| c.as_mut_slice()).collect();
+                let slots: [&mut [T]; $width] = core::array::from_fn(|_| slots.remove(0));
+                s.$columns($(refs(&$col)),+, slots);
+                for i in 0..n {
+                    let expected: Vec<T> = $entries(&batch[i]);
+                    let got: Vec<T> = (0..$width).map(|k| out[k][i]).collect();
+                    assert_eq!(got, expected, "{s} {} element {i}", stringify!($columns));
+                }
+            }};
+        }
+        let v = |x: &Vector3<T>| x.as_slice().to_vec();
+        same!(
+            base_to_body_columns,
+            base_to_body_batch,
+            Matrix3::zeros(),
+            row_major,
+            9,
+            a / ca
+        );
+        same!(
+            body_to_base_columns,
+            body_to_base_batch,
+            Rotation3::identity(),
+            |r: &Rotation3<T>| row_major(r.matrix()),
+            9,
+            a / ca
+        );
+        same!(
+            omega_map_body_columns,
+            omega_map_body_batch,
+            Matrix3::zeros(),
+            row_major,
+            9,
+            a / ca
+        );
+        same!(
+            omega_map_base_columns,
+            omega_map_base_batch,
+            Matrix3::zeros(),
+            row_major,
+            9,
+            a / ca
+        );
+        same!(
+            omega_body_columns,
+            omega_body_batch,
+            Vector3::zeros(),
+            v,
+            3,
+            a / ca,
+            d / cd
+        );
+        same!(
+            omega_base_columns,
+            omega_base_batch,
+            Vector3::zeros(),
+            v,
+            3,
+            a / ca,
+            d / cd
+        );
+        same!(
+            omega_dot_body_columns,
+            omega_dot_body_batch,
+            Vector3::zeros(),
+            v,
+            3,
+            a / ca,
+            d / cd,
+            dd / cdd
+        );
+        same!(
+            omega_dot_base_columns,
+            omega_dot_base_batch,
+            Vector3::zeros(),
+            v,
+            3,
+            a / ca,
+            d / cd,
+            dd / cdd
+        );
+        same!(
+            quaternion_columns,
+            quaternion_batch,
+            UnitQuaternion::identity(),
+            |q: &UnitQuaternion<T>| vec![q.w, q.i, q.j, q.k],
+            4,
+            a / ca
+        );
+        same!(
+            body_to_base_dot_columns,
+            body_to_base_dot_batch,
+            Matrix3::zeros(),
+            row_major,
+            9,
+            a / ca,
+            d / cd
+        );
+        same!(
+            body_to_base_partials_columns,
+            body_to_base_partials_batch,
+            [Matrix3::zeros(); 3],
+            |m: &[Matrix3<T>; 3]| m.iter().flat_map(row_major).collect(),
+            27,
+            a / ca
+        );
+        // The rate maps away from lock (|F| ≥ 0.1, as above), and at lock.
+        let regular: Vec<usize> = (0..n)
+            .filter(|&i| {
+                let f = if s.singular_factor().is_sine() {
+                    a[i][1].sin()
+                } else {
+                    a[i][1].cos()
+                };
+                f.abs() >= nalgebra_convert(0.1)
+            })
+            .collect();
+        let pick = |v: &[Vector3<T>]| regular.iter().map(|&i| v[i]).collect::<Vec<_>>();
+        let (ra, rd, rdd) = (pick(&a), pick(&d), pick(&dd));
+        let (cra, crd, crdd) = (cols(&ra), cols(&rd), cols(&rdd));
+        let m = ra.len();
+        macro_rules! same_checked {
+            ($columns:ident, $batch:ident, $($arg:ident / $col:ident),+) => {{
+                let mut batch = vec![Vector3::zeros(); m];
+                s.$batch($(&$arg),+, &mut batch).unwrap();
+                let mut out = [vec![T::zero(); m], vec![T::zero(); m], vec![T::zero(); m]];
+                let [o1, o2, o3] = &mut out;
+                s.$columns($(refs(&$col)),+, [o1.as_mut_slice(), o2.as_mut_slice(), o3.as_mut_slice()]).unwrap();
+                for i in 0..m {
+                    assert_eq!([out[0][i], out[1][i], out[2][i]], [batch[i][0], batch[i][1], batch[i][2]], "{s} {}", stringify!($columns));
+                }
+            }};
+        }
+        same_checked!(
+            rates_from_omega_body_columns,
+            rates_from_omega_body_batch,
+            ra / cra,
+            rd / crd
+        );
+        same_checked!(
+            rates_from_omega_base_columns,
+            rates_from_omega_base_batch,
+            ra / cra,
+            rd / crd
+        );
+        same_checked!(
+            accels_from_omega_dot_body_columns,
+            accels_from_omega_dot_body_batch,
+            ra / cra,
+            rd / crd,
+            rdd / crdd
+        );
+        same_checked!(
+            accels_from_omega_dot_base_columns,
+            accels_from_omega_dot_base_batch,
+            ra / cra,
+            rd / crd,
+            rdd / crdd
+        );
+        // An element at lock, in the lanes and in the remainder: the error
+        // of the batch form, and the chunks before it written.
+        for at in [9, n - 2] {
+            let mut locked = a.clone();
+            locked[at][1] = if s.singular_factor().is_sine() {
+                T::zero()
+            } else {
+                T::frac_pi_2()
+            };
+            let mut cl = cols(&locked);
+            cl[1][at] = locked[at][1];
+            let mut batch = vec![Vector3::zeros(); n];
+            let batch_error = s
+                .rates_from_omega_body_batch(&locked, &d, &mut batch)
+                .unwrap_err();
+            let mut out = [vec![T::zero(); n], vec![T::zero(); n], vec![T::zero(); n]];
+            let [o1, o2, o3] = &mut out;
+            let error = s
+                .rates_from_omega_body_columns(
+                    refs(&cl),
+                    refs(&cd),
+                    [o1.as_mut_slice(), o2.as_mut_slice(), o3.as_mut_slice()],
+                )
+                .unwrap_err();
+            assert_eq!(error, batch_error, "{s}");
+            assert_eq!(error.condition(), s.singularity());
+            assert_eq!(out[0][0], batch[0][0], "{s}");
+        }
+    }
+}
+
+#[test]
+fn columns_equal_the_batches_exactly() {
+    columns_equal_batches::<f32>();
+    columns_equal_batches::<f64>();
+}
