@@ -26,6 +26,8 @@ pub enum Setup {
 
 /// The straight-line program of one quantity.
 pub struct Program {
+    /// What it computes.
+    pub quantity: Quantity,
     /// The shared expression graph.
     pub dag: Dag,
     /// One node per output, row-major for matrices.
@@ -60,6 +62,7 @@ impl Program {
         let factor = k.sequence.singular_factor();
         let guard = q.is_fallible().then(|| Var::factor(factor));
         Program {
+            quantity: q,
             dag,
             roots,
             guard,

@@ -281,9 +281,10 @@ fn method(q: Quantity, k: &Kinematics) -> TokenStream {
     let (params, ret) = signature(q);
     let bound = bound(q);
     let doc = doc(q, k);
-    let body = body(q, k, false);
+    let program = Program::new(q, k);
+    let body = body(&program, k, false);
     let must_use = (!q.is_fallible()).then(|| quote!(#[must_use]));
-    let lanes = q.is_fallible().then(|| lanes_method(q, k));
+    let lanes = q.is_fallible().then(|| lanes_method(&program, k));
     quote! {
         #[doc = #doc]
         #[inline]
@@ -297,11 +298,12 @@ fn method(q: Quantity, k: &Kinematics) -> TokenStream {
 
 /// The branch-free form of a rate map for SIMD lanes: the outputs and the
 /// singular factor, which the caller compares with the threshold.
-fn lanes_method(q: Quantity, k: &Kinematics) -> TokenStream {
+fn lanes_method(program: &Program, k: &Kinematics) -> TokenStream {
+    let q = program.quantity;
     let na = nalgebra();
     let name = format_ident!("{}_lanes", q.name());
     let (params, _) = signature(q);
-    let body = body(q, k, true);
+    let body = body(program, k, true);
     let factor = k.sequence.singular_factor().name();
     let doc = format!(
         "`{}` without its singularity test, for SIMD lanes (`T` may be `WideF32x8`): the \
@@ -350,11 +352,11 @@ fn operand(dag: &Dag, id: Id) -> TokenStream {
 /// The statements computing the outputs of `q`, ending in the return value;
 /// for `lanes`, without the singularity test, returning the outputs and the
 /// singular factor.
-fn body(q: Quantity, k: &Kinematics, lanes: bool) -> TokenStream {
+fn body(program: &Program, k: &Kinematics, lanes: bool) -> TokenStream {
+    let q = program.quantity;
     let na = nalgebra();
     let complex = quote!(<T as #na::ComplexField>);
     let simd = quote!(<T as #na::SimdComplexField>);
-    let program = Program::new(q, k);
     let dag = &program.dag;
     let variant = format_ident!("{}", k.sequence.type_name());
     let mut stmts = Vec::new();
