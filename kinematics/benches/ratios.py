@@ -1,15 +1,25 @@
 #!/usr/bin/env python3
-"""Prints the ratio table of the last `cargo bench -p kinematics --bench kernels` run.
+"""Prints the ratio table of the last `cargo bench -p kinematics` runs
+(`--bench kernels` and `--bench batch`).
 
-Each generated kernel is divided by its sin_cos floor and by the other
-implementations of the same quantity in the same group; below 1 is faster.
-Reads criterion's estimates (median) from target/criterion.
+Each generated kernel (and each batch entry point) is divided by the other
+implementations of the same quantity in the same group, its sin_cos floor
+and, for batches, the lanes form and the memory floor; below 1 is faster.
+Reads criterion's estimates (median) from target/criterion. With
+`--markdown` it prints the table the README shows, headed by the machine
+and the date.
 """
+import datetime
 import json
+import os
 import pathlib
+import platform
+import subprocess
 import sys
 
-root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else "target/criterion")
+args = [a for a in sys.argv[1:] if not a.startswith("--")]
+markdown = "--markdown" in sys.argv
+root = pathlib.Path(args[0] if args else "target/criterion")
 times = {}
 for est in root.glob("**/new/estimates.json"):
     parts = est.relative_to(root).parts[:-2]
@@ -21,10 +31,43 @@ for (group, case, bench), ns in times.items():
     rows.setdefault((group, case), {})[bench] = ns
 if not rows:
     sys.exit(f"no criterion results under {root}: run `cargo bench -p kinematics --bench kernels` first")
-print(f"{'group':<24} {'case':<14} {'generated ns':>12}  ratios (generated / other)")
+
+
+def machine():
+    model = platform.processor() or platform.machine()
+    try:
+        for line in pathlib.Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    try:
+        rustc = subprocess.run(["rustc", "--version"], capture_output=True, text=True).stdout.strip()
+    except OSError:
+        rustc = "rustc ?"
+    return f"{model}, {os.cpu_count()} cores, {rustc}, {datetime.date.today().isoformat()}"
+
+
+def fmt(ns):
+    return f"{ns / 1e6:.2f} ms" if ns >= 1e5 else f"{ns:.1f} ns"
+
+
+table = []
 for (group, case), benches in sorted(rows.items()):
     ours = benches.get("generated")
     if ours is None:
         continue
     others = ", ".join(f"{name} {ours / ns:.2f}" for name, ns in sorted(benches.items()) if name != "generated")
-    print(f"{group:<24} {case:<14} {ours:12.1f}  {others}")
+    table.append((group, case, ours, others))
+
+if markdown:
+    print(f"Measured on {machine()}; medians of criterion; the ratios are generated / other.\n")
+    print("| group | case | generated | ratio to each other form |")
+    print("| --- | --- | --- | --- |")
+    for group, case, ours, others in table:
+        print(f"| {group} | {case} | {fmt(ours)} | {others} |")
+else:
+    print(f"{'group':<24} {'case':<34} {'generated':>10}  ratios (generated / other)")
+    for group, case, ours, others in table:
+        print(f"{group:<24} {case:<34} {fmt(ours):>10}  {others}")
