@@ -316,6 +316,23 @@ pub(crate) fn run_columns<T, O, const K: usize, const M: usize>(
     }
 }
 
+/// The singularity of the first lane whose singular factor is below the
+/// threshold, as the scalar method would report it.
+#[inline]
+fn check_factors<T: Lanes>(factors: T::Simd, sequence: Sequence) -> Result<(), Singularity> {
+    let threshold = singularity_threshold::<T>();
+    let mut singular = None;
+    T::spread(factors, |_, f| {
+        if singular.is_none() && f.abs() < threshold {
+            singular = Some(f);
+        }
+    });
+    match singular {
+        Some(f) => Err(Singularity::new(sequence, f)),
+        None => Ok(()),
+    }
+}
+
 /// [`run_checked`] over columns.
 ///
 /// # Panics
@@ -334,18 +351,9 @@ where
     let len = column_length(&inputs, &out);
     let n = <T as Lanes>::LANES;
     let full = len / n * n;
-    let threshold = singularity_threshold::<T>();
     for start in (0..full).step_by(n) {
         let (v, factors) = simd(&lanes_of(&inputs, start));
-        let mut singular = None;
-        T::spread(factors, |_, f| {
-            if singular.is_none() && f.abs() < threshold {
-                singular = Some(f);
-            }
-        });
-        if let Some(f) = singular {
-            return Err(Singularity::new(sequence, f));
-        }
+        check_factors::<T>(factors, sequence)?;
         for (k, column) in out.iter_mut().enumerate() {
             T::spread(v[k], |i, y| column[start + i] = y);
         }
@@ -423,18 +431,9 @@ where
     check_lengths(&inputs, out.len());
     let n = <T as Lanes>::LANES;
     let full = out.len() / n * n;
-    let threshold = singularity_threshold::<T>();
     for (c, chunk) in out[..full].chunks_exact_mut(n).enumerate() {
         let (values, factors) = simd(&gather(&inputs, c * n));
-        let mut singular = None;
-        T::spread(factors, |_, f| {
-            if singular.is_none() && f.abs() < threshold {
-                singular = Some(f);
-            }
-        });
-        if let Some(f) = singular {
-            return Err(Singularity::new(sequence, f));
-        }
+        check_factors::<T>(factors, sequence)?;
         Vector3::<T>::scatter(&values, chunk);
     }
     for (i, o) in out.iter_mut().enumerate().skip(full) {
