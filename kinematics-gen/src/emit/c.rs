@@ -48,7 +48,7 @@ pub fn function(q: Quantity, k: &Kinematics) -> String {
         parameters(q, p.roots.len())
     )
     .unwrap();
-    let half = if p.half { "0.5 * " } else { "" };
+    let half = if q.half_angles() { "0.5 * " } else { "" };
     for step in p.setup() {
         match step {
             Setup::Trig { angle, .. } => {

@@ -14,7 +14,7 @@ use kinematics_spec::SingularFactor;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Setup {
     /// The sine and/or cosine of angle `angle` (0-based), or of half of it
-    /// when the program's `half` is set, bound to the names of `Var::Sin`
+    /// for a half-angle quantity (the Euler parameters), bound to the names of `Var::Sin`
     /// and `Var::Cos` of that angle.
     Trig { angle: u8, sin: bool, cos: bool },
     /// Read symbol `v` from its input array ([`source`]).
@@ -34,8 +34,6 @@ pub struct Program {
     pub roots: Vec<Id>,
     /// For the rate maps, the singular factor to guard (`C2` or `S2`).
     pub guard: Option<Var>,
-    /// Whether `Sk`, `Ck` are of half the angles (the Euler parameters).
-    pub half: bool,
     factor: SingularFactor,
     live: Vec<bool>,
 }
@@ -66,7 +64,6 @@ impl Program {
             dag,
             roots,
             guard,
-            half: q.half_angles(),
             factor,
             live,
         }

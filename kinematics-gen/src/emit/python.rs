@@ -32,7 +32,7 @@ pub fn function(q: Quantity, k: &Kinematics) -> String {
     )
     .unwrap();
     writeln!(s, "    \"\"\"").unwrap();
-    let half = if p.half { "0.5 * " } else { "" };
+    let half = if q.half_angles() { "0.5 * " } else { "" };
     for step in p.setup() {
         match step {
             Setup::Trig { angle, .. } => {

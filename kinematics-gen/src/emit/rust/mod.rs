@@ -360,8 +360,8 @@ fn body(program: &Program, k: &Kinematics, lanes: bool) -> TokenStream {
     let dag = &program.dag;
     let variant = format_ident!("{}", k.sequence.type_name());
     let mut stmts = Vec::new();
-    let half = program
-        .half
+    let half = q
+        .half_angles()
         .then(|| quote!(let half: T = #na::convert::<f64, T>(0.5f64);));
     stmts.extend(half);
     for step in program.setup() {
@@ -369,7 +369,7 @@ fn body(program: &Program, k: &Kinematics, lanes: bool) -> TokenStream {
             Setup::Trig { angle, sin, cos } => {
                 let i = usize::from(angle);
                 let (s, c) = (symbol(Var::Sin(angle)), symbol(Var::Cos(angle)));
-                let angle = if program.half {
+                let angle = if q.half_angles() {
                     quote!(angles[#i] * half)
                 } else {
                     quote!(angles[#i])
