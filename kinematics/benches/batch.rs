@@ -10,7 +10,7 @@
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use glam::{EulerRot, Mat3};
 use kinematics::batch::{Lanes, WideF32x8, WideF64x4};
-use kinematics::nalgebra::{Matrix3, SimdComplexField, Vector3};
+use kinematics::nalgebra::{Matrix3, SimdComplexField, SimdValue, Vector3};
 use kinematics::{RotationSequence, sequences::Body321};
 use std::hint::black_box;
 
@@ -147,5 +147,76 @@ fn batches(c: &mut Criterion) {
     );
 }
 
-criterion_group!(benches, batches);
+/// The vectorised `sin_cos` alone, per value, over 2^16 values spread over
+/// ±2π (the range kernels see): this crate's against `wide`'s, and one libm
+/// call per value.
+fn sin_cos(c: &mut Criterion) {
+    const M: usize = 1 << 16;
+    let xs: Vec<f64> = angles::<f64>()[..M / 3 + 1]
+        .iter()
+        .flat_map(|a| [a[0] * 2.0, a[1] * 4.0, a[2] * 2.0])
+        .take(M)
+        .collect();
+    let mut g = c.benchmark_group("sin_cos");
+    g.throughput(Throughput::Elements(M as u64));
+    macro_rules! lanes_pair {
+        ($t:ty, $simd:ident, $wide:ident, $n:literal, $ours:path, $label:literal) => {{
+            let v: Vec<kinematics::batch::$simd> = xs
+                .chunks_exact($n)
+                .map(|c| {
+                    kinematics::batch::$simd(wide::$wide::new(core::array::from_fn(|i| c[i] as $t)))
+                })
+                .collect();
+            g.bench_function(BenchmarkId::new("wide", $label), |b| {
+                b.iter(|| {
+                    let mut acc = kinematics::batch::$simd::splat(0.0);
+                    for x in black_box(&v) {
+                        let (s, c) = x.simd_sin_cos();
+                        acc += s + c;
+                    }
+                    acc
+                })
+            });
+            g.bench_function(BenchmarkId::new("kinematics", $label), |b| {
+                b.iter(|| {
+                    let mut acc = wide::$wide::splat(0.0);
+                    for x in black_box(&v) {
+                        let (s, c) = $ours(x.0);
+                        acc += s + c;
+                    }
+                    acc
+                })
+            });
+            g.bench_function(BenchmarkId::new("libm", $label), |b| {
+                b.iter(|| {
+                    let mut acc: $t = 0.0;
+                    for x in black_box(&xs) {
+                        let (s, c) = (*x as $t).sin_cos();
+                        acc += s + c;
+                    }
+                    acc
+                })
+            });
+        }};
+    }
+    lanes_pair!(
+        f64,
+        WideF64x4,
+        f64x4,
+        4,
+        kinematics::sin_cos::sin_cos_f64x4,
+        "f64x4"
+    );
+    lanes_pair!(
+        f32,
+        WideF32x8,
+        f32x8,
+        8,
+        kinematics::sin_cos::sin_cos_f32x8,
+        "f32x8"
+    );
+    g.finish();
+}
+
+criterion_group!(benches, batches, sin_cos);
 criterion_main!(benches);

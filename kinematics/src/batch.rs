@@ -21,9 +21,10 @@
 //!   Jacobians one matrix after the other): a chunk of lanes is a plain load
 //!   or store per component, with no transposing.
 //!
-//! The lanes compute `sin_cos` with the `wide` crate's polynomial (through
-//! simba), not the platform's libm, so results can differ from the scalar
-//! path by a few ULPs; `tests/tests/batch.rs` bounds the difference.
+//! The lanes and the scalar kernels compute their sines and cosines with
+//! the crate's own SIMD polynomial ([`crate::sin_cos`], within 1 ULP of the
+//! exact values), lane by lane, then the same arithmetic: a batch gives the
+//! scalar kernel's results bit for bit (`tests/tests/batch.rs`).
 //!
 //! ```
 //! use kinematics::batch::WideF32x8;

@@ -17,6 +17,7 @@ pub mod propagate;
 pub mod quaternion;
 mod rotation_sequence;
 pub mod sequences;
+pub mod sin_cos;
 
 /// The equation map: every numbered equation and worked example of the three
 /// references, with the API item that implements it and runnable examples
@@ -83,8 +84,8 @@ pub use rotation_sequence::RotationSequence;
 ///     pub const SINGULAR_FACTOR: SingularFactor = SingularFactor::CosTheta2;
 ///     pub const FORMULAS: &'static str = "…the textbook table…";
 ///     pub fn base_to_body<T: SimdRealField + Copy>(&self, angles: &Vector3<T>) -> Matrix3<T> {
-///         let (s1, c1) = <T as ComplexField>::sin_cos(angles[0]);
-///         …
+///         let [(s1, c1), (s2, c2), (s3, c3)] =
+///             kinematics::sin_cos::packed([angles[0], angles[1], angles[2]]);
 ///         Matrix3::new(t3, t5, t6, …)
 ///     }
 ///     // body_to_base, omega_map_body, omega_map_base, omega_body, omega_base,

@@ -1,8 +1,8 @@
 //! The batch API against the scalar kernels: every `*_batch` method, for all
-//! 24 sequences, in f32 and f64, element by element within 4 ULPs of the
-//! output's scale (for the rate maps, where |F| = |cos θ2| or |sin θ2| ≥ 0.1,
-//! of their size |inputs| / |F|) (the lanes' `sin_cos` is `wide`'s polynomial, the scalar
-//! one the platform's libm), with lengths that leave a scalar remainder.
+//! 24 sequences, in f32 and f64, element by element bit for bit (the lanes
+//! and the scalar kernels evaluate the same `kinematics::sin_cos` lane by
+//! lane, then the same arithmetic), with lengths that leave a scalar
+//! remainder.
 
 use kinematics::batch::{Lanes, WideF32x8};
 use kinematics::nalgebra::{Matrix3, RealField, Rotation3, UnitQuaternion, Vector3};
@@ -186,7 +186,7 @@ fn check<S: RotationSequence, T: Lanes>(s: &S, eps: T) -> T {
 }
 
 #[test]
-fn batches_match_the_scalar_kernels_within_4_ulps() {
+fn batches_match_the_scalar_kernels_bit_for_bit() {
     let mut worst32 = 0.0f32;
     let mut worst64 = 0.0f64;
     macro_rules! each {
@@ -194,8 +194,8 @@ fn batches_match_the_scalar_kernels_within_4_ulps() {
             $(
                 let w32 = check(&$s, f32::EPSILON);
                 let w64 = check(&$s, f64::EPSILON);
-                assert!(w32 <= 4.0, "{} f32: {w32} ULPs", stringify!($s));
-                assert!(w64 <= 4.0, "{} f64: {w64} ULPs", stringify!($s));
+                assert!(w32 == 0.0, "{} f32: {w32} ULPs", stringify!($s));
+                assert!(w64 == 0.0, "{} f64: {w64} ULPs", stringify!($s));
                 worst32 = worst32.max(w32);
                 worst64 = worst64.max(w64);
             )*

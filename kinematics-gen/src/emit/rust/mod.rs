@@ -1,9 +1,9 @@
 //! The Rust printer: the items `seq!` expands to.
 //!
 //! Every generated method is generic over `T: SimdRealField + Copy` (over
-//! `RealField + Copy` where it branches on the singularity), computes one
-//! `sin_cos` per angle it needs (a plain `sin` or `cos` when it needs only
-//! one), binds each shared subexpression of the `cse` stage once as `tN`, and
+//! `RealField + Copy` where it branches on the singularity), computes the
+//! sines and cosines of the angles it needs in one `kinematics::sin_cos::packed`
+//! call (one SIMD register for `f32` and `f64`), binds each shared subexpression of the `cse` stage once as `tN`, and
 //! names everything by absolute path through `::kinematics::__private`, so the
 //! expansion compiles in a crate that depends on `kinematics` alone and under
 //! `#![no_implicit_prelude]`.
@@ -356,7 +356,6 @@ fn body(program: &Program, k: &Kinematics, lanes: bool) -> TokenStream {
     let q = program.quantity;
     let na = nalgebra();
     let complex = quote!(<T as #na::ComplexField>);
-    let simd = quote!(<T as #na::SimdComplexField>);
     let dag = &program.dag;
     let variant = format_ident!("{}", k.sequence.type_name());
     let mut stmts = Vec::new();
@@ -364,22 +363,43 @@ fn body(program: &Program, k: &Kinematics, lanes: bool) -> TokenStream {
         .half_angles()
         .then(|| quote!(let half: T = #na::convert::<f64, T>(0.5f64);));
     stmts.extend(half);
-    for step in program.setup() {
-        stmts.push(match step {
-            Setup::Trig { angle, sin, cos } => {
+    let setup = program.setup();
+    let trig: Vec<_> = setup
+        .iter()
+        .filter_map(|step| match *step {
+            Setup::Trig { angle, sin, cos } => Some((angle, sin, cos)),
+            _ => None,
+        })
+        .collect();
+    if !trig.is_empty() {
+        let pattern = trig.iter().map(|&(angle, sin, cos)| {
+            let bind = |used: bool, v: Var| {
+                let name = symbol(v);
+                if used { quote!(#name) } else { quote!(_) }
+            };
+            let (s, c) = (bind(sin, Var::Sin(angle)), bind(cos, Var::Cos(angle)));
+            quote!((#s, #c))
+        });
+        // Half angles bound first: an operator inside the array, with every
+        // token at the call site, reads to clippy as a missing comma.
+        let args: Vec<_> = trig
+            .iter()
+            .map(|&(angle, _, _)| {
                 let i = usize::from(angle);
-                let (s, c) = (symbol(Var::Sin(angle)), symbol(Var::Cos(angle)));
-                let angle = if q.half_angles() {
-                    quote!(angles[#i] * half)
+                if q.half_angles() {
+                    let h = format_ident!("h{}", i + 1);
+                    stmts.push(quote!(let #h: T = angles[#i] * half;));
+                    quote!(#h)
                 } else {
                     quote!(angles[#i])
-                };
-                match (sin, cos) {
-                    (true, true) => quote!(let (#s, #c) = #simd::simd_sin_cos(#angle);),
-                    (true, false) => quote!(let #s = #simd::simd_sin(#angle);),
-                    (false, _) => quote!(let #c = #simd::simd_cos(#angle);),
                 }
-            }
+            })
+            .collect();
+        stmts.push(quote!(let [#(#pattern),*] = ::kinematics::sin_cos::packed([#(#args),*]);));
+    }
+    for step in setup {
+        stmts.push(match step {
+            Setup::Trig { .. } => continue,
             Setup::Input(v) => {
                 let (array, i) = program::source(v);
                 let (name, array) = (symbol(v), format_ident!("{array}"));

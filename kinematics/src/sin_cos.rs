@@ -1,0 +1,355 @@
+//! The sine and cosine of several angles at once, in one SIMD register.
+//!
+//! Every kernel spends most of its time in `sin_cos`: three libm calls for a
+//! scalar matrix, and `wide`'s polynomial for the lanes, whose `f64x4`
+//! rounding to integers goes lane by lane through scalar code on every x86
+//! target without AVX-512. This module is the one place the crate computes
+//! sines and cosines for its kernels: [`packed`] takes the angles of one
+//! kernel call (three for a matrix) and evaluates them together, in one
+//! `f64x4` for `f64` and one `f32x8` for `f32`, and [`lanes`] does the same
+//! for the `WideF64x4`/`WideF32x8` lanes. Any other scalar type goes through
+//! its own `simd_sin_cos`. The code is safe Rust on `wide`'s vector types;
+//! the type dispatch is a `TypeId` comparison that the compiler folds.
+//!
+//! # The algorithm (both precisions, computed in `f64`)
+//!
+//! 1. **Quadrant.** `t = x·(2/π) + 1.5·2⁵²` rounds `x·2/π` to the nearest
+//!    integer `k` in the sum's last place (for |k| < 2⁵¹), so `k = t − 1.5·2⁵²`
+//!    is exact and the low two bits of `t`'s representation are `k mod 4`,
+//!    two's complement included: no float-to-integer conversion.
+//! 2. **Reduction (Cody and Waite).** `r = x − k·π/2` with π/2 split as
+//!    `P1 + P2 + P3`: `P1` and `P2` are π/2 and its remainder rounded to 33
+//!    significant bits, so `k·P1` and `k·P2` are exact for |k| < 2²⁰, and
+//!    `x − k·P1` is exact by Sterbenz's lemma. `(x − k·P1) − k·P2` is
+//!    computed as a double-word `r_hi + r_lo` (Knuth's TwoSum), and `r_lo`
+//!    takes the last `−k·P3`. `P1 + P2 + P3` is π/2 to 2⁻¹²² (a test checks it
+//!    against π's hexadecimal digits), so for |x| ≤ [`FAST_LIMIT`] the reduced
+//!    argument's absolute error is below 2⁻⁹⁷, far below any `r` a double
+//!    can reach (the closest doubles come to a multiple of π/2 in this range
+//!    is around 2⁻⁶⁰).
+//! 3. **Polynomials on |r| ≤ π/4.** `sin r = r + r³·S(r²)` and
+//!    `cos r = 1 − r²/2 + r⁴·C(r²)`, with `S` and `C` the degree-5 minimax
+//!    polynomials of Sun's fdlibm (`k_sin.c`, `k_cos.c`; relative error
+//!    below 2⁻⁵⁸ on the interval), evaluated so that the final addition to
+//!    `r` (or to `1 − r²/2`) is the only large rounding, with `r_lo` entering
+//!    as the first-order correction `r_lo·cos r` (`−r_lo·sin r`).
+//! 4. **Quadrant fix-up.** `k mod 4` swaps sine and cosine (bit 0) and sets
+//!    the signs (bits 1 of `k` and of `k + 1`), as bit operations.
+//!
+//! Lanes with |x| > [`FAST_LIMIT`], infinite or NaN, are recomputed by the
+//! platform's scalar `sin_cos` (libm), so huge arguments get libm's full
+//! Payne–Hanek reduction and non-finite ones NaN; subnormal inputs need no
+//! special case (`sin x = x`, `cos x = 1`). `f32` inputs are widened to `f64`
+//! (exactly), reduced and evaluated there with shorter polynomials (Taylor to
+//! r⁹ and r¹⁰, error below 2⁻²⁸), and rounded once to `f32`.
+//!
+//! # Accuracy
+//!
+//! `tests/tests/sin_cos.rs` asserts at most 1 ULP from the correctly rounded
+//! value (computed with `astro-float` at 128 bits) over dense and random
+//! points to |x| ≤ 10⁵, near multiples of π/2 and across subnormal, huge and
+//! non-finite inputs; TESTING.md records the measured maxima.
+
+use core::any::Any;
+
+use nalgebra::SimdRealField;
+use simba::simd::{WideF32x8, WideF64x4};
+use wide::bytemuck::cast;
+use wide::{f32x8, f64x4, u32x8, u64x4};
+
+/// Beyond this |x| a lane is computed by the scalar libm `sin_cos`: `k·P1`
+/// and `k·P2` stay exact for |k| < 2²⁰.
+pub const FAST_LIMIT: f64 = 1.0e6;
+
+const FRAC_2_PI: f64 = core::f64::consts::FRAC_2_PI;
+/// 1.5·2⁵²: adding it rounds to an integer held in the low mantissa bits.
+const ROUNDER: f64 = 6_755_399_441_055_744.0;
+/// π/2 as `P1 + P2 + P3`: π/2 rounded to 33 significant bits, the
+/// remainder rounded to 33, and the next remainder rounded to 53 (their sum
+/// is π/2 to 2⁻¹²²).
+pub const HALF_PI_PARTS: [f64; 3] = [
+    f64::from_bits(0x3FF9_21FB_5440_0000),
+    f64::from_bits(0x3DD0_B461_1A60_0000),
+    f64::from_bits(0x3BA3_198A_2E03_7073),
+];
+const P1: f64 = HALF_PI_PARTS[0];
+const P2: f64 = HALF_PI_PARTS[1];
+const P3: f64 = HALF_PI_PARTS[2];
+
+/// fdlibm's `k_sin.c`: sin r ≈ r + r³(S1 + r²S2 + … + r¹⁰S6) on |r| ≤ π/4, as
+/// the bit patterns fdlibm prints beside its decimals (−1.66666666666666324348e-01,
+/// …; `tests/tests/sin_cos.rs` checks that both spell the same doubles).
+pub const SIN_COEFFICIENTS: [f64; 6] = [
+    f64::from_bits(0xBFC5_5555_5555_5549),
+    f64::from_bits(0x3F81_1111_1110_F8A6),
+    f64::from_bits(0xBF2A_01A0_19C1_61D5),
+    f64::from_bits(0x3EC7_1DE3_57B1_FE7D),
+    f64::from_bits(0xBE5A_E5E6_8A2B_9CEB),
+    f64::from_bits(0x3DE5_D93A_5ACF_D57C),
+];
+/// fdlibm's `k_cos.c`: cos r ≈ 1 − r²/2 + r⁴(C1 + r²C2 + … + r¹⁰C6).
+pub const COS_COEFFICIENTS: [f64; 6] = [
+    f64::from_bits(0x3FA5_5555_5555_554C),
+    f64::from_bits(0xBF56_C16C_16C1_5177),
+    f64::from_bits(0x3EFA_01A0_19CB_1590),
+    f64::from_bits(0xBE92_7E4F_809C_52AD),
+    f64::from_bits(0x3E21_EE9E_BDB4_B1C4),
+    f64::from_bits(0xBDA8_FAE9_BE88_38D4),
+];
+const S: [f64; 6] = SIN_COEFFICIENTS;
+const C: [f64; 6] = COS_COEFFICIENTS;
+/// Taylor coefficients for the `f32` results, sin r ≈ r + r³(−1/3! + r²/5! −
+/// r⁴/7! + r⁶/9!) and cos r ≈ 1 − r²/2 + r⁴(1/4! − r²/6! + r⁴/8! − r⁶/10!):
+/// on |r| ≤ π/4 the first omitted terms, r¹¹/11! and r¹²/12!, are below
+/// 2⁻²⁸ of the value (0.04 ULP of an `f32`).
+const S32: [f64; 4] = [-1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0];
+const C32: [f64; 4] = [1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0];
+
+/// The reduced argument `r_hi + r_lo` and `k mod 4` of each lane.
+#[inline(always)]
+fn reduce(x: f64x4) -> (f64x4, f64x4, u64x4) {
+    let t = x * f64x4::splat(FRAC_2_PI) + f64x4::splat(ROUNDER);
+    let k = t - f64x4::splat(ROUNDER);
+    let quadrant = cast::<f64x4, u64x4>(t);
+    let t1 = x - k * f64x4::splat(P1);
+    let w = k * f64x4::splat(P2);
+    let hi = t1 - w;
+    let b = hi - t1;
+    let lo = ((t1 - (hi - b)) - (w + b)) - k * f64x4::splat(P3);
+    (hi, lo, quadrant)
+}
+
+/// Puts the sine and cosine of the reduced argument in their quadrant.
+#[inline(always)]
+fn unfold(s: f64x4, c: f64x4, quadrant: u64x4) -> (f64x4, f64x4) {
+    let one = u64x4::splat(1);
+    let swap = cast::<u64x4, f64x4>((quadrant & one).simd_eq(one));
+    let sin = swap.bitselect(c, s);
+    let cos = swap.bitselect(s, c);
+    let two = u64x4::splat(2);
+    let sin_sign = cast::<u64x4, f64x4>((quadrant & two) << 62);
+    let cos_sign = cast::<u64x4, f64x4>(((quadrant + one) & two) << 62);
+    (sin ^ sin_sign, cos ^ cos_sign)
+}
+
+/// The lanes outside the fast path, recomputed by the scalar libm.
+#[inline(never)]
+#[cold]
+fn fix_slow_lanes(x: f64x4, sin: &mut f64x4, cos: &mut f64x4) {
+    let xs = x.to_array();
+    let (mut s, mut c) = (sin.to_array(), cos.to_array());
+    for i in 0..4 {
+        if xs[i].is_nan() || xs[i].abs() > FAST_LIMIT {
+            (s[i], c[i]) = <f64 as nalgebra::ComplexField>::sin_cos(xs[i]);
+        }
+    }
+    (*sin, *cos) = (f64x4::new(s), f64x4::new(c));
+}
+
+#[inline(always)]
+fn outside_fast_path(x: f64x4) -> bool {
+    // `!(|x| <= limit)` so that NaN counts as outside.
+    let inside = f64x4::splat(FAST_LIMIT).simd_ge(x.abs());
+    inside.to_bitmask() != 0b1111
+}
+
+/// The sine and cosine of four `f64`s, each within 1 ULP of the correctly
+/// rounded value.
+#[inline]
+#[must_use]
+pub fn sin_cos_f64x4(x: f64x4) -> (f64x4, f64x4) {
+    let (r, lo, quadrant) = reduce(x);
+    let z = r * r;
+    let v = z * r;
+    let half = f64x4::splat(0.5);
+    let p = f64x4::splat(S[1])
+        + z * (f64x4::splat(S[2])
+            + z * (f64x4::splat(S[3]) + z * (f64x4::splat(S[4]) + z * f64x4::splat(S[5]))));
+    let s = r - ((z * (half * lo - v * p) - lo) - v * f64x4::splat(S[0]));
+    let w = z * z;
+    let q = z * (f64x4::splat(C[0]) + z * (f64x4::splat(C[1]) + z * f64x4::splat(C[2])))
+        + w * w * (f64x4::splat(C[3]) + z * (f64x4::splat(C[4]) + z * f64x4::splat(C[5])));
+    let hz = half * z;
+    let one = f64x4::splat(1.0);
+    let w1 = one - hz;
+    let c = w1 + (((one - w1) - hz) + (z * q - r * lo));
+    let (mut sin, mut cos) = unfold(s, c, quadrant);
+    if outside_fast_path(x) {
+        fix_slow_lanes(x, &mut sin, &mut cos);
+    }
+    (sin, cos)
+}
+
+/// The `f32` path on four widened lanes: the same reduction, the short
+/// polynomials, not yet rounded.
+#[inline(always)]
+fn sin_cos_f64x4_for_f32(x: f64x4) -> (f64x4, f64x4) {
+    let (r, lo, quadrant) = reduce(x);
+    let r = r + lo;
+    let z = r * r;
+    let s = r + r
+        * z
+        * (f64x4::splat(S32[0])
+            + z * (f64x4::splat(S32[1]) + z * (f64x4::splat(S32[2]) + z * f64x4::splat(S32[3]))));
+    let c = f64x4::splat(1.0) - f64x4::splat(0.5) * z
+        + z * z
+            * (f64x4::splat(C32[0])
+                + z * (f64x4::splat(C32[1])
+                    + z * (f64x4::splat(C32[2]) + z * f64x4::splat(C32[3]))));
+    let (mut sin, mut cos) = unfold(s, c, quadrant);
+    if outside_fast_path(x) {
+        fix_slow_lanes(x, &mut sin, &mut cos);
+    }
+    (sin, cos)
+}
+
+/// Beyond this |x| an `f32` lane takes the widened `f64` path: `k·P1_F32`
+/// and `k·P2_F32` stay exact for |k| < 2⁸.
+pub const FAST_LIMIT_F32: f32 = 256.0;
+/// 1.5·2²³, the `f32` rounder.
+const ROUNDER_F32: f32 = 12_582_912.0;
+/// π/2 as three `f32`s: π/2 rounded to 16 significant bits, the remainder
+/// rounded to 16, and the next remainder to 24 (their sum is π/2 to 2⁻⁵⁹).
+pub const HALF_PI_PARTS_F32: [f32; 3] = [
+    f32::from_bits(0x3FC9_1000),
+    f32::from_bits(0xB695_7700),
+    f32::from_bits(0xAE74_B9EE),
+];
+const P1_F32: f32 = HALF_PI_PARTS_F32[0];
+const P2_F32: f32 = HALF_PI_PARTS_F32[1];
+const P3_F32: f32 = HALF_PI_PARTS_F32[2];
+
+/// The sine and cosine of eight `f32`s, each within 1 ULP of the correctly
+/// rounded value: in `f32` for |x| ≤ [`FAST_LIMIT_F32`] (the reduction and
+/// polynomials of the `f64` path at `f32` width, the Taylor polynomials
+/// [`S32`]/[`C32`] in `f32`), widened to `f64` when any lane is beyond it.
+#[inline]
+#[must_use]
+pub fn sin_cos_f32x8(x: f32x8) -> (f32x8, f32x8) {
+    let t = x * f32x8::splat(core::f32::consts::FRAC_2_PI) + f32x8::splat(ROUNDER_F32);
+    let k = t - f32x8::splat(ROUNDER_F32);
+    let quadrant = cast::<f32x8, u32x8>(t);
+    let t1 = x - k * f32x8::splat(P1_F32);
+    let w = k * f32x8::splat(P2_F32);
+    let r = t1 - w;
+    let b = r - t1;
+    let lo = ((t1 - (r - b)) - (w + b)) - k * f32x8::splat(P3_F32);
+    let coefficient = |c: f64| f32x8::splat(c as f32);
+    let half = f32x8::splat(0.5);
+    let one = f32x8::splat(1.0);
+    let z = r * r;
+    let v = z * r;
+    let p = coefficient(S32[1]) + z * (coefficient(S32[2]) + z * coefficient(S32[3]));
+    let s = r - ((z * (half * lo - v * p) - lo) - v * coefficient(S32[0]));
+    let q = coefficient(C32[0])
+        + z * (coefficient(C32[1]) + z * (coefficient(C32[2]) + z * coefficient(C32[3])));
+    let hz = half * z;
+    let w1 = one - hz;
+    let c = w1 + (((one - w1) - hz) + (z * z * q - r * lo));
+    let bit = u32x8::splat(1);
+    let swap = cast::<u32x8, f32x8>((quadrant & bit).simd_eq(bit));
+    let (sin, cos) = (swap.bitselect(c, s), swap.bitselect(s, c));
+    let two = u32x8::splat(2);
+    let sin_sign = cast::<u32x8, f32x8>((quadrant & two) << 30);
+    let cos_sign = cast::<u32x8, f32x8>(((quadrant + bit) & two) << 30);
+    let (sin, cos) = (sin ^ sin_sign, cos ^ cos_sign);
+    // Lane by lane, so that a value's result never depends on its neighbours.
+    let inside = f32x8::splat(FAST_LIMIT_F32).simd_ge(x.abs());
+    if inside.to_bitmask() == 0xFF {
+        return (sin, cos);
+    }
+    let (wide_sin, wide_cos) = sin_cos_f32x8_widened(x);
+    (
+        inside.bitselect(sin, wide_sin),
+        inside.bitselect(cos, wide_cos),
+    )
+}
+
+/// The widened path: each half in `f64`, rounded once to `f32`.
+#[inline(never)]
+fn sin_cos_f32x8_widened(x: f32x8) -> (f32x8, f32x8) {
+    let a = x.to_array();
+    let lo = f64x4::new([a[0].into(), a[1].into(), a[2].into(), a[3].into()]);
+    let hi = f64x4::new([a[4].into(), a[5].into(), a[6].into(), a[7].into()]);
+    let (s0, c0) = sin_cos_f64x4_for_f32(lo);
+    let (s1, c1) = sin_cos_f64x4_for_f32(hi);
+    let narrow = |a: f64x4, b: f64x4| {
+        let (a, b) = (a.to_array(), b.to_array());
+        f32x8::new(core::array::from_fn(|i| {
+            if i < 4 { a[i] as f32 } else { b[i - 4] as f32 }
+        }))
+    };
+    (narrow(s0, s1), narrow(c0, c1))
+}
+
+/// The sine and cosine of each of `N` angles, evaluated together: one SIMD
+/// call for `f64` (N ≤ 4) and `f32` (N ≤ 8), one [`lanes`] call per angle
+/// for the lane types, `simd_sin_cos` per angle for any other type.
+///
+/// The generated kernels call this with the angles they need.
+#[inline]
+#[must_use]
+pub fn packed<T: SimdRealField + Copy, const N: usize>(x: [T; N]) -> [(T, T); N] {
+    let any: &dyn Any = &x;
+    if N <= 4
+        && let Some(x) = any.downcast_ref::<[f64; N]>()
+    {
+        let (s, c) = sin_cos_f64x4(f64x4::new(core::array::from_fn(|i| {
+            x.get(i).copied().unwrap_or(0.0)
+        })));
+        let (s, c) = (s.to_array(), c.to_array());
+        let out: [(f64, f64); N] = core::array::from_fn(|i| (s[i], c[i]));
+        if let Some(out) = (&out as &dyn Any).downcast_ref::<[(T, T); N]>() {
+            return *out;
+        }
+    }
+    if N <= 8
+        && let Some(x) = any.downcast_ref::<[f32; N]>()
+    {
+        let (s, c) = sin_cos_f32x8(f32x8::new(core::array::from_fn(|i| {
+            x.get(i).copied().unwrap_or(0.0)
+        })));
+        let (s, c) = (s.to_array(), c.to_array());
+        let out: [(f32, f32); N] = core::array::from_fn(|i| (s[i], c[i]));
+        if let Some(out) = (&out as &dyn Any).downcast_ref::<[(T, T); N]>() {
+            return *out;
+        }
+    }
+    x.map(lanes)
+}
+
+/// The sine and cosine of one value: this module's polynomial for `f64`,
+/// `f32`, [`WideF64x4`] and [`WideF32x8`], the type's own `simd_sin_cos`
+/// otherwise.
+#[inline]
+#[must_use]
+pub fn lanes<T: SimdRealField + Copy>(x: T) -> (T, T) {
+    let any: &dyn Any = &x;
+    if let Some(x) = any.downcast_ref::<WideF64x4>() {
+        let (s, c) = sin_cos_f64x4(x.0);
+        if let Some(&out) = (&(WideF64x4(s), WideF64x4(c)) as &dyn Any).downcast_ref::<(T, T)>() {
+            return out;
+        }
+    }
+    if let Some(x) = any.downcast_ref::<WideF32x8>() {
+        let (s, c) = sin_cos_f32x8(x.0);
+        if let Some(&out) = (&(WideF32x8(s), WideF32x8(c)) as &dyn Any).downcast_ref::<(T, T)>() {
+            return out;
+        }
+    }
+    if let Some(&x) = any.downcast_ref::<f64>() {
+        let (s, c) = sin_cos_f64x4(f64x4::splat(x));
+        let out = (s.to_array()[0], c.to_array()[0]);
+        if let Some(&out) = (&out as &dyn Any).downcast_ref::<(T, T)>() {
+            return out;
+        }
+    }
+    if let Some(&x) = any.downcast_ref::<f32>() {
+        let (s, c) = sin_cos_f32x8(f32x8::splat(x));
+        let out = (s.to_array()[0], c.to_array()[0]);
+        if let Some(&out) = (&out as &dyn Any).downcast_ref::<(T, T)>() {
+            return out;
+        }
+    }
+    x.simd_sin_cos()
+}
