@@ -108,15 +108,35 @@ const C32: [f64; 4] = [1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_80
 /// The reduced argument `r_hi + r_lo` and `k mod 4` of each lane.
 #[inline(always)]
 fn reduce(x: f64x4) -> (f64x4, f64x4, u64x4) {
-    let t = x * f64x4::splat(FRAC_2_PI) + f64x4::splat(ROUNDER);
+    let t = x.mul_add(f64x4::splat(FRAC_2_PI), f64x4::splat(ROUNDER));
     let k = t - f64x4::splat(ROUNDER);
     let quadrant = cast::<f64x4, u64x4>(t);
-    let t1 = x - k * f64x4::splat(P1);
+    let t1 = k.mul_neg_add(f64x4::splat(P1), x);
     let w = k * f64x4::splat(P2);
     let hi = t1 - w;
     let b = hi - t1;
-    let lo = ((t1 - (hi - b)) - (w + b)) - k * f64x4::splat(P3);
+    let lo = k.mul_neg_add(f64x4::splat(P3), (t1 - (hi - b)) - (w + b));
     (hi, lo, quadrant)
+}
+
+/// `c[0] + z·(c[1] + z·(…))`, fused where the target has FMA.
+#[inline(always)]
+fn horner(z: f64x4, c: &[f64]) -> f64x4 {
+    let (last, rest) = c.split_last().expect("a coefficient");
+    rest.iter().rev().fold(f64x4::splat(*last), |acc, &k| {
+        acc.mul_add(z, f64x4::splat(k))
+    })
+}
+
+/// The `f32` form of [`horner`].
+#[inline(always)]
+fn horner_f32(z: f32x8, c: &[f64]) -> f32x8 {
+    let (last, rest) = c.split_last().expect("a coefficient");
+    rest.iter()
+        .rev()
+        .fold(f32x8::splat(*last as f32), |acc, &k| {
+            acc.mul_add(z, f32x8::splat(k as f32))
+        })
 }
 
 /// Puts the sine and cosine of the reduced argument in their quadrant.
@@ -162,17 +182,18 @@ pub fn sin_cos_f64x4(x: f64x4) -> (f64x4, f64x4) {
     let z = r * r;
     let v = z * r;
     let half = f64x4::splat(0.5);
-    let p = f64x4::splat(S[1])
-        + z * (f64x4::splat(S[2])
-            + z * (f64x4::splat(S[3]) + z * (f64x4::splat(S[4]) + z * f64x4::splat(S[5]))));
-    let s = r - ((z * (half * lo - v * p) - lo) - v * f64x4::splat(S[0]));
-    let w = z * z;
-    let q = z * (f64x4::splat(C[0]) + z * (f64x4::splat(C[1]) + z * f64x4::splat(C[2])))
-        + w * w * (f64x4::splat(C[3]) + z * (f64x4::splat(C[4]) + z * f64x4::splat(C[5])));
+    // fdlibm's kernels with r_lo: sin = r − ((z·(r_lo/2 − v·p) − r_lo) − v·S1),
+    // cos = w + (((1 − w) − z/2) + (z²·q − r·r_lo)) with w = 1 − z/2.
+    let p = horner(z, &S[1..]);
+    let s = r - v.mul_neg_add(
+        f64x4::splat(S[0]),
+        z.mul_sub(v.mul_neg_add(p, half * lo), lo),
+    );
+    let q = horner(z, &C);
     let hz = half * z;
     let one = f64x4::splat(1.0);
     let w1 = one - hz;
-    let c = w1 + (((one - w1) - hz) + (z * q - r * lo));
+    let c = w1 + (((one - w1) - hz) + (z * z).mul_sub(q, r * lo));
     let (mut sin, mut cos) = unfold(s, c, quadrant);
     if outside_fast_path(x) {
         fix_slow_lanes(x, &mut sin, &mut cos);
@@ -187,15 +208,11 @@ fn sin_cos_f64x4_for_f32(x: f64x4) -> (f64x4, f64x4) {
     let (r, lo, quadrant) = reduce(x);
     let r = r + lo;
     let z = r * r;
-    let s = r + r
-        * z
-        * (f64x4::splat(S32[0])
-            + z * (f64x4::splat(S32[1]) + z * (f64x4::splat(S32[2]) + z * f64x4::splat(S32[3]))));
-    let c = f64x4::splat(1.0) - f64x4::splat(0.5) * z
-        + z * z
-            * (f64x4::splat(C32[0])
-                + z * (f64x4::splat(C32[1])
-                    + z * (f64x4::splat(C32[2]) + z * f64x4::splat(C32[3]))));
+    let s = (r * z).mul_add(horner(z, &S32), r);
+    let c = (z * z).mul_add(
+        horner(z, &C32),
+        f64x4::splat(0.5).mul_neg_add(z, f64x4::splat(1.0)),
+    );
     let (mut sin, mut cos) = unfold(s, c, quadrant);
     if outside_fast_path(x) {
         fix_slow_lanes(x, &mut sin, &mut cos);
@@ -226,26 +243,30 @@ const P3_F32: f32 = HALF_PI_PARTS_F32[2];
 #[inline]
 #[must_use]
 pub fn sin_cos_f32x8(x: f32x8) -> (f32x8, f32x8) {
-    let t = x * f32x8::splat(core::f32::consts::FRAC_2_PI) + f32x8::splat(ROUNDER_F32);
+    let t = x.mul_add(
+        f32x8::splat(core::f32::consts::FRAC_2_PI),
+        f32x8::splat(ROUNDER_F32),
+    );
     let k = t - f32x8::splat(ROUNDER_F32);
     let quadrant = cast::<f32x8, u32x8>(t);
-    let t1 = x - k * f32x8::splat(P1_F32);
+    let t1 = k.mul_neg_add(f32x8::splat(P1_F32), x);
     let w = k * f32x8::splat(P2_F32);
     let r = t1 - w;
     let b = r - t1;
-    let lo = ((t1 - (r - b)) - (w + b)) - k * f32x8::splat(P3_F32);
-    let coefficient = |c: f64| f32x8::splat(c as f32);
+    let lo = k.mul_neg_add(f32x8::splat(P3_F32), (t1 - (r - b)) - (w + b));
     let half = f32x8::splat(0.5);
     let one = f32x8::splat(1.0);
     let z = r * r;
     let v = z * r;
-    let p = coefficient(S32[1]) + z * (coefficient(S32[2]) + z * coefficient(S32[3]));
-    let s = r - ((z * (half * lo - v * p) - lo) - v * coefficient(S32[0]));
-    let q = coefficient(C32[0])
-        + z * (coefficient(C32[1]) + z * (coefficient(C32[2]) + z * coefficient(C32[3])));
+    let p = horner_f32(z, &S32[1..]);
+    let s = r - v.mul_neg_add(
+        f32x8::splat(S32[0] as f32),
+        z.mul_sub(v.mul_neg_add(p, half * lo), lo),
+    );
+    let q = horner_f32(z, &C32);
     let hz = half * z;
     let w1 = one - hz;
-    let c = w1 + (((one - w1) - hz) + (z * z * q - r * lo));
+    let c = w1 + (((one - w1) - hz) + (z * z).mul_sub(q, r * lo));
     let bit = u32x8::splat(1);
     let swap = cast::<u32x8, f32x8>((quadrant & bit).simd_eq(bit));
     let (sin, cos) = (swap.bitselect(c, s), swap.bitselect(s, c));
