@@ -75,6 +75,12 @@ fn matrices(c: &mut Criterion) {
                     (sin_cos(a[0]), sin_cos(a[1]), sin_cos(a[2]))
                 })
             });
+            g.bench_function(BenchmarkId::new("packed_floor", &name), |b| {
+                over(b, TABLE, |i| {
+                    let a = &x.angles[i];
+                    kinematics::sin_cos::packed([a[0], a[1], a[2]])
+                })
+            });
             g.bench_function(BenchmarkId::new("half_angle_route", &name), |b| {
                 over(b, TABLE, |i| {
                     s.quaternion(&x.angles[i]).to_rotation_matrix()

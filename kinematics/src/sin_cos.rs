@@ -119,25 +119,30 @@ fn reduce(x: f64x4) -> (f64x4, f64x4, u64x4) {
     (hi, lo, quadrant)
 }
 
-/// `c[0] + z·(c[1] + z·(…))`, fused where the target has FMA.
-#[inline(always)]
-fn horner(z: f64x4, c: &[f64]) -> f64x4 {
-    let (last, rest) = c.split_last().expect("a coefficient");
-    rest.iter().rev().fold(f64x4::splat(*last), |acc, &k| {
-        acc.mul_add(z, f64x4::splat(k))
-    })
+/// `c[0] + c[1]·z + … + c[5]·z⁵` (up to six coefficients) by Estrin's
+/// scheme, `(p0 + z²·p2) + z⁴·p4` with the pairs `pi = c[i] + c[i+1]·z`
+/// (fused where the target has FMA): a dependent chain of three steps
+/// rather than one per coefficient, since a scalar kernel waits on it.
+macro_rules! estrin {
+    ($name:ident, $v:ty, $t:ty) => {
+        #[inline(always)]
+        fn $name(z: $v, c: &[f64]) -> $v {
+            let k = |i: usize| <$v>::splat(c[i] as $t);
+            let pair = |i: usize| match c.get(i + 1) {
+                Some(_) => k(i + 1).mul_add(z, k(i)),
+                None => k(i),
+            };
+            let z2 = z * z;
+            match c.len() {
+                1 | 2 => pair(0),
+                3 | 4 => z2.mul_add(pair(2), pair(0)),
+                _ => (z2 * z2).mul_add(pair(4), z2.mul_add(pair(2), pair(0))),
+            }
+        }
+    };
 }
-
-/// The `f32` form of [`horner`].
-#[inline(always)]
-fn horner_f32(z: f32x8, c: &[f64]) -> f32x8 {
-    let (last, rest) = c.split_last().expect("a coefficient");
-    rest.iter()
-        .rev()
-        .fold(f32x8::splat(*last as f32), |acc, &k| {
-            acc.mul_add(z, f32x8::splat(k as f32))
-        })
-}
+estrin!(estrin, f64x4, f64);
+estrin!(estrin_f32, f32x8, f32);
 
 /// Puts the sine and cosine of the reduced argument in their quadrant.
 #[inline(always)]
@@ -182,14 +187,15 @@ pub fn sin_cos_f64x4(x: f64x4) -> (f64x4, f64x4) {
     let z = r * r;
     let v = z * r;
     let half = f64x4::splat(0.5);
-    // fdlibm's kernels with r_lo: sin = r − ((z·(r_lo/2 − v·p) − r_lo) − v·S1),
-    // cos = w + (((1 − w) − z/2) + (z²·q − r·r_lo)) with w = 1 − z/2.
-    let p = horner(z, &S[1..]);
-    let s = r - v.mul_neg_add(
-        f64x4::splat(S[0]),
-        z.mul_sub(v.mul_neg_add(p, half * lo), lo),
+    // sin(r + r_lo) ≈ r + v·(S1 + z·p) + r_lo·(1 − z/2), the correction summed
+    // before the one large addition (a shorter chain than fdlibm's order);
+    // cos as fdlibm: w + (((1 − w) − z/2) + (z²·q − r·r_lo)), w = 1 − z/2.
+    let p = estrin(z, &S[1..]);
+    let s = r + v.mul_add(
+        z.mul_add(p, f64x4::splat(S[0])),
+        (half * z).mul_neg_add(lo, lo),
     );
-    let q = horner(z, &C);
+    let q = estrin(z, &C);
     let hz = half * z;
     let one = f64x4::splat(1.0);
     let w1 = one - hz;
@@ -208,9 +214,9 @@ fn sin_cos_f64x4_for_f32(x: f64x4) -> (f64x4, f64x4) {
     let (r, lo, quadrant) = reduce(x);
     let r = r + lo;
     let z = r * r;
-    let s = (r * z).mul_add(horner(z, &S32), r);
+    let s = (r * z).mul_add(estrin(z, &S32), r);
     let c = (z * z).mul_add(
-        horner(z, &C32),
+        estrin(z, &C32),
         f64x4::splat(0.5).mul_neg_add(z, f64x4::splat(1.0)),
     );
     let (mut sin, mut cos) = unfold(s, c, quadrant);
@@ -258,12 +264,12 @@ pub fn sin_cos_f32x8(x: f32x8) -> (f32x8, f32x8) {
     let one = f32x8::splat(1.0);
     let z = r * r;
     let v = z * r;
-    let p = horner_f32(z, &S32[1..]);
+    let p = estrin_f32(z, &S32[1..]);
     let s = r - v.mul_neg_add(
         f32x8::splat(S32[0] as f32),
         z.mul_sub(v.mul_neg_add(p, half * lo), lo),
     );
-    let q = horner_f32(z, &C32);
+    let q = estrin_f32(z, &C32);
     let hz = half * z;
     let w1 = one - hz;
     let c = w1 + (((one - w1) - hz) + (z * z).mul_sub(q, r * lo));
