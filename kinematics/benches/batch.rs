@@ -148,8 +148,8 @@ fn batches(c: &mut Criterion) {
 }
 
 /// The vectorised `sin_cos` alone, per value, over 2^16 values spread over
-/// ±2π (the range kernels see): this crate's against `wide`'s, and one libm
-/// call per value.
+/// ±2π (the range kernels see): this crate's (`generated`, for the ratio
+/// script) against `wide`'s, and one libm call per value.
 fn sin_cos(c: &mut Criterion) {
     const M: usize = 1 << 16;
     let xs: Vec<f64> = angles::<f64>()[..M / 3 + 1]
@@ -177,7 +177,7 @@ fn sin_cos(c: &mut Criterion) {
                     acc
                 })
             });
-            g.bench_function(BenchmarkId::new("kinematics", $label), |b| {
+            g.bench_function(BenchmarkId::new("generated", $label), |b| {
                 b.iter(|| {
                     let mut acc = wide::$wide::splat(0.0);
                     for x in black_box(&v) {

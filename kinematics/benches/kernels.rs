@@ -163,6 +163,12 @@ fn rate_maps(c: &mut Criterion) {
                 (sin_cos(a[1]), sin_cos(a[2]))
             })
         });
+        g.bench_function(BenchmarkId::new("packed_floor", &name), |b| {
+            over(b, TABLE, |i| {
+                let a = &x.angles[i];
+                kinematics::sin_cos::packed([a[1], a[2]])
+            })
+        });
         g.bench_function(BenchmarkId::new("nalgebra_try_inverse", &name), |b| {
             over(b, TABLE, |i| {
                 s.omega_map_body(&x.angles[i])
@@ -173,6 +179,29 @@ fn rate_maps(c: &mut Criterion) {
         g.bench_function(BenchmarkId::new("nalgebra_lu_solve", &name), |b| {
             over(b, TABLE, |i| {
                 s.omega_map_body(&x.angles[i]).lu().solve(&x.vectors[i])
+            })
+        });
+    }
+    g.finish();
+    // θ̈ = W⁻¹ (ω̇ − Ẇ θ̇): nalgebra's inverse of the generated W applied to ω̇
+    // less the generated Ẇ θ̇ (ω̇ at θ̈ = 0).
+    let mut g = c.benchmark_group("accels_from_omega_dot_body");
+    let zero = Vector3::zeros();
+    for s in [Sequence::Body321, Sequence::Body313, Sequence::Space123] {
+        let name = s.name().replace(' ', "_");
+        let w = |i: usize| &x.vectors[(i + 1) & (TABLE - 1)];
+        g.bench_function(BenchmarkId::new("generated", &name), |b| {
+            over(b, TABLE, |i| {
+                s.accels_from_omega_dot_body(&x.angles[i], &x.vectors[i], w(i))
+            })
+        });
+        g.bench_function(BenchmarkId::new("nalgebra_try_inverse", &name), |b| {
+            over(b, TABLE, |i| {
+                let a = &x.angles[i];
+                let coriolis = s.omega_dot_body(a, &x.vectors[i], &zero);
+                s.omega_map_body(a)
+                    .try_inverse()
+                    .map(|m| m * (w(i) - coriolis))
             })
         });
     }

@@ -5,9 +5,11 @@
 Each generated kernel (and each batch entry point) is divided by the other
 implementations of the same quantity in the same group, its sin_cos floor
 and, for batches, the lanes form and the memory floor; below 1 is faster.
-Reads criterion's estimates (median) from target/criterion. With
-`--markdown` it prints the table the README shows, headed by the machine
-and the date.
+Reads criterion's estimates (median) from target/criterion (or the
+directory given). With `--markdown` it prints the table the README shows,
+headed by the machine and the date. Criterion keeps the previous run of each
+benchmark as `base`: with `--twice` every ratio is printed as
+"previous run / last run", so two consecutive runs make one table.
 """
 import datetime
 import json
@@ -19,16 +21,23 @@ import sys
 
 args = [a for a in sys.argv[1:] if not a.startswith("--")]
 markdown = "--markdown" in sys.argv
+twice = "--twice" in sys.argv
 root = pathlib.Path(args[0] if args else "target/criterion")
-times = {}
-for est in root.glob("**/new/estimates.json"):
-    parts = est.relative_to(root).parts[:-2]
-    group, bench, case = "/".join(parts[:-2]), parts[-2], parts[-1]
-    times[(group, case, bench)] = json.loads(est.read_text())["median"]["point_estimate"]
+runs = ["base", "new"] if twice else ["new"]
 
-rows = {}
-for (group, case, bench), ns in times.items():
-    rows.setdefault((group, case), {})[bench] = ns
+
+def read(run):
+    rows = {}
+    for est in root.glob(f"**/{run}/estimates.json"):
+        parts = est.relative_to(root).parts[:-2]
+        group, bench, case = "/".join(parts[:-2]), parts[-2], parts[-1]
+        ns = json.loads(est.read_text())["median"]["point_estimate"]
+        rows.setdefault((group, case), {})[bench] = ns
+    return rows
+
+
+per_run = [read(run) for run in runs]
+rows = per_run[-1]
 if not rows:
     sys.exit(f"no criterion results under {root}: run `cargo bench -p kinematics --bench kernels` first")
 
@@ -53,21 +62,34 @@ def fmt(ns):
     return f"{ns / 1e6:.2f} ms" if ns >= 1e5 else f"{ns:.1f} ns"
 
 
+def ratio(run, key, name):
+    benches = run.get(key, {})
+    if "generated" not in benches or name not in benches:
+        return "?"
+    return f"{benches['generated'] / benches[name]:.2f}"
+
+
 table = []
-for (group, case), benches in sorted(rows.items()):
-    ours = benches.get("generated")
-    if ours is None:
+for key, benches in sorted(rows.items()):
+    if "generated" not in benches:
         continue
-    others = ", ".join(f"{name} {ours / ns:.2f}" for name, ns in sorted(benches.items()) if name != "generated")
+    group, case = key
+    ours = " / ".join(fmt(run[key]["generated"]) if "generated" in run.get(key, {}) else "?" for run in per_run)
+    others = ", ".join(
+        f"{name} {' / '.join(ratio(run, key, name) for run in per_run)}"
+        for name in sorted(benches)
+        if name != "generated"
+    )
     table.append((group, case, ours, others))
 
 if markdown:
-    print(f"Measured on {machine()}; medians of criterion; the ratios are generated / other.\n")
+    runs_note = " (previous run / last run)" if twice else ""
+    print(f"Measured on {machine()}; medians of criterion; the ratios are generated / other{runs_note}.\n")
     print("| group | case | generated | ratio to each other form |")
     print("| --- | --- | --- | --- |")
     for group, case, ours, others in table:
-        print(f"| {group} | {case} | {fmt(ours)} | {others} |")
+        print(f"| {group} | {case} | {ours} | {others} |")
 else:
     print(f"{'group':<24} {'case':<34} {'generated':>10}  ratios (generated / other)")
     for group, case, ours, others in table:
-        print(f"{group:<24} {case:<34} {fmt(ours):>10}  {others}")
+        print(f"{group:<24} {case:<34} {ours:>10}  {others}")
