@@ -87,9 +87,9 @@ macro_rules! group {
         g.bench_function(BenchmarkId::new("lanes_sin_cos_floor", case), |b| {
             b.iter(|| {
                 for (o, x) in out_lanes.iter_mut().zip(black_box(&a_lanes)) {
-                    let (s1, c1) = x[0].simd_sin_cos();
-                    let (s2, c2) = x[1].simd_sin_cos();
-                    let (s3, c3) = x[2].simd_sin_cos();
+                    let (s1, c1) = kinematics::sin_cos::lanes(x[0]);
+                    let (s2, c2) = kinematics::sin_cos::lanes(x[1]);
+                    let (s3, c3) = kinematics::sin_cos::lanes(x[2]);
                     *o = Matrix3::new(s1, c1, s2, c2, s3, c3, s1, s2, s3);
                 }
             })

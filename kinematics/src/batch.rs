@@ -74,10 +74,30 @@ pub trait Lanes: RealField + Copy {
     /// rational approximation (after Agner Fog's vector class library) rather
     /// than one libm call per lane; `tests/tests/batch.rs` bounds its error.
     fn lanes_atan2(y: Self::Simd, x: Self::Simd) -> Self::Simd;
+    /// The lane value of `xs[0..LANES]`.
+    #[inline]
+    fn load(xs: &[Self]) -> Self::Simd {
+        Self::gather(|i| xs[i])
+    }
+    /// Writes the lanes of `v` to `out[0..LANES]`.
+    #[inline]
+    fn store(v: Self::Simd, out: &mut [Self]) {
+        Self::spread(v, |i, x| out[i] = x);
+    }
+    /// From lane-major to element-major: with `rows[k]` holding entry `k` of
+    /// `LANES` elements, calls `f(i, first, entries)` with the consecutive
+    /// entries `first, first + 1, …` of element `i`, until every entry of
+    /// every element was given once.
+    #[inline]
+    fn transpose(rows: &[Self::Simd], mut f: impl FnMut(usize, usize, &[Self])) {
+        for (k, row) in rows.iter().enumerate() {
+            Self::spread(*row, |i, x| f(i, k, &[x]));
+        }
+    }
 }
 
 macro_rules! lanes {
-    ($t:ty, $simd:ident, $n:literal) => {
+    ($t:ty, $simd:ident, $wide:ty, $n:literal) => {
         impl Lanes for $t {
             type Simd = $simd;
             const LANES: usize = $n;
@@ -95,6 +115,33 @@ macro_rules! lanes {
             #[inline]
             fn lanes_atan2(y: $simd, x: $simd) -> $simd {
                 $simd(y.0.atan2(x.0))
+            }
+            #[inline]
+            fn load(xs: &[$t]) -> $simd {
+                let mut lanes = [0.0; $n];
+                lanes.copy_from_slice(&xs[..$n]);
+                <$simd>::from(lanes)
+            }
+            #[inline]
+            fn store(v: $simd, out: &mut [$t]) {
+                let lanes: [$t; $n] = v.into();
+                out[..$n].copy_from_slice(&lanes);
+            }
+            /// Square blocks of `LANES` rows through `wide`'s in-register
+            /// transpose, which is shuffles with AVX (and lane by lane
+            /// without, where the default form is as fast).
+            #[cfg(target_feature = "avx")]
+            #[inline]
+            fn transpose(rows: &[$simd], mut f: impl FnMut(usize, usize, &[$t])) {
+                for (b, block) in rows.chunks($n).enumerate() {
+                    let mut square = [<$wide>::splat(0.0); $n];
+                    for (s, r) in square.iter_mut().zip(block) {
+                        *s = r.0;
+                    }
+                    for (i, column) in <$wide>::transpose(square).iter().enumerate() {
+                        f(i, b * $n, &column.to_array()[..block.len()]);
+                    }
+                }
             }
         }
     };
@@ -139,8 +186,8 @@ impl<T: Lanes> Gather for Rotation3<T> {
     }
 }
 
-lanes!(f32, WideF32x8, 8);
-lanes!(f64, WideF64x4, 4);
+lanes!(f32, WideF32x8, wide::f32x8, 8);
+lanes!(f64, WideF64x4, wide::f64x4, 4);
 
 /// An output whose lane form can be written out element by element.
 pub(crate) trait Scatter<T: Lanes>: Sized {
@@ -155,9 +202,9 @@ impl<T: Lanes, const R: usize, const C: usize> Scatter<T> for SMatrix<T, R, C> {
     type Simd = SMatrix<T::Simd, R, C>;
     #[inline]
     fn scatter(m: &SMatrix<T::Simd, R, C>, out: &mut [Self]) {
-        for (k, x) in m.iter().enumerate() {
-            T::spread(*x, |i, y| out[i][k] = y);
-        }
+        T::transpose(m.as_slice(), |i, first, entries| {
+            out[i].as_mut_slice()[first..first + entries.len()].copy_from_slice(entries);
+        });
     }
 }
 
@@ -165,9 +212,10 @@ impl<T: Lanes> Scatter<T> for Rotation3<T> {
     type Simd = Rotation3<T::Simd>;
     #[inline]
     fn scatter(r: &Rotation3<T::Simd>, out: &mut [Self]) {
-        for (k, x) in r.matrix().iter().enumerate() {
-            T::spread(*x, |i, y| out[i].matrix_mut_unchecked()[k] = y);
-        }
+        T::transpose(r.matrix().as_slice(), |i, first, entries| {
+            let m = out[i].matrix_mut_unchecked().as_mut_slice();
+            m[first..first + entries.len()].copy_from_slice(entries);
+        });
     }
 }
 
@@ -175,9 +223,10 @@ impl<T: Lanes> Scatter<T> for UnitQuaternion<T> {
     type Simd = UnitQuaternion<T::Simd>;
     #[inline]
     fn scatter(q: &UnitQuaternion<T::Simd>, out: &mut [Self]) {
-        for (k, x) in q.coords.iter().enumerate() {
-            T::spread(*x, |i, y| out[i].as_mut_unchecked().coords[k] = y);
-        }
+        T::transpose(q.coords.as_slice(), |i, first, entries| {
+            let c = out[i].as_mut_unchecked().coords.as_mut_slice();
+            c[first..first + entries.len()].copy_from_slice(entries);
+        });
     }
 }
 
@@ -186,9 +235,9 @@ impl<T: Lanes> Scatter<T> for [Matrix3<T>; 3] {
     #[inline]
     fn scatter(m: &[Matrix3<T::Simd>; 3], out: &mut [Self]) {
         for (j, m) in m.iter().enumerate() {
-            for (k, x) in m.iter().enumerate() {
-                T::spread(*x, |i, y| out[i][j][k] = y);
-            }
+            T::transpose(m.as_slice(), |i, first, entries| {
+                out[i][j].as_mut_slice()[first..first + entries.len()].copy_from_slice(entries);
+            });
         }
     }
 }
@@ -281,7 +330,7 @@ fn lanes_of<T: Lanes, const K: usize>(
     inputs: &[[&[T]; 3]; K],
     start: usize,
 ) -> [Vector3<T::Simd>; K] {
-    core::array::from_fn(|k| Vector3::from_fn(|c, _| T::gather(|l| inputs[k][c][start + l])))
+    core::array::from_fn(|k| Vector3::from_fn(|c, _| T::load(&inputs[k][c][start..])))
 }
 
 /// [`run`] over columns: inputs three slices a vector, outputs one slice an
@@ -306,7 +355,7 @@ pub(crate) fn run_columns<T, O, const K: usize, const M: usize>(
     for start in (0..full).step_by(n) {
         let v = simd(&lanes_of(&inputs, start));
         for (k, column) in out.iter_mut().enumerate() {
-            T::spread(O::lane_entry(&v, k), |i, y| column[start + i] = y);
+            T::store(O::lane_entry(&v, k), &mut column[start..]);
         }
     }
     for i in full..len {
@@ -356,7 +405,7 @@ where
         let (v, factors) = simd(&lanes_of(&inputs, start));
         check_factors::<T>(factors, sequence)?;
         for (k, column) in out.iter_mut().enumerate() {
-            T::spread(v[k], |i, y| column[start + i] = y);
+            T::store(v[k], &mut column[start..]);
         }
     }
     for i in full..len {

@@ -11,44 +11,55 @@
 //! its own `simd_sin_cos`. The code is safe Rust on `wide`'s vector types;
 //! the type dispatch is a `TypeId` comparison that the compiler folds.
 //!
-//! # The algorithm (both precisions, computed in `f64`)
+//! # The algorithm (`f64`; `f32` below)
 //!
 //! 1. **Quadrant.** `t = x·(2/π) + 1.5·2⁵²` rounds `x·2/π` to the nearest
 //!    integer `k` in the sum's last place (for |k| < 2⁵¹), so `k = t − 1.5·2⁵²`
 //!    is exact and the low two bits of `t`'s representation are `k mod 4`,
 //!    two's complement included: no float-to-integer conversion.
 //! 2. **Reduction (Cody and Waite).** `r = x − k·π/2` with π/2 split as
-//!    `P1 + P2 + P3`: `P1` and `P2` are π/2 and its remainder rounded to 33
-//!    significant bits, so `k·P1` and `k·P2` are exact for |k| < 2²⁰, and
-//!    `x − k·P1` is exact by Sterbenz's lemma. `(x − k·P1) − k·P2` is
-//!    computed as a double-word `r_hi + r_lo` (Knuth's TwoSum), and `r_lo`
-//!    takes the last `−k·P3`. `P1 + P2 + P3` is π/2 to 2⁻¹²² (a test checks it
-//!    against π's hexadecimal digits), so for |x| ≤ [`FAST_LIMIT`] the reduced
-//!    argument's absolute error is below 2⁻⁹⁷, far below any `r` a double
-//!    can reach (the closest doubles come to a multiple of π/2 in this range
-//!    is around 2⁻⁶⁰).
+//!    [`HALF_PI_PARTS`] `P1 + P2 + P3`: `P1` and `P2` are π/2 and its
+//!    remainder rounded to 33 significant bits, so `k·P1` and `k·P2` are exact
+//!    for |k| < 2²⁰, and `x − k·P1` is exact by Sterbenz's lemma.
+//!    `(x − k·P1) − k·P2` is computed as a double word `r_hi + r_lo` (Knuth's
+//!    TwoSum), and `r_lo` takes the last `−k·P3`. `P1 + P2 + P3` is π/2 to
+//!    2⁻¹²² (a test checks it against π's hexadecimal digits), so for
+//!    |x| ≤ [`FAST_LIMIT`] the reduced argument's absolute error is below
+//!    2⁻¹⁰⁰; the doubles nearest the multiples of π/2, where `r` is smallest,
+//!    are among the tested points.
 //! 3. **Polynomials on |r| ≤ π/4.** `sin r = r + r³·S(r²)` and
 //!    `cos r = 1 − r²/2 + r⁴·C(r²)`, with `S` and `C` the degree-5 minimax
-//!    polynomials of Sun's fdlibm (`k_sin.c`, `k_cos.c`; relative error
-//!    below 2⁻⁵⁸ on the interval), evaluated so that the final addition to
-//!    `r` (or to `1 − r²/2`) is the only large rounding, with `r_lo` entering
-//!    as the first-order correction `r_lo·cos r` (`−r_lo·sin r`).
+//!    polynomials of Sun's fdlibm ([`SIN_COEFFICIENTS`], [`COS_COEFFICIENTS`]
+//!    from `k_sin.c` and `k_cos.c`; error below 2⁻⁵⁸ on the interval),
+//!    evaluated by Estrin's scheme, with the corrections summed first so that
+//!    the final addition to `r` (or to `1 − r²/2`) is the only large
+//!    rounding, and `r_lo` entering at first order, `r_lo·cos r` and
+//!    `−r_lo·sin r`.
 //! 4. **Quadrant fix-up.** `k mod 4` swaps sine and cosine (bit 0) and sets
 //!    the signs (bits 1 of `k` and of `k + 1`), as bit operations.
 //!
 //! Lanes with |x| > [`FAST_LIMIT`], infinite or NaN, are recomputed by the
 //! platform's scalar `sin_cos` (libm), so huge arguments get libm's full
 //! Payne–Hanek reduction and non-finite ones NaN; subnormal inputs need no
-//! special case (`sin x = x`, `cos x = 1`). `f32` inputs are widened to `f64`
-//! (exactly), reduced and evaluated there with shorter polynomials (Taylor to
-//! r⁹ and r¹⁰, error below 2⁻²⁸), and rounded once to `f32`.
+//! special case (`sin x = x`, `cos x = 1`).
+//!
+//! **`f32`** takes the same four steps in `f32` arithmetic for
+//! |x| ≤ [`FAST_LIMIT_F32`]: π/2 split as [`HALF_PI_PARTS_F32`] (16, 16 and
+//! 24 significant bits, exact products for |k| < 2⁸, π/2 to 2⁻⁵⁹), and the
+//! Taylor polynomials to r⁹ and r¹⁰, whose truncation is below 2⁻²⁸ of the
+//! value. Lanes beyond it are widened to `f64` (exactly), reduced as above,
+//! evaluated with the same Taylor polynomials and rounded once to `f32`.
+//! Each lane's result depends on that lane alone, so the scalar kernels and
+//! the lanes agree to the bit.
 //!
 //! # Accuracy
 //!
-//! `tests/tests/sin_cos.rs` asserts at most 1 ULP from the correctly rounded
-//! value (computed with `astro-float` at 128 bits) over dense and random
-//! points to |x| ≤ 10⁵, near multiples of π/2 and across subnormal, huge and
-//! non-finite inputs; TESTING.md records the measured maxima.
+//! `tests/tests/sin_cos.rs` asserts every result within 1 ULP of the exact
+//! value (so it is the correctly rounded value or a neighbour; the exact
+//! value from `astro-float` at 192 bits) over dense and random points to
+//! |x| ≤ 10⁵, the representable neighbours of the multiples of π/2, and
+//! subnormal, huge and non-finite inputs; TESTING.md records the measured
+//! maxima (0.83 ULP for `f64`, 0.80 for `f32`).
 
 use core::any::Any;
 
@@ -178,8 +189,7 @@ fn outside_fast_path(x: f64x4) -> bool {
     inside.to_bitmask() != 0b1111
 }
 
-/// The sine and cosine of four `f64`s, each within 1 ULP of the correctly
-/// rounded value.
+/// The sine and cosine of four `f64`s, each within 1 ULP of the exact value.
 #[inline]
 #[must_use]
 pub fn sin_cos_f64x4(x: f64x4) -> (f64x4, f64x4) {
@@ -242,10 +252,9 @@ const P1_F32: f32 = HALF_PI_PARTS_F32[0];
 const P2_F32: f32 = HALF_PI_PARTS_F32[1];
 const P3_F32: f32 = HALF_PI_PARTS_F32[2];
 
-/// The sine and cosine of eight `f32`s, each within 1 ULP of the correctly
-/// rounded value: in `f32` for |x| ≤ [`FAST_LIMIT_F32`] (the reduction and
-/// polynomials of the `f64` path at `f32` width, the Taylor polynomials
-/// [`S32`]/[`C32`] in `f32`), widened to `f64` when any lane is beyond it.
+/// The sine and cosine of eight `f32`s, each within 1 ULP of the exact
+/// value: in `f32` arithmetic for |x| ≤ [`FAST_LIMIT_F32`], and through the
+/// widened `f64` path for the lanes beyond it (see the module docs).
 #[inline]
 #[must_use]
 pub fn sin_cos_f32x8(x: f32x8) -> (f32x8, f32x8) {
