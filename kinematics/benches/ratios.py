@@ -7,9 +7,10 @@ implementations of the same quantity in the same group, its sin_cos floor
 and, for batches, the lanes form and the memory floor; below 1 is faster.
 Reads criterion's estimates (median) from target/criterion (or the
 directory given). With `--markdown` it prints the table the README shows,
-headed by the machine and the date. Criterion keeps the previous run of each
-benchmark as `base`: with `--twice` every ratio is printed as
-"previous run / last run", so two consecutive runs make one table.
+headed by the machine and the date. With `--twice` it reads the two runs
+saved as criterion baselines `run1` and `run2` (`cargo bench … --
+--save-baseline run1`, then `run2`) and prints every time and ratio as
+"run 1 / run 2", so two runs make one table.
 """
 import datetime
 import json
@@ -23,7 +24,7 @@ args = [a for a in sys.argv[1:] if not a.startswith("--")]
 markdown = "--markdown" in sys.argv
 twice = "--twice" in sys.argv
 root = pathlib.Path(args[0] if args else "target/criterion")
-runs = ["base", "new"] if twice else ["new"]
+runs = ["run1", "run2"] if twice else ["new"]
 
 
 def read(run):
@@ -83,7 +84,7 @@ for key, benches in sorted(rows.items()):
     table.append((group, case, ours, others))
 
 if markdown:
-    runs_note = " (previous run / last run)" if twice else ""
+    runs_note = " (run 1 / run 2)" if twice else ""
     print(f"Measured on {machine()}; medians of criterion; the ratios are generated / other{runs_note}.\n")
     print("| group | case | generated | ratio to each other form |")
     print("| --- | --- | --- | --- |")

@@ -205,6 +205,8 @@ pub fn sin_cos_f64x4(x: f64x4) -> (f64x4, f64x4) {
         z.mul_add(p, f64x4::splat(S[0])),
         (half * z).mul_neg_add(lo, lo),
     );
+    // sin(±0) = ±0: the correction is +0 there, and −0 + +0 = +0.
+    let s = x.simd_eq(f64x4::splat(0.0)).bitselect(x, s);
     let q = estrin(z, &C);
     let hz = half * z;
     let one = f64x4::splat(1.0);
@@ -278,6 +280,8 @@ pub fn sin_cos_f32x8(x: f32x8) -> (f32x8, f32x8) {
         f32x8::splat(S32[0] as f32),
         z.mul_sub(v.mul_neg_add(p, half * lo), lo),
     );
+    // sin(±0) = ±0, as in the f64 path.
+    let s = x.simd_eq(f32x8::splat(0.0)).bitselect(x, s);
     let q = estrin_f32(z, &C32);
     let hz = half * z;
     let w1 = one - hz;

@@ -141,6 +141,22 @@ fn f64_within_one_ulp_of_the_exact_value() {
 }
 
 #[test]
+fn signed_zeros_keep_their_sign() {
+    let (s, c) = sin_cos_f64x4(f64x4::new([-0.0, 0.0, -0.0, 0.0]));
+    let bits = |v: [f64; 4]| v.map(f64::to_bits);
+    assert_eq!(bits(s.to_array()), bits([-0.0, 0.0, -0.0, 0.0]));
+    assert_eq!(c.to_array(), [1.0; 4]);
+    let (s, c) = sin_cos_f32x8(f32x8::new([-0.0, 0.0, -0.0, 0.0, -0.0, 0.0, -0.0, 0.0]));
+    assert!(
+        s.to_array()
+            .iter()
+            .enumerate()
+            .all(|(i, v)| v.is_sign_negative() == (i % 2 == 0) && *v == 0.0)
+    );
+    assert_eq!(c.to_array(), [1.0; 8]);
+}
+
+#[test]
 fn f64_non_finite_inputs_give_nan() {
     for x in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
         let (s, c) = sin_cos_f64x4(f64x4::new([x, 1.0, x, -2.0]));
