@@ -164,7 +164,9 @@ fn sin_cos(c: &mut Criterion) {
             let v: Vec<kinematics::batch::$simd> = xs
                 .chunks_exact($n)
                 .map(|c| {
-                    kinematics::batch::$simd(wide::$wide::new(core::array::from_fn(|i| c[i] as $t)))
+                    kinematics::batch::$simd(wide::$wide::from(core::array::from_fn(|i| {
+                        c[i] as $t
+                    })))
                 })
                 .collect();
             g.bench_function(BenchmarkId::new("wide", $label), |b| {

@@ -179,7 +179,7 @@ fn fix_slow_lanes(x: f64x4, sin: &mut f64x4, cos: &mut f64x4) {
             (s[i], c[i]) = <f64 as nalgebra::ComplexField>::sin_cos(xs[i]);
         }
     }
-    (*sin, *cos) = (f64x4::new(s), f64x4::new(c));
+    (*sin, *cos) = (f64x4::from(s), f64x4::from(c));
 }
 
 #[inline(always)]
@@ -309,13 +309,13 @@ pub fn sin_cos_f32x8(x: f32x8) -> (f32x8, f32x8) {
 #[inline(never)]
 fn sin_cos_f32x8_widened(x: f32x8) -> (f32x8, f32x8) {
     let a = x.to_array();
-    let lo = f64x4::new([a[0].into(), a[1].into(), a[2].into(), a[3].into()]);
-    let hi = f64x4::new([a[4].into(), a[5].into(), a[6].into(), a[7].into()]);
+    let lo = f64x4::from([a[0].into(), a[1].into(), a[2].into(), a[3].into()]);
+    let hi = f64x4::from([a[4].into(), a[5].into(), a[6].into(), a[7].into()]);
     let (s0, c0) = sin_cos_f64x4_for_f32(lo);
     let (s1, c1) = sin_cos_f64x4_for_f32(hi);
     let narrow = |a: f64x4, b: f64x4| {
         let (a, b) = (a.to_array(), b.to_array());
-        f32x8::new(core::array::from_fn(|i| {
+        f32x8::from(core::array::from_fn(|i| {
             if i < 4 { a[i] as f32 } else { b[i - 4] as f32 }
         }))
     };
@@ -334,7 +334,7 @@ pub fn packed<T: SimdRealField + Copy, const N: usize>(x: [T; N]) -> [(T, T); N]
     if N <= 4
         && let Some(x) = any.downcast_ref::<[f64; N]>()
     {
-        let (s, c) = sin_cos_f64x4(f64x4::new(core::array::from_fn(|i| {
+        let (s, c) = sin_cos_f64x4(f64x4::from(core::array::from_fn(|i| {
             x.get(i).copied().unwrap_or(0.0)
         })));
         let (s, c) = (s.to_array(), c.to_array());
@@ -346,7 +346,7 @@ pub fn packed<T: SimdRealField + Copy, const N: usize>(x: [T; N]) -> [(T, T); N]
     if N <= 8
         && let Some(x) = any.downcast_ref::<[f32; N]>()
     {
-        let (s, c) = sin_cos_f32x8(f32x8::new(core::array::from_fn(|i| {
+        let (s, c) = sin_cos_f32x8(f32x8::from(core::array::from_fn(|i| {
             x.get(i).copied().unwrap_or(0.0)
         })));
         let (s, c) = (s.to_array(), c.to_array());

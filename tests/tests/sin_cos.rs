@@ -68,7 +68,7 @@ fn worst_f64(xs: &[f64], cc: &mut Consts) -> (f64, f64) {
     let mut worst = (0.0f64, f64::NAN);
     for chunk in xs.chunks(4) {
         let lanes = core::array::from_fn(|i| chunk.get(i).copied().unwrap_or(0.0));
-        let (s, c) = sin_cos_f64x4(f64x4::new(lanes));
+        let (s, c) = sin_cos_f64x4(f64x4::from(lanes));
         let (s, c) = (s.to_array(), c.to_array());
         for (i, &x) in chunk.iter().enumerate() {
             let big = BigFloat::from_f64(x, PRECISION);
@@ -142,11 +142,11 @@ fn f64_within_one_ulp_of_the_exact_value() {
 
 #[test]
 fn signed_zeros_keep_their_sign() {
-    let (s, c) = sin_cos_f64x4(f64x4::new([-0.0, 0.0, -0.0, 0.0]));
+    let (s, c) = sin_cos_f64x4(f64x4::from([-0.0, 0.0, -0.0, 0.0]));
     let bits = |v: [f64; 4]| v.map(f64::to_bits);
     assert_eq!(bits(s.to_array()), bits([-0.0, 0.0, -0.0, 0.0]));
     assert_eq!(c.to_array(), [1.0; 4]);
-    let (s, c) = sin_cos_f32x8(f32x8::new([-0.0, 0.0, -0.0, 0.0, -0.0, 0.0, -0.0, 0.0]));
+    let (s, c) = sin_cos_f32x8(f32x8::from([-0.0, 0.0, -0.0, 0.0, -0.0, 0.0, -0.0, 0.0]));
     assert!(
         s.to_array()
             .iter()
@@ -159,7 +159,7 @@ fn signed_zeros_keep_their_sign() {
 #[test]
 fn f64_non_finite_inputs_give_nan() {
     for x in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
-        let (s, c) = sin_cos_f64x4(f64x4::new([x, 1.0, x, -2.0]));
+        let (s, c) = sin_cos_f64x4(f64x4::from([x, 1.0, x, -2.0]));
         let (s, c) = (s.to_array(), c.to_array());
         assert!(
             s[0].is_nan() && c[0].is_nan() && s[2].is_nan() && c[2].is_nan(),
@@ -174,7 +174,7 @@ fn worst_f32(xs: &[f32]) -> (f64, f32) {
     let mut worst = (0.0f64, f32::NAN);
     for chunk in xs.chunks(8) {
         let lanes = core::array::from_fn(|i| chunk.get(i).copied().unwrap_or(0.0));
-        let (s, c) = sin_cos_f32x8(f32x8::new(lanes));
+        let (s, c) = sin_cos_f32x8(f32x8::from(lanes));
         let (s, c) = (s.to_array(), c.to_array());
         for (i, &x) in chunk.iter().enumerate() {
             let (es, ec) = f64::from(x).sin_cos();
@@ -244,10 +244,10 @@ fn every_entry_point_gives_the_same_bits() {
     let mut rng = Xorshift(7);
     for _ in 0..2000 {
         let x: [f64; 4] = core::array::from_fn(|_| (rng.unit() * 2.0 - 1.0) * 20.0);
-        let (s, c) = sin_cos_f64x4(f64x4::new(x));
+        let (s, c) = sin_cos_f64x4(f64x4::from(x));
         let (s, c) = (s.to_array(), c.to_array());
         let three = packed([x[0], x[1], x[2]]);
-        let (ls, lc) = lanes(WideF64x4(f64x4::new(x)));
+        let (ls, lc) = lanes(WideF64x4(f64x4::from(x)));
         for i in 0..3 {
             assert_eq!(three[i], (s[i], c[i]));
             assert_eq!(lanes(x[i]), (s[i], c[i]));
@@ -255,9 +255,9 @@ fn every_entry_point_gives_the_same_bits() {
         assert_eq!((ls.0.to_array(), lc.0.to_array()), (s, c));
         let y: [f32; 8] =
             core::array::from_fn(|i| x[i % 4] as f32 * if i < 4 { 1.0 } else { -1.5 });
-        let (s, c) = sin_cos_f32x8(f32x8::new(y));
+        let (s, c) = sin_cos_f32x8(f32x8::from(y));
         let (s, c) = (s.to_array(), c.to_array());
-        let (ls, lc) = lanes(WideF32x8(f32x8::new(y)));
+        let (ls, lc) = lanes(WideF32x8(f32x8::from(y)));
         assert_eq!((ls.0.to_array(), lc.0.to_array()), (s, c));
         assert_eq!(packed([y[5], y[6]]), [(s[5], c[5]), (s[6], c[6])]);
         assert_eq!(lanes(y[7]), (s[7], c[7]));
