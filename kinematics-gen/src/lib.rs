@@ -107,12 +107,26 @@ mod tests {
             .map(|item| match item {
                 syn::Item::Struct(s) => format!("struct {}", s.ident),
                 syn::Item::Impl(i) => format!("impl {}", i.trait_.is_some()),
+                syn::Item::Macro(m) => match &m.ident {
+                    Some(name) => format!("macro_rules {name}"),
+                    None => format!("call {}", m.mac.path.get_ident().unwrap()),
+                },
                 _ => "other".into(),
             })
             .collect();
+        // The hint macro is the first item, so that the item form written as
+        // an expression fails on its name (tests/tests/ui/item-as-expression).
+        let hint = "seq_with_a_name_declares_a_type_drop_the_name_to_get_a_value";
         assert_eq!(
             names,
-            ["struct Plane", "impl false", "impl true", "impl true"]
+            [
+                format!("macro_rules {hint}"),
+                format!("call {hint}"),
+                "struct Plane".into(),
+                "impl false".into(),
+                "impl true".into(),
+                "impl true".into()
+            ]
         );
     }
 

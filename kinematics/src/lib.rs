@@ -55,10 +55,12 @@ pub use rotation_sequence::RotationSequence;
 /// (alias `intrinsic`) or `space` (alias `extrinsic`), before or after the
 /// axes, the comma between them optional; letters in any case. A malformed
 /// spec is a compile error on the offending token that says what is valid.
-/// The item form must stand where an item can: `let s = seq!(A = …)` is
-/// refused by rustc's parser ("expected expression") before `seq!` could
-/// say more, since a macro cannot see where it is expanded; drop the name
-/// there.
+/// The item form must stand where an item can. A macro cannot see where it
+/// is expanded, so the item form opens with a do-nothing macro whose name is
+/// the advice: `let s = seq!(A = 3-2-1, body)` fails with "expected one of
+/// `(`, `[`, or `{`, found
+/// `seq_with_a_name_declares_a_type_drop_the_name_to_get_a_value`", pointing
+/// at `A`. Drop the name there.
 ///
 /// ```
 /// use kinematics::nalgebra::Vector3;

@@ -21,7 +21,7 @@ use crate::quantity::{Matrix, Quantity, Shape};
 use kinematics_spec::Frame;
 use kinematics_spec::SingularFactor;
 use kinematics_spec::Spec;
-use proc_macro2::{Literal, TokenStream};
+use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 
 /// The expression form: the pre-generated type of `kinematics::sequences`.
@@ -61,10 +61,20 @@ pub(crate) fn item(head: &ItemHead, k: &Kinematics) -> TokenStream {
     let forwards = Quantity::ALL.into_iter().map(forward);
     let templated = templates::methods(k);
     let templated_forwards = templates::forwards();
+    // A macro cannot know whether it stands where an item or an expression
+    // goes. As items, the first two expand to nothing; as an expression
+    // (`let s = seq!(A = 3-2-1, body)`) rustc stops at the hint's name,
+    // spanned on the user's type name, instead of at `struct`.
+    let hint = Ident::new(
+        "seq_with_a_name_declares_a_type_drop_the_name_to_get_a_value",
+        name.span(),
+    );
     // SINGULARITY and FORMULAS keep their literal behind a const item in a
     // block: rustdoc shows a macro-generated string literal with every
     // non-ASCII character escaped (`\u{3b8}`), and a block with no value.
     quote! {
+        macro_rules! #hint { () => {} }
+        #hint! {}
         #(#attrs)*
         #[doc = #struct_doc]
         #[derive(
