@@ -6,8 +6,8 @@ use crate::derivation::Kinematics;
 use crate::emit::{c, figure, json, latex, markdown, python, rust, text};
 use crate::quantity::Quantity;
 use clap::{Parser, ValueEnum};
-use kinematics_spec::ParseSpecError;
 use kinematics_spec::Spec;
+use kinematics_spec::{Frame, ParseSpecError};
 use std::io::Write;
 use std::time::Instant;
 
@@ -335,8 +335,9 @@ fn execute(args: &Args, out: &mut dyn Write) -> Result<(), Failure> {
             Ok(s) => vec![s],
             Err(e) => {
                 return Err(Failure::Usage(format!(
-                    "{}\nvalid: axes such as 3-2-1, x-y-z or ZYX, and body, intrinsic, space or extrinsic\n",
-                    report(&words, &e)
+                    "{}\nvalid: axes such as 3-2-1, x-y-z or ZYX, and {}\n",
+                    report(&words, &e),
+                    frame_words()
                 )));
             }
         }
@@ -384,4 +385,15 @@ fn execute(args: &Args, out: &mut dyn Write) -> Result<(), Failure> {
         Format::Json => json::document(&ks, &qs) + "\n",
     };
     write!(out, "{text}").map_err(io)
+}
+
+/// Every frame word of the spec language, as a list: "body, intrinsic, space
+/// or extrinsic".
+fn frame_words() -> String {
+    let words: Vec<&str> = Frame::ALL.iter().flat_map(|f| f.words()).copied().collect();
+    match words.split_last() {
+        Some((last, [])) => (*last).to_string(),
+        Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+        None => String::new(),
+    }
 }

@@ -53,6 +53,12 @@ fn a_bad_spec_is_reported_with_a_caret_and_exit_code_2() {
     let err = String::from_utf8(run(&["3-2-1", "bdoy"]).stderr).unwrap();
     assert!(err.contains("did you mean `body`?"), "{err}");
     assert!(err.contains("  | 3-2-1 bdoy\n  |       ^^^^\n"), "{err}");
+    assert!(
+        err.ends_with(
+            "valid: axes such as 3-2-1, x-y-z or ZYX, and body, intrinsic, space or extrinsic\n"
+        ),
+        "{err}"
+    );
     let err = String::from_utf8(run(&["3-3-1", "body"]).stderr).unwrap();
     assert!(
         err.contains("consecutive rotations must use different axes"),

@@ -25,6 +25,18 @@ impl Frame {
         }
     }
 
+    /// Every word the spec language reads as this frame, its name first:
+    /// `["body", "intrinsic"]` or `["space", "extrinsic"]` (any case).
+    pub const fn words(self) -> &'static [&'static str] {
+        match self {
+            Frame::Body => &["body", "intrinsic"],
+            Frame::Space => &["space", "extrinsic"],
+        }
+    }
+
+    /// Both frames, body first.
+    pub const ALL: [Frame; 2] = [Frame::Body, Frame::Space];
+
     /// The other frame.
     pub const fn other(self) -> Frame {
         match self {
@@ -52,5 +64,8 @@ mod tests {
         assert_eq!(Frame::Space.to_string(), "space");
         assert_eq!(Frame::Body.other(), Frame::Space);
         assert_eq!(Frame::Space.other(), Frame::Body);
+        for frame in Frame::ALL {
+            assert_eq!(frame.words()[0], frame.name());
+        }
     }
 }

@@ -289,18 +289,17 @@ impl<'a> Cursor<'a> {
 }
 
 /// The frame words, in the order suggestions prefer them.
-const FRAME_WORDS: [(&str, Frame); 4] = [
-    ("body", Frame::Body),
-    ("intrinsic", Frame::Body),
-    ("space", Frame::Space),
-    ("extrinsic", Frame::Space),
-];
+/// Every frame word with its frame, from [`Frame::words`].
+fn frame_words() -> impl Iterator<Item = (&'static str, Frame)> {
+    Frame::ALL
+        .into_iter()
+        .flat_map(|frame| frame.words().iter().map(move |w| (*w, frame)))
+}
 
 fn frame_word(word: &str) -> Option<Frame> {
-    FRAME_WORDS
-        .iter()
+    frame_words()
         .find(|(name, _)| name.eq_ignore_ascii_case(word))
-        .map(|(_, frame)| *frame)
+        .map(|(_, frame)| frame)
 }
 
 /// Whether a first word is meant as the frame: a frame word, or a plausible
@@ -354,9 +353,8 @@ fn suggest_axes(chars: &[char], bad: usize, dashed: bool) -> Option<String> {
 /// The frame word closest to `word`, if it is a plausible misspelling.
 fn suggest_frame(word: &str) -> Option<&'static str> {
     let word = word.to_lowercase();
-    FRAME_WORDS
-        .iter()
-        .map(|(name, _)| (edit_distance(&word, name), *name))
+    frame_words()
+        .map(|(name, _)| (edit_distance(&word, name), name))
         .filter(|(d, name)| *d <= name.len() / 3 + 1)
         .min()
         .map(|(_, name)| name)

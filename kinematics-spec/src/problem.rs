@@ -4,6 +4,8 @@
 use alloc::string::String;
 use core::fmt;
 
+use crate::Frame;
+
 /// What is wrong with a spec. [`fmt::Display`] gives the message.
 #[derive(Clone, Debug, PartialEq, Eq)]
 #[non_exhaustive]
@@ -53,8 +55,27 @@ pub enum Problem {
     Trailing { found: String },
 }
 
-/// The frame words and what may stand in their place.
-const FRAMES: &str = "`body` (or `intrinsic`) or `space` (or `extrinsic`)";
+/// The frame words and what may stand in their place, from
+/// [`Frame::words`]: "`body` (or `intrinsic`) or `space` (or `extrinsic`)".
+struct Frames;
+
+impl fmt::Display for Frames {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (i, frame) in Frame::ALL.into_iter().enumerate() {
+            if i > 0 {
+                f.write_str(" or ")?;
+            }
+            for (j, word) in frame.words().iter().enumerate() {
+                match j {
+                    0 => write!(f, "`{word}`")?,
+                    _ => write!(f, " (or `{word}`)")?,
+                }
+            }
+        }
+        Ok(())
+    }
+}
+const FRAMES: Frames = Frames;
 
 impl fmt::Display for Problem {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
