@@ -12,7 +12,9 @@ use kinematics_spec::SingularFactor;
 use std::collections::BTreeMap;
 use std::ops::{Add, Mul, Neg, Sub};
 
-/// One symbol of the term language. The index `k` is 0-based (`Sin(0)` is S1).
+/// One symbol of the term language. The index `k` is 0-based (`Sin(0)` is S1)
+/// and at most 2: a function given a symbol with a larger index panics (there
+/// is no θ4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Var {
     /// sin θk+1, written `Sk+1`.
@@ -39,18 +41,24 @@ pub enum Var {
 
 const VARS: usize = 24;
 
+const EXPONENT_OVERFLOW: &str = "an exponent left the i8 range";
+const COEFFICIENT_OVERFLOW: &str = "a coefficient left the i64 range";
+
 impl Var {
     fn slot(self) -> usize {
-        match self {
-            Var::Sin(k) => k as usize,
-            Var::Cos(k) => 3 + k as usize,
-            Var::Rate(k) => 6 + k as usize,
-            Var::Accel(k) => 9 + k as usize,
-            Var::Omega(k) => 12 + k as usize,
-            Var::OmegaDot(k) => 15 + k as usize,
-            Var::OmegaBase(k) => 18 + k as usize,
-            Var::OmegaDotBase(k) => 21 + k as usize,
-        }
+        let kind = match self {
+            Var::Sin(_) => 0,
+            Var::Cos(_) => 1,
+            Var::Rate(_) => 2,
+            Var::Accel(_) => 3,
+            Var::Omega(_) => 4,
+            Var::OmegaDot(_) => 5,
+            Var::OmegaBase(_) => 6,
+            Var::OmegaDotBase(_) => 7,
+        };
+        let k = self.index();
+        assert!(k < 3, "{self:?}: a symbol's index is 0, 1 or 2");
+        3 * kind + k as usize
     }
 
     fn from_slot(slot: usize) -> Var {
@@ -126,9 +134,11 @@ impl Mono {
         self.0[v.slot()]
     }
 
-    /// This product with the exponent of `v` changed by `by`.
+    /// This product with the exponent of `v` changed by `by`; panics if the
+    /// exponent leaves the `i8` range.
     pub fn shift(mut self, v: Var, by: i8) -> Mono {
-        self.0[v.slot()] += by;
+        let e = &mut self.0[v.slot()];
+        *e = e.checked_add(by).expect(EXPONENT_OVERFLOW);
         self
     }
 
@@ -141,13 +151,10 @@ impl Mono {
             .map(|(s, e)| (Var::from_slot(s), *e))
     }
 
-    /// The product of two monomials.
+    /// The product of two monomials; panics if an exponent leaves the `i8`
+    /// range ([`Mono::checked_times`] returns `None` instead).
     pub fn times(&self, other: &Mono) -> Mono {
-        let mut m = *self;
-        for (a, b) in m.0.iter_mut().zip(other.0) {
-            *a += b;
-        }
-        m
+        self.checked_times(other).expect(EXPONENT_OVERFLOW)
     }
 
     /// The product, or `None` if an exponent leaves the `i8` range.
@@ -168,13 +175,10 @@ impl Mono {
         Some(m)
     }
 
-    /// The quotient of two monomials.
+    /// The quotient of two monomials; panics if an exponent leaves the `i8`
+    /// range ([`Mono::checked_over`] returns `None` instead).
     pub fn over(&self, other: &Mono) -> Mono {
-        let mut m = *self;
-        for (a, b) in m.0.iter_mut().zip(other.0) {
-            *a -= b;
-        }
-        m
+        self.checked_over(other).expect(EXPONENT_OVERFLOW)
     }
 
     /// Sum of the absolute exponents: the number of factors when written out.
@@ -185,6 +189,12 @@ impl Mono {
 
 /// A Laurent polynomial with integer coefficients over [`Var`]; zero terms are
 /// never stored, so structural equality is equality of expanded forms.
+///
+/// The operators (`+`, `-`, `*`, negation) and [`Poly::add_term`] panic, in
+/// every build, if a coefficient leaves the `i64` range or an exponent the
+/// `i8` range, rather than wrap into a wrong formula; [`Poly::checked_mul`]
+/// and [`Poly::checked_add`] return `None` instead. The engine's own
+/// formulas stay far inside both (coefficients below 100, exponents below 8).
 #[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Default)]
 pub struct Poly {
     terms: BTreeMap<Mono, i64>,
@@ -219,7 +229,7 @@ impl Poly {
             return;
         }
         let c = self.terms.entry(mono).or_insert(0);
-        *c += coef;
+        *c = c.checked_add(coef).expect(COEFFICIENT_OVERFLOW);
         if *c == 0 {
             self.terms.remove(&mono);
         }
@@ -331,7 +341,7 @@ impl Sub for &Poly {
     fn sub(self, rhs: &Poly) -> Poly {
         let mut p = self.clone();
         for (m, c) in rhs.terms() {
-            p.add_term(*m, -c);
+            p.add_term(*m, c.checked_neg().expect(COEFFICIENT_OVERFLOW));
         }
         p
     }
@@ -341,7 +351,11 @@ impl Neg for &Poly {
     type Output = Poly;
     fn neg(self) -> Poly {
         Poly {
-            terms: self.terms.iter().map(|(m, c)| (*m, -c)).collect(),
+            terms: self
+                .terms
+                .iter()
+                .map(|(m, c)| (*m, c.checked_neg().expect(COEFFICIENT_OVERFLOW)))
+                .collect(),
         }
     }
 }
@@ -352,7 +366,7 @@ impl Mul for &Poly {
         let mut p = Poly::zero();
         for (a, x) in self.terms() {
             for (b, y) in rhs.terms() {
-                p.add_term(a.times(b), x * y);
+                p.add_term(a.times(b), x.checked_mul(y).expect(COEFFICIENT_OVERFLOW));
             }
         }
         p
@@ -387,11 +401,28 @@ pub fn symbols(v: fn(u8) -> Var) -> PolyVector {
     std::array::from_fn(|k| Poly::var(v(k as u8)))
 }
 
-/// Prints the polynomial in the engine's textbook notation (see
-/// [`crate::emit::text`]).
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    #[should_panic(expected = "Sin(3): a symbol's index is 0, 1 or 2")]
+    fn a_fourth_angle_is_refused_not_read_as_another_symbol() {
+        let _ = Poly::var(Var::Sin(3));
+    }
+
+    #[test]
+    #[should_panic(expected = "a coefficient left the i64 range")]
+    fn coefficient_overflow_panics_in_every_build() {
+        let _ = &Poly::constant(i64::MAX) + &Poly::constant(1);
+    }
+
+    #[test]
+    #[should_panic(expected = "an exponent left the i8 range")]
+    fn exponent_overflow_panics_in_every_build() {
+        let m = Mono::ONE.shift(Var::Cos(1), 100);
+        let _ = m.times(&m);
+    }
 
     #[test]
     fn arithmetic_cancels_terms() {
