@@ -22,8 +22,10 @@
 //! polynomial types the formulas are written in ([`Poly`] and its parts,
 //! [`ParsePolyError`], [`equivalent`]), the [`Quantity`] model ([`Shape`],
 //! [`Component`], [`Matrix`]) and the cost of the generated code
-//! ([`OpCount`]), the printers in [`emit`] (public modules, their helpers
-//! private), and the command line in `cli`.
+//! ([`OpCount`]), the printers in [`emit`] (public modules whose public
+//! items are their entry points, plus [`emit::c::prefix`], the C names'
+//! prefix, and [`emit::figure::tip`], where the drawing puts a vector; their
+//! helpers private), and the command line in `cli`.
 //!
 //! Conventions, used throughout:
 //! - angles `(θ1, θ2, θ3)` are numbered in order of application;

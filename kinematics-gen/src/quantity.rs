@@ -215,6 +215,63 @@ impl Quantity {
         }
     }
 
+    /// The symbol the tables write a matrix quantity with: `[R]`, `[R]ᵀ`,
+    /// `W_body` or `W_base`; `None` for the others, whose entries carry
+    /// their own symbols (see [`Shape`]).
+    pub fn symbol(self) -> Option<&'static str> {
+        match self {
+            Quantity::BaseToBody => Some("[R]"),
+            Quantity::BodyToBase => Some("[R]ᵀ"),
+            Quantity::OmegaMapBody => Some("W_body"),
+            Quantity::OmegaMapBase => Some("W_base"),
+            Quantity::OmegaBody
+            | Quantity::OmegaBase
+            | Quantity::RatesFromOmegaBody
+            | Quantity::RatesFromOmegaBase
+            | Quantity::OmegaDotBody
+            | Quantity::OmegaDotBase
+            | Quantity::Quaternion
+            | Quantity::BodyToBaseDot
+            | Quantity::BodyToBasePartials
+            | Quantity::AccelsFromOmegaDotBody
+            | Quantity::AccelsFromOmegaDotBase => None,
+        }
+    }
+
+    /// What the quantity gives, in plain text with the tables' symbols
+    /// (ωk along body axes, Ωk along base axes): the label every printer
+    /// heads its section with, after the name and symbol.
+    pub fn meaning(self) -> &'static str {
+        match self {
+            Quantity::BaseToBody => "body components = [R] · base components",
+            Quantity::BodyToBase => "base components = [R]ᵀ · body components",
+            Quantity::OmegaMapBody => "ω along body axes = W_body θ̇",
+            Quantity::OmegaMapBase => "ω along base axes = W_base θ̇",
+            Quantity::OmegaBody => "ω along body axes (ωk)",
+            Quantity::OmegaBase => "ω along base axes (Ωk)",
+            Quantity::RatesFromOmegaBody => "θ̇ from ωk along body axes",
+            Quantity::RatesFromOmegaBase => "θ̇ from Ωk along base axes",
+            Quantity::OmegaDotBody => "ω̇ along body axes (ω̇k)",
+            Quantity::OmegaDotBase => "ω̇ along base axes (Ω̇k)",
+            Quantity::Quaternion => {
+                "Euler parameters of [R]ᵀ (here Sk = sin(θk/2), Ck = cos(θk/2))"
+            }
+            Quantity::BodyToBaseDot => "d[R]ᵀ/dt",
+            Quantity::BodyToBasePartials => "∂[R]ᵀ/∂θk",
+            Quantity::AccelsFromOmegaDotBody => "θ̈ from θ̇ and ω̇k along body axes",
+            Quantity::AccelsFromOmegaDotBase => "θ̈ from θ̇ and Ω̇k along base axes",
+        }
+    }
+
+    /// The section heading of the tables: name, symbol and meaning, e.g.
+    /// `"base_to_body [R], body components = [R] · base components"`.
+    pub fn heading(self) -> String {
+        match self.symbol() {
+            Some(symbol) => format!("{} {symbol}, {}", self.name(), self.meaning()),
+            None => format!("{}, {}", self.name(), self.meaning()),
+        }
+    }
+
     /// The input arrays the method reads, in parameter order.
     pub fn inputs(self) -> &'static [&'static str] {
         match self {

@@ -529,7 +529,7 @@ fn mathml_docs_are_well_formed_and_dot_every_rate() {
             let marks = |t: &str| t.matches(['\u{307}', '\u{308}']).count();
             assert_eq!(
                 block.matches("<mover>").count(),
-                marks(&text::section(q, &k)) - marks(text::heading(q)),
+                marks(&text::section(q, &k)) - marks(&text::heading(q)),
                 "{} {}",
                 k.sequence,
                 q.name()

@@ -20,13 +20,7 @@ pub fn section(k: &Kinematics, quantities: &[Quantity]) -> String {
     )
     .unwrap();
     for q in quantities {
-        writeln!(
-            s,
-            "**`{}`**: {}\n",
-            q.name(),
-            text::heading(*q).split_once(", ").map_or("", |(_, r)| r)
-        )
-        .unwrap();
+        writeln!(s, "**`{}`**: {}\n", q.name(), q.meaning()).unwrap();
         match latex::entries(*q, k) {
             Entries::Equations(rows) => {
                 s.push_str("| component | formula |\n| --- | --- |\n");

@@ -201,16 +201,7 @@ fn inline(content: &str) -> String {
 /// Prose for rustdoc with every dotted symbol (`θ̇`, `ω̇`, `θ̈`, a letter
 /// followed by U+0307 or U+0308, and its index digits) as inline math, so
 /// the dot stands over its letter in any font; code spans are left alone.
-///
-/// ```
-/// use kinematics_gen::emit::mathml;
-/// assert_eq!(
-///     mathml::prose("rates θ\u{307}2, `θ\u{307}`"),
-///     "rates <math><msub><mover><mi>θ</mi><mo>\u{2d9}</mo></mover>\
-///      <mn>2</mn></msub></math>, `θ\u{307}`"
-/// );
-/// ```
-pub fn prose(s: &str) -> String {
+pub(crate) fn prose(s: &str) -> String {
     let mut out = String::new();
     let mut code = false;
     let mut chars = s.chars().peekable();
@@ -240,26 +231,11 @@ pub fn prose(s: &str) -> String {
 }
 
 /// What a section is headed with in the rendered documentation: the method
-/// and what it gives, through [`prose`].
+/// and what it gives ([`Quantity::meaning`]), through [`prose`], with the
+/// brackets of `[R]` escaped so that rustdoc does not read a link.
 pub(crate) fn caption(q: Quantity) -> String {
-    let what = match q {
-        Quantity::BaseToBody => "body components = `[R]` · base components",
-        Quantity::BodyToBase => "base components = `[R]ᵀ` · body components",
-        Quantity::OmegaMapBody => "ω along body axes = W θ̇",
-        Quantity::OmegaMapBase => "ω along base axes = W θ̇",
-        Quantity::OmegaBody => "ω along body axes",
-        Quantity::OmegaBase => "ω along base axes",
-        Quantity::RatesFromOmegaBody => "θ̇ from ω along body axes",
-        Quantity::RatesFromOmegaBase => "θ̇ from ω along base axes",
-        Quantity::OmegaDotBody => "ω̇ along body axes",
-        Quantity::OmegaDotBase => "ω̇ along base axes",
-        Quantity::Quaternion => "Euler parameters of `[R]ᵀ` (here Sk = sin(θk/2), Ck = cos(θk/2))",
-        Quantity::BodyToBaseDot => "the rate of `[R]ᵀ`",
-        Quantity::BodyToBasePartials => "the Jacobians of `[R]ᵀ`",
-        Quantity::AccelsFromOmegaDotBody => "θ̈ from θ̇ and ω̇ along body axes",
-        Quantity::AccelsFromOmegaDotBase => "θ̈ from θ̇ and ω̇ along base axes",
-    };
-    prose(&format!("`{}`: {what}", q.name()))
+    let meaning = q.meaning().replace('[', "\\[").replace(']', "\\]");
+    prose(&format!("`{}`: {meaning}", q.name()))
 }
 
 /// The formula table of a sequence for rustdoc: the [`text::TABLE`]
@@ -279,6 +255,15 @@ mod tests {
 
     fn math(s: &str) -> String {
         poly(&s.parse().unwrap())
+    }
+
+    #[test]
+    fn prose_sets_dotted_symbols_as_math_outside_code() {
+        assert_eq!(
+            prose("rates θ\u{307}2, `θ\u{307}`"),
+            "rates <math><msub><mover><mi>θ</mi><mo>\u{2d9}</mo></mover>\
+             <mn>2</mn></msub></math>, `θ\u{307}`"
+        );
     }
 
     #[test]

@@ -152,31 +152,10 @@ pub const TABLE: [Quantity; 7] = [
     Quantity::OmegaDotBase,
 ];
 
-/// What a section is headed with: the method, and what it gives.
-pub fn heading(q: Quantity) -> &'static str {
-    match q {
-        Quantity::BaseToBody => "base_to_body [R], body components = [R] · base components",
-        Quantity::BodyToBase => "body_to_base [R]ᵀ, base components = [R]ᵀ · body components",
-        Quantity::OmegaMapBody => "omega_map_body W_body, ω along body axes = W_body θ̇",
-        Quantity::OmegaMapBase => "omega_map_base W_base, ω along base axes = W_base θ̇",
-        Quantity::OmegaBody => "omega_body, ω along body axes (ωk)",
-        Quantity::OmegaBase => "omega_base, ω along base axes (Ωk)",
-        Quantity::RatesFromOmegaBody => "rates_from_omega_body, θ̇ from ωk along body axes",
-        Quantity::RatesFromOmegaBase => "rates_from_omega_base, θ̇ from Ωk along base axes",
-        Quantity::OmegaDotBody => "omega_dot_body, ω̇ along body axes (ω̇k)",
-        Quantity::OmegaDotBase => "omega_dot_base, ω̇ along base axes (Ω̇k)",
-        Quantity::Quaternion => {
-            "quaternion, Euler parameters of [R]ᵀ (here Sk = sin(θk/2), Ck = cos(θk/2))"
-        }
-        Quantity::BodyToBaseDot => "body_to_base_dot, d[R]ᵀ/dt",
-        Quantity::BodyToBasePartials => "body_to_base_partials, ∂[R]ᵀ/∂θk",
-        Quantity::AccelsFromOmegaDotBody => {
-            "accels_from_omega_dot_body, θ̈ from θ̇ and ω̇k along body axes"
-        }
-        Quantity::AccelsFromOmegaDotBase => {
-            "accels_from_omega_dot_base, θ̈ from θ̇ and Ω̇k along base axes"
-        }
-    }
+/// What a section is headed with: the method, and what it gives
+/// ([`Quantity::heading`]).
+pub fn heading(q: Quantity) -> String {
+    q.heading()
 }
 
 /// One quantity: its heading, then its matrix, matrices or numbered
