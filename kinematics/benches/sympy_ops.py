@@ -57,12 +57,12 @@ def quantities(axes, frame):
     skew = -r.diff(t) * r.T
     omega_body = sp.Matrix([skew[2, 1], skew[0, 2], skew[1, 0]]).applyfunc(sp.simplify)
     omega_base = (r.T * omega_body).applyfunc(sp.simplify)
-    out = {"matrix": cost([plain(e) for e in r])}
+    out = {"base_to_body": cost([plain(e) for e in r])}
     for name, om in (("body", omega_body), ("base", omega_base)):
         out[f"omega_{name}"] = cost([plain(e) for e in om])
         wmap = sp.Matrix(3, 3, lambda i, j: sp.diff(plain(om[i]), d[j]))
         rates = (wmap.inv() * sp.Matrix(w)).applyfunc(sp.simplify)
-        out[f"rates_{name}"] = cost(list(rates))
+        out[f"rates_from_omega_{name}"] = cost(list(rates))
         out[f"omega_dot_{name}"] = cost([plain(e.diff(t)) for e in om])
     return out
 
@@ -77,9 +77,9 @@ def main():
             name = f"{frame} {axes[0]}-{axes[1]}-{axes[2]}"
             for k, v in q.items():
                 totals[k] = totals.get(k, 0) + v
-                print(f"{name:<12} {k:<16} {v}", flush=True)
+                print(f"{name:<12} {k:<22} {v}", flush=True)
     for k, v in totals.items():
-        print(f"{'total':<12} {k:<16} {v}")
+        print(f"{'total':<12} {k:<22} {v}")
 
 
 if __name__ == "__main__":

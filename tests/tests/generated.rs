@@ -81,11 +81,11 @@ fn body_321_operation_counts() {
 fn operation_counts_are_at_most_sympys() {
     let table = include_str!("../../kinematics/benches/sympy_ops.txt");
     let quantity = |name: &str| match name {
-        "matrix" => Quantity::BaseToBody,
+        "base_to_body" => Quantity::BaseToBody,
         "omega_body" => Quantity::OmegaBody,
         "omega_base" => Quantity::OmegaBase,
-        "rates_body" => Quantity::RatesFromOmegaBody,
-        "rates_base" => Quantity::RatesFromOmegaBase,
+        "rates_from_omega_body" => Quantity::RatesFromOmegaBody,
+        "rates_from_omega_base" => Quantity::RatesFromOmegaBase,
         "omega_dot_body" => Quantity::OmegaDotBody,
         "omega_dot_base" => Quantity::OmegaDotBase,
         other => panic!("unknown quantity {other} in sympy_ops.txt"),

@@ -154,15 +154,23 @@ fn generated_formulas_match_every_printed_table() {
                 vector(s.omega_base(&p.a, &p.d))
             });
         }
-        if let Some(v) = &table.rates_body {
-            pinned += pin(table, "rates_body", v, &k.rates_from_omega_body, &|p| {
-                vector(s.rates_from_omega_body(&p.a, &p.w).unwrap())
-            });
+        if let Some(v) = &table.rates_from_omega_body {
+            pinned += pin(
+                table,
+                "rates_from_omega_body",
+                v,
+                &k.rates_from_omega_body,
+                &|p| vector(s.rates_from_omega_body(&p.a, &p.w).unwrap()),
+            );
         }
-        if let Some(v) = &table.rates_base {
-            pinned += pin(table, "rates_base", v, &k.rates_from_omega_base, &|p| {
-                vector(s.rates_from_omega_base(&p.a, &p.w).unwrap())
-            });
+        if let Some(v) = &table.rates_from_omega_base {
+            pinned += pin(
+                table,
+                "rates_from_omega_base",
+                v,
+                &k.rates_from_omega_base,
+                &|p| vector(s.rates_from_omega_base(&p.a, &p.w).unwrap()),
+            );
         }
         if let Some(v) = &table.omega_dot_body {
             pinned += pin(table, "omega_dot_body", v, &k.omega_dot_body, &|p| {

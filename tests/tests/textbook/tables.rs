@@ -32,8 +32,8 @@ pub struct Table {
     pub body_to_base: Option<[[&'static str; 3]; 3]>,
     pub omega_body: Option<[&'static str; 3]>,
     pub omega_base: Option<[&'static str; 3]>,
-    pub rates_body: Option<[&'static str; 3]>,
-    pub rates_base: Option<[&'static str; 3]>,
+    pub rates_from_omega_body: Option<[&'static str; 3]>,
+    pub rates_from_omega_base: Option<[&'static str; 3]>,
     pub omega_dot_body: Option<[&'static str; 3]>,
     pub omega_dot_base: Option<[&'static str; 3]>,
 }
@@ -59,12 +59,12 @@ pub const TABLES: &[Table] = &[
         body_to_base: None,
         omega_body: Some(["d1C2C3 + d2S3", "-d1C2S3 + d2C3", "d1S2 + d3"]),
         omega_base: None,
-        rates_body: Some([
+        rates_from_omega_body: Some([
             "(w1C3 - w2S3)/C2",
             "w1S3 + w2C3",
             "w3 - S2*(w1C3 - w2S3)/C2",
         ]),
-        rates_base: None,
+        rates_from_omega_base: None,
         omega_dot_body: None,
         omega_dot_base: None,
     },
@@ -88,8 +88,8 @@ pub const TABLES: &[Table] = &[
         body_to_base: None,
         omega_body: Some(["d1C2S3 + d2C3", "d1C2C3 - d2S3", "d3 - d1S2"]),
         omega_base: None,
-        rates_body: None,
-        rates_base: None,
+        rates_from_omega_body: None,
+        rates_from_omega_base: None,
         omega_dot_body: Some([
             "dd1C2S3 - d1d2S2S3 + d1d3C2C3 + dd2C3 - d2d3S3",
             "dd1C2C3 - d1d2S2C3 - d1d3C2S3 - dd2S3 - d2d3C3",
@@ -117,8 +117,8 @@ pub const TABLES: &[Table] = &[
         body_to_base: None,
         omega_body: Some(["d3 - d1S2", "d2C3 + d1C2S3", "-d2S3 + d1C2C3"]),
         omega_base: None,
-        rates_body: None,
-        rates_base: None,
+        rates_from_omega_body: None,
+        rates_from_omega_base: None,
         omega_dot_body: Some([
             "dd3 - dd1S2 - d1d2C2",
             "dd2C3 - d2d3S3 + dd1C2S3 - d1d2S2S3 + d1d3C2C3",
@@ -143,12 +143,12 @@ pub const TABLES: &[Table] = &[
         body_to_base: None,
         omega_body: Some(["d3 + d1S2", "d2S3 + d1C2C3", "d2C3 - d1C2S3"]),
         omega_base: None,
-        rates_body: Some([
+        rates_from_omega_body: Some([
             "(w2C3 - w3S3)/C2",
             "w2S3 + w3C3",
             "w1 + S2*(w3S3 - w2C3)/C2",
         ]),
-        rates_base: None,
+        rates_from_omega_base: None,
         omega_dot_body: Some([
             "dd3 + dd1S2 + d1d2C2",
             "dd2S3 + d2d3C3 + dd1C2C3 - d1d2S2C3 - d1d3C2S3",
@@ -173,12 +173,12 @@ pub const TABLES: &[Table] = &[
         body_to_base: None,
         omega_body: Some(["d1S2S3 + d2C3", "d1S2C3 - d2S3", "d3 + d1C2"]),
         omega_base: None,
-        rates_body: Some([
+        rates_from_omega_body: Some([
             "(w1S3 + w2C3)/S2",
             "w1C3 - w2S3",
             "w3 - C2*(w1S3 + w2C3)/S2",
         ]),
-        rates_base: None,
+        rates_from_omega_base: None,
         omega_dot_body: Some([
             "dd1S2S3 + d1d2C2S3 + d1d3S2C3 + dd2C3 - d2d3S3",
             "dd1S2C3 + d1d2C2C3 - d1d3S2S3 - dd2S3 - d2d3C3",
@@ -212,8 +212,8 @@ pub const TABLES: &[Table] = &[
         ]),
         omega_body: None,
         omega_base: None,
-        rates_body: None,
-        rates_base: None,
+        rates_from_omega_body: None,
+        rates_from_omega_base: None,
         omega_dot_body: None,
         omega_dot_base: None,
     },
@@ -236,8 +236,8 @@ pub const TABLES: &[Table] = &[
         ]),
         omega_body: None,
         omega_base: None,
-        rates_body: None,
-        rates_base: None,
+        rates_from_omega_body: None,
+        rates_from_omega_base: None,
         omega_dot_body: None,
         omega_dot_base: None,
     },
@@ -261,8 +261,8 @@ pub const TABLES: &[Table] = &[
         ]),
         omega_body: None,
         omega_base: None,
-        rates_body: None,
-        rates_base: None,
+        rates_from_omega_body: None,
+        rates_from_omega_base: None,
         omega_dot_body: None,
         omega_dot_base: None,
     },
@@ -284,7 +284,7 @@ pub const TABLES: &[Table] = &[
     //   ⁰x1 = R_z(φ) x̂ = (cφ, sφ, 0) and ⁰x2 = R_z(φ) R_y(θ) x̂ = (cφcθ, sφcθ, -sθ). Those two
     //   are not printed, but they are formed the same way as 7.52 and 7.53. Term order
     //   follows line 414.
-    // The inverse Ω_zyz⁻¹ (7.56) is only named, never written out, so rates_base is None.
+    // The inverse Ω_zyz⁻¹ (7.56) is only named, never written out, so rates_from_omega_base is None.
     // The matrix R itself is printed only as the product R_z(φ) R_y(θ) R_z(ψ), not
     // multiplied out, so no matrix field here (see the 001 Z-Y-Z entry above).
     Table {
@@ -294,8 +294,8 @@ pub const TABLES: &[Table] = &[
         body_to_base: None,
         omega_body: None,
         omega_base: Some(["-S1d2 + C1S2d3", "C1d2 + S1S2d3", "d1 + C2d3"]),
-        rates_body: None,
-        rates_base: None,
+        rates_from_omega_body: None,
+        rates_from_omega_base: None,
         omega_dot_body: None,
         omega_dot_base: Some([
             "-dd2S1 - d2d1C1 + dd3C1S2 + d3*(-d1S2S1 + d2C1C2)",
