@@ -83,9 +83,6 @@ pub const HALF_PI_PARTS: [f64; 3] = [
     f64::from_bits(0x3DD0_B461_1A60_0000),
     f64::from_bits(0x3BA3_198A_2E03_7073),
 ];
-const P1: f64 = HALF_PI_PARTS[0];
-const P2: f64 = HALF_PI_PARTS[1];
-const P3: f64 = HALF_PI_PARTS[2];
 
 /// fdlibm's `k_sin.c`: sin r ≈ r + r³(S1 + r²S2 + … + r¹⁰S6) on |r| ≤ π/4, as
 /// the bit patterns fdlibm prints beside its decimals (−1.66666666666666324348e-01,
@@ -116,19 +113,35 @@ const C: [f64; 6] = COS_COEFFICIENTS;
 const S32: [f64; 4] = [-1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0];
 const C32: [f64; 4] = [1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0];
 
-/// The reduced argument `r_hi + r_lo` and `k mod 4` of each lane.
-#[inline(always)]
-fn reduce(x: f64x4) -> (f64x4, f64x4, u64x4) {
-    let t = x.mul_add(f64x4::splat(FRAC_2_PI), f64x4::splat(ROUNDER));
-    let k = t - f64x4::splat(ROUNDER);
-    let quadrant = cast::<f64x4, u64x4>(t);
-    let t1 = k.mul_neg_add(f64x4::splat(P1), x);
-    let w = k * f64x4::splat(P2);
-    let hi = t1 - w;
-    let b = hi - t1;
-    let lo = k.mul_neg_add(f64x4::splat(P3), (t1 - (hi - b)) - (w + b));
-    (hi, lo, quadrant)
+/// Steps 1 and 2 at one width: the reduced argument `r_hi + r_lo` and the
+/// integer vector whose low two bits are `k mod 4`, from the rounder, 2/π
+/// and the three parts of π/2.
+macro_rules! reduce {
+    ($name:ident, $v:ty, $u:ty, $frac_2_pi:expr, $rounder:expr, $parts:expr) => {
+        #[inline(always)]
+        fn $name(x: $v) -> ($v, $v, $u) {
+            let [p1, p2, p3] = $parts;
+            let t = x.mul_add(<$v>::splat($frac_2_pi), <$v>::splat($rounder));
+            let k = t - <$v>::splat($rounder);
+            let quadrant = cast::<$v, $u>(t);
+            let t1 = k.mul_neg_add(<$v>::splat(p1), x);
+            let w = k * <$v>::splat(p2);
+            let hi = t1 - w;
+            let b = hi - t1;
+            let lo = k.mul_neg_add(<$v>::splat(p3), (t1 - (hi - b)) - (w + b));
+            (hi, lo, quadrant)
+        }
+    };
 }
+reduce!(reduce, f64x4, u64x4, FRAC_2_PI, ROUNDER, HALF_PI_PARTS);
+reduce!(
+    reduce_f32,
+    f32x8,
+    u32x8,
+    core::f32::consts::FRAC_2_PI,
+    ROUNDER_F32,
+    HALF_PI_PARTS_F32
+);
 
 /// `c[0] + c[1]·z + … + c[5]·z⁵` (up to six coefficients) by Estrin's
 /// scheme, `(p0 + z²·p2) + z⁴·p4` with the pairs `pi = c[i] + c[i+1]·z`
@@ -155,18 +168,25 @@ macro_rules! estrin {
 estrin!(estrin, f64x4, f64);
 estrin!(estrin_f32, f32x8, f32);
 
-/// Puts the sine and cosine of the reduced argument in their quadrant.
-#[inline(always)]
-fn unfold(s: f64x4, c: f64x4, quadrant: u64x4) -> (f64x4, f64x4) {
-    let one = u64x4::splat(1);
-    let swap = cast::<u64x4, f64x4>((quadrant & one).simd_eq(one));
-    let sin = swap.bitselect(c, s);
-    let cos = swap.bitselect(s, c);
-    let two = u64x4::splat(2);
-    let sin_sign = cast::<u64x4, f64x4>((quadrant & two) << 62);
-    let cos_sign = cast::<u64x4, f64x4>(((quadrant + one) & two) << 62);
-    (sin ^ sin_sign, cos ^ cos_sign)
+/// Step 4 at one width: puts the sine and cosine of the reduced argument
+/// in their quadrant; `$sign` shifts bit 1 of `k` onto the sign bit.
+macro_rules! unfold {
+    ($name:ident, $v:ty, $u:ty, $sign:literal) => {
+        #[inline(always)]
+        fn $name(s: $v, c: $v, quadrant: $u) -> ($v, $v) {
+            let one = <$u>::splat(1);
+            let swap = cast::<$u, $v>((quadrant & one).simd_eq(one));
+            let sin = swap.bitselect(c, s);
+            let cos = swap.bitselect(s, c);
+            let two = <$u>::splat(2);
+            let sin_sign = cast::<$u, $v>((quadrant & two) << $sign);
+            let cos_sign = cast::<$u, $v>(((quadrant + one) & two) << $sign);
+            (sin ^ sin_sign, cos ^ cos_sign)
+        }
+    };
 }
+unfold!(unfold, f64x4, u64x4, 62);
+unfold!(unfold_f32, f32x8, u32x8, 30);
 
 /// The lanes outside the fast path, recomputed by the scalar libm.
 #[inline(never)]
@@ -238,8 +258,8 @@ fn sin_cos_f64x4_for_f32(x: f64x4) -> (f64x4, f64x4) {
     (sin, cos)
 }
 
-/// Beyond this |x| an `f32` lane takes the widened `f64` path: `k·P1_F32`
-/// and `k·P2_F32` stay exact for |k| < 2⁸.
+/// Beyond this |x| an `f32` lane takes the widened `f64` path: `k·P1` and
+/// `k·P2` of [`HALF_PI_PARTS_F32`] stay exact for |k| < 2⁸.
 pub const FAST_LIMIT_F32: f32 = 256.0;
 /// 1.5·2²³, the `f32` rounder.
 const ROUNDER_F32: f32 = 12_582_912.0;
@@ -250,9 +270,6 @@ pub const HALF_PI_PARTS_F32: [f32; 3] = [
     f32::from_bits(0xB695_7700),
     f32::from_bits(0xAE74_B9EE),
 ];
-const P1_F32: f32 = HALF_PI_PARTS_F32[0];
-const P2_F32: f32 = HALF_PI_PARTS_F32[1];
-const P3_F32: f32 = HALF_PI_PARTS_F32[2];
 
 /// The sine and cosine of eight `f32`s, each within 1 ULP of the exact
 /// value: in `f32` arithmetic for |x| ≤ [`FAST_LIMIT_F32`], and through the
@@ -260,17 +277,7 @@ const P3_F32: f32 = HALF_PI_PARTS_F32[2];
 #[inline]
 #[must_use]
 pub fn sin_cos_f32x8(x: f32x8) -> (f32x8, f32x8) {
-    let t = x.mul_add(
-        f32x8::splat(core::f32::consts::FRAC_2_PI),
-        f32x8::splat(ROUNDER_F32),
-    );
-    let k = t - f32x8::splat(ROUNDER_F32);
-    let quadrant = cast::<f32x8, u32x8>(t);
-    let t1 = k.mul_neg_add(f32x8::splat(P1_F32), x);
-    let w = k * f32x8::splat(P2_F32);
-    let r = t1 - w;
-    let b = r - t1;
-    let lo = k.mul_neg_add(f32x8::splat(P3_F32), (t1 - (r - b)) - (w + b));
+    let (r, lo, quadrant) = reduce_f32(x);
     let half = f32x8::splat(0.5);
     let one = f32x8::splat(1.0);
     let z = r * r;
@@ -286,13 +293,7 @@ pub fn sin_cos_f32x8(x: f32x8) -> (f32x8, f32x8) {
     let hz = half * z;
     let w1 = one - hz;
     let c = w1 + (((one - w1) - hz) + (z * z).mul_sub(q, r * lo));
-    let bit = u32x8::splat(1);
-    let swap = cast::<u32x8, f32x8>((quadrant & bit).simd_eq(bit));
-    let (sin, cos) = (swap.bitselect(c, s), swap.bitselect(s, c));
-    let two = u32x8::splat(2);
-    let sin_sign = cast::<u32x8, f32x8>((quadrant & two) << 30);
-    let cos_sign = cast::<u32x8, f32x8>(((quadrant + bit) & two) << 30);
-    let (sin, cos) = (sin ^ sin_sign, cos ^ cos_sign);
+    let (sin, cos) = unfold_f32(s, c, quadrant);
     // Lane by lane, so that a value's result never depends on its neighbours.
     let inside = f32x8::splat(FAST_LIMIT_F32).simd_ge(x.abs());
     if inside.to_bitmask() == 0xFF {
