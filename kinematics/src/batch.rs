@@ -75,15 +75,9 @@ pub trait Lanes: RealField + Copy {
     /// than one libm call per lane; `tests/tests/batch.rs` bounds its error.
     fn lanes_atan2(y: Self::Simd, x: Self::Simd) -> Self::Simd;
     /// The lane value of `xs[0..LANES]`.
-    #[inline]
-    fn load(xs: &[Self]) -> Self::Simd {
-        Self::gather(|i| xs[i])
-    }
+    fn load(xs: &[Self]) -> Self::Simd;
     /// Writes the lanes of `v` to `out[0..LANES]`.
-    #[inline]
-    fn store(v: Self::Simd, out: &mut [Self]) {
-        Self::spread(v, |i, x| out[i] = x);
-    }
+    fn store(v: Self::Simd, out: &mut [Self]);
     /// From lane-major to element-major: with `rows[k]` holding entry `k` of
     /// `LANES` elements, calls `f(i, first, entries)` with the consecutive
     /// entries `first, first + 1, …` of element `i`, until every entry of

@@ -56,8 +56,7 @@ fn near_singular<S: RotationSequence, T: Lanes>(s: &S, a: &Vector3<T>) -> bool {
     factor(s, a).abs() < nalgebra_convert(0.1)
 }
 
-fn check<S: RotationSequence, T: Lanes>(s: &S, eps: T) -> T {
-    let n = 8 * 37 + 5;
+fn check<S: RotationSequence, T: Lanes>(s: &S, eps: T, n: usize) -> T {
     let (a, d, dd) = (
         inputs::<T>(n, 3.1, 1),
         inputs::<T>(n, 2.0, 2),
@@ -192,8 +191,9 @@ fn batches_match_the_scalar_kernels_bit_for_bit() {
     macro_rules! each {
         ($($s:ident),*) => {
             $(
-                let w32 = check(&$s, f32::EPSILON);
-                let w64 = check(&$s, f64::EPSILON);
+                // Lanes and a remainder, and fewer elements than one lane.
+                let w32 = check(&$s, f32::EPSILON, 8 * 37 + 5).max(check(&$s, f32::EPSILON, 3));
+                let w64 = check(&$s, f64::EPSILON, 8 * 37 + 5).max(check(&$s, f64::EPSILON, 3));
                 assert!(w32 == 0.0, "{} f32: {w32} ULPs", stringify!($s));
                 assert!(w64 == 0.0, "{} f64: {w64} ULPs", stringify!($s));
                 worst32 = worst32.max(w32);
@@ -391,8 +391,7 @@ fn refs<T>(c: &[Vec<T>; 3]) -> [&[T]; 3] {
 /// remainder), laid out as documented: one column per component in, one per
 /// entry out, matrices row-major, the Euler parameters scalar first, the
 /// Jacobians one matrix after another. For all 24 sequences, f32 and f64.
-fn columns_equal_batches<T: Lanes>() {
-    let n = 8 * 13 + 5;
+fn columns_equal_batches<T: Lanes>(n: usize) {
     let (a, d, dd) = (
         inputs::<T>(n, 3.1, 4),
         inputs::<T>(n, 2.0, 5),
@@ -569,7 +568,7 @@ fn columns_equal_batches<T: Lanes>() {
         );
         // An element at lock, in the lanes and in the remainder: the error
         // of the batch form, and the chunks before it written.
-        for at in [9, n - 2] {
+        for at in [9, n - 2].into_iter().filter(|&at| at < n) {
             let mut locked = a.clone();
             locked[at][1] = if s.singular_factor().is_sine() {
                 T::zero()
@@ -600,6 +599,69 @@ fn columns_equal_batches<T: Lanes>() {
 
 #[test]
 fn columns_equal_the_batches_exactly() {
-    columns_equal_batches::<f32>();
-    columns_equal_batches::<f64>();
+    // Lanes and a remainder, and fewer elements than one lane.
+    for n in [8 * 13 + 5, 3] {
+        columns_equal_batches::<f32>(n);
+        columns_equal_batches::<f64>(n);
+    }
+}
+
+#[test]
+#[should_panic(expected = "every column, in and out, must have the same length")]
+fn columns_of_different_lengths_panic() {
+    // An input column longer than the outputs, which indexing alone would
+    // not notice.
+    let (a, b, c) = (vec![0.1f64; 10], vec![0.2; 9], vec![0.3; 9]);
+    let mut r = vec![vec![0.0; 9]; 9];
+    let [r11, r12, r13, r21, r22, r23, r31, r32, r33] = &mut r[..] else {
+        unreachable!()
+    };
+    Body321.base_to_body_columns([&a, &b, &c], [r11, r12, r13, r21, r22, r23, r31, r32, r33]);
+}
+
+/// A singular factor exactly at the threshold is not singular, in the
+/// scalar method, the batch and the columns alike: sin θ2 of θ2 = √ε is √ε
+/// itself in `f64` (θ2³/6 is below half an ULP of it).
+#[test]
+fn a_factor_at_the_threshold_is_not_singular() {
+    let t = kinematics::singularity_threshold::<f64>();
+    let angles = vec![Vector3::new(0.3, t, -0.2); 9];
+    let omega = vec![Vector3::new(0.1, 0.2, 0.3); 9];
+    assert_eq!(
+        kinematics::sin_cos::packed([t])[0].0,
+        t,
+        "sin θ2 is the threshold"
+    );
+    let scalar = Body313
+        .rates_from_omega_body(&angles[0], &omega[0])
+        .expect("at the threshold");
+    let mut out = vec![Vector3::zeros(); 9];
+    Body313
+        .rates_from_omega_body_batch(&angles, &omega, &mut out)
+        .expect("batch at the threshold");
+    assert!(out.iter().all(|o| *o == scalar));
+    let col = |k: usize, v: &[Vector3<f64>]| -> Vec<f64> { v.iter().map(|x| x[k]).collect() };
+    let (a, w) = (
+        [0, 1, 2].map(|k| col(k, &angles)),
+        [0, 1, 2].map(|k| col(k, &omega)),
+    );
+    let mut r = vec![vec![0.0; 9]; 3];
+    let [r1, r2, r3] = &mut r[..] else {
+        unreachable!()
+    };
+    Body313
+        .rates_from_omega_body_columns(refs(&a), refs(&w), [r1, r2, r3])
+        .expect("columns at the threshold");
+    assert_eq!(
+        [r[0][8], r[1][8], r[2][8]],
+        [scalar[0], scalar[1], scalar[2]]
+    );
+    // Just below it, all three refuse.
+    let below = vec![Vector3::new(0.3, t.next_down(), -0.2); 9];
+    assert!(Body313.rates_from_omega_body(&below[0], &omega[0]).is_err());
+    assert!(
+        Body313
+            .rates_from_omega_body_batch(&below, &omega, &mut out)
+            .is_err()
+    );
 }
