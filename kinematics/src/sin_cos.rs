@@ -52,6 +52,17 @@
 //! Each lane's result depends on that lane alone, so the scalar kernels and
 //! the lanes agree to the bit.
 //!
+//! # Debug builds
+//!
+//! At `opt-level = 0` each of `wide`'s operations is a function call, and a
+//! `#[inline]` function is compiled in the crate that calls it: one
+//! [`sin_cos_f64x4`] took 2.7 µs in a debug build against 25 ns in release.
+//! With debug assertions on, [`sin_cos_f64x4`] and [`sin_cos_f32x8`] are
+//! therefore not inlined, so that a user who optimises dependencies in the
+//! dev profile (`[profile.dev.package."*"] opt-level = 2`) runs them as
+//! compiled here (94 ns, the whole `base_to_body` 0.34 µs instead of 1.9).
+//! The code, and so every bit of the results, is the same in every profile.
+//!
 //! # Accuracy
 //!
 //! `tests/tests/sin_cos.rs` asserts every result within 1 ULP of the exact
@@ -210,7 +221,11 @@ fn outside_fast_path(x: f64x4) -> bool {
 }
 
 /// The sine and cosine of four `f64`s, each within 1 ULP of the exact value.
-#[inline]
+///
+/// Not inlined where debug assertions are on (see the module docs on debug
+/// builds), so that it runs as optimised as this crate was built.
+#[cfg_attr(debug_assertions, inline(never))]
+#[cfg_attr(not(debug_assertions), inline)]
 #[must_use]
 pub fn sin_cos_f64x4(x: f64x4) -> (f64x4, f64x4) {
     let (r, lo, quadrant) = reduce(x);
@@ -273,8 +288,10 @@ pub const HALF_PI_PARTS_F32: [f32; 3] = [
 
 /// The sine and cosine of eight `f32`s, each within 1 ULP of the exact
 /// value: in `f32` arithmetic for |x| ≤ [`FAST_LIMIT_F32`], and through the
-/// widened `f64` path for the lanes beyond it (see the module docs).
-#[inline]
+/// widened `f64` path for the lanes beyond it (see the module docs). Not
+/// inlined where debug assertions are on, as [`sin_cos_f64x4`].
+#[cfg_attr(debug_assertions, inline(never))]
+#[cfg_attr(not(debug_assertions), inline)]
 #[must_use]
 pub fn sin_cos_f32x8(x: f32x8) -> (f32x8, f32x8) {
     let (r, lo, quadrant) = reduce_f32(x);
