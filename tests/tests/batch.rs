@@ -664,4 +664,13 @@ fn a_factor_at_the_threshold_is_not_singular() {
             .rates_from_omega_body_batch(&below, &omega, &mut out)
             .is_err()
     );
+    let b = [0, 1, 2].map(|k| col(k, &below));
+    let [r1, r2, r3] = &mut r[..] else {
+        unreachable!()
+    };
+    assert!(
+        Body313
+            .rates_from_omega_body_columns(refs(&b), refs(&w), [r1, r2, r3])
+            .is_err()
+    );
 }
