@@ -13,7 +13,9 @@
 //!   [`RotationSequence`](crate::RotationSequence) take `&[Vector3<f32>]` (or
 //!   `f64`) and write `&mut [Matrix3<f32>]`: they gather each chunk of 8 (or
 //!   4) inputs into lanes, run the same kernel, and scatter the results; the
-//!   remainder runs the scalar kernel.
+//!   remainder runs the scalar kernel. On x86 the gathering and scattering
+//!   are in-register shuffles (`batch/x86.rs`); elsewhere they move one
+//!   scalar at a time.
 //! - **Columns (SoA), for data kept one slice per component.** The
 //!   `*_columns` methods take each input vector as three slices (`[&θ1,
 //!   &θ2, &θ3]`) and write each output entry to its own slice (matrices
@@ -74,6 +76,14 @@ pub trait Lanes: RealField + Copy {
     /// rational approximation (after Agner Fog's vector class library) rather
     /// than one libm call per lane; `tests/tests/batch.rs` bounds its error.
     fn lanes_atan2(y: Self::Simd, x: Self::Simd) -> Self::Simd;
+    /// The lanes of the `LANES` vectors or matrices `xs`, `xs[l]` in lane
+    /// `l`.
+    #[inline]
+    fn gather_matrices<const R: usize, const C: usize>(
+        xs: &[SMatrix<Self, R, C>],
+    ) -> SMatrix<Self::Simd, R, C> {
+        entrywise(xs)
+    }
     /// The lane value of `xs[0..LANES]`.
     fn load(xs: &[Self]) -> Self::Simd;
     /// Writes the lanes of `v` to `out[0..LANES]`.
@@ -90,8 +100,22 @@ pub trait Lanes: RealField + Copy {
     }
 }
 
+/// [`Lanes::gather_matrices`] entry by entry, each entry's lanes one by one.
+#[inline]
+fn entrywise<T: Lanes, const R: usize, const C: usize>(
+    xs: &[SMatrix<T, R, C>],
+) -> SMatrix<T::Simd, R, C> {
+    SMatrix::from_fn(|i, j| T::gather(|l| xs[l][(i, j)]))
+}
+
+#[cfg(all(
+    any(target_arch = "x86", target_arch = "x86_64"),
+    target_feature = "sse2"
+))]
+mod x86;
+
 macro_rules! lanes {
-    ($t:ty, $simd:ident, $wide:ty, $n:literal) => {
+    ($t:ty, $simd:ident, $wide:ty, $n:literal, $split:ident, $transpose:ident) => {
         impl Lanes for $t {
             type Simd = $simd;
             const LANES: usize = $n;
@@ -110,6 +134,22 @@ macro_rules! lanes {
             fn lanes_atan2(y: $simd, x: $simd) -> $simd {
                 $simd(y.0.atan2(x.0))
             }
+            /// Vectors by [`x86`]'s shuffles, other matrices entry by entry.
+            #[cfg(all(
+                any(target_arch = "x86", target_arch = "x86_64"),
+                target_feature = "sse2"
+            ))]
+            #[inline]
+            fn gather_matrices<const R: usize, const C: usize>(
+                xs: &[SMatrix<$t, R, C>],
+            ) -> SMatrix<$simd, R, C> {
+                if R * C == 3 {
+                    let v = x86::$split(bytemuck::cast_slice(&xs[..$n]));
+                    SMatrix::from_fn(|i, j| $simd(v[i + R * j]))
+                } else {
+                    entrywise(xs)
+                }
+            }
             #[inline]
             fn load(xs: &[$t]) -> $simd {
                 let mut lanes = [0.0; $n];
@@ -121,9 +161,18 @@ macro_rules! lanes {
                 let lanes: [$t; $n] = v.into();
                 out[..$n].copy_from_slice(&lanes);
             }
+            /// Blocks of rows by [`x86`]'s shuffles on 128-bit halves.
+            #[cfg(all(
+                any(target_arch = "x86", target_arch = "x86_64"),
+                target_feature = "sse2",
+                not(target_feature = "avx")
+            ))]
+            #[inline]
+            fn transpose(rows: &[$simd], f: impl FnMut(usize, usize, &[$t])) {
+                x86::$transpose(rows, f)
+            }
             /// Square blocks of `LANES` rows through `wide`'s in-register
-            /// transpose, which is shuffles with AVX (and lane by lane
-            /// without, where the default form is as fast).
+            /// transpose, which is shuffles with AVX.
             #[cfg(target_feature = "avx")]
             #[inline]
             fn transpose(rows: &[$simd], mut f: impl FnMut(usize, usize, &[$t])) {
@@ -167,7 +216,7 @@ impl<T: Lanes, const R: usize, const C: usize> Gather for SMatrix<T, R, C> {
     type Simd = SMatrix<T::Simd, R, C>;
     #[inline]
     fn gather(xs: &[Self]) -> Self::Simd {
-        SMatrix::from_fn(|i, j| T::gather(|l| xs[l][(i, j)]))
+        T::gather_matrices(xs)
     }
 }
 
@@ -180,8 +229,8 @@ impl<T: Lanes> Gather for Rotation3<T> {
     }
 }
 
-lanes!(f32, WideF32x8, wide::f32x8, 8);
-lanes!(f64, WideF64x4, wide::f64x4, 4);
+lanes!(f32, WideF32x8, wide::f32x8, 8, split3_f32, transpose_f32);
+lanes!(f64, WideF64x4, wide::f64x4, 4, split3_f64, transpose_f64);
 
 /// An output whose lane form can be written out element by element.
 pub(crate) trait Scatter<T: Lanes>: Sized {

@@ -1,0 +1,157 @@
+//! In-register transposes between elements and lanes on x86, for the
+//! plain-slice batches: gathering eight `Vector3<f32>` into three lanes (or
+//! scattering nine lanes into eight matrices) one scalar at a time costs as
+//! much as the kernel, because the compiler moves each scalar through its
+//! own insert or extract. SSE2 (which every x86_64 has) shuffles whole
+//! registers instead; `safe_arch` wraps the intrinsics safely, so this crate
+//! keeps `unsafe` out.
+//!
+//! The functions work on 128-bit halves: an `f32x8` is two `m128` of four
+//! elements, an `f64x4` two `m128d` of two, whatever the target, so the same
+//! code serves SSE2 and AVX (where the halves are joined or split by one
+//! `vinsertf128` or `vextractf128`). `tests/tests/batch.rs` pins every slice
+//! batch to its scalar kernel bit for bit, which these permutations must
+//! keep.
+
+use bytemuck::cast;
+#[cfg(target_feature = "avx")]
+use safe_arch::{
+    load_unaligned_hi_lo_m256, load_unaligned_hi_lo_m256d, shuffle_m256, shuffle_m256d,
+};
+#[cfg(not(target_feature = "avx"))]
+use safe_arch::{
+    m128, m128d, move_high_low_m128, move_low_high_m128, shuffle_abi_f32_all_m128,
+    shuffle_abi_f64_all_m128d, unpack_high_m128, unpack_high_m128d, unpack_low_m128,
+    unpack_low_m128d,
+};
+#[cfg(not(target_feature = "avx"))]
+use simba::simd::{WideF32x8, WideF64x4};
+use wide::{f32x8, f64x4};
+
+/// The `shufps` control word whose result is `[a[i], a[j], b[k], b[l]]`
+/// (in each 128-bit lane).
+const fn pick(i: i32, j: i32, k: i32, l: i32) -> i32 {
+    i | j << 2 | k << 4 | l << 6
+}
+
+/// `[x, y, z]` from three registers whose every 128-bit lane holds four
+/// 3-vectors one after another, `x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3`:
+/// five `shufps` (`vshufps`, lane by lane, on 256 bits).
+macro_rules! split3_f32 {
+    ($shuffle:ident, $a:expr, $b:expr, $c:expr) => {{
+        let (a, b, c) = ($a, $b, $c);
+        let xy = $shuffle::<{ pick(2, 3, 1, 2) }>(b, c); // x2 y2 x3 y3
+        let yz = $shuffle::<{ pick(1, 2, 0, 1) }>(a, b); // y0 z0 y1 z1
+        [
+            $shuffle::<{ pick(0, 3, 0, 2) }>(a, xy),
+            $shuffle::<{ pick(0, 2, 1, 3) }>(yz, xy),
+            $shuffle::<{ pick(1, 3, 0, 3) }>(yz, c),
+        ]
+    }};
+}
+
+/// Eight 3-vectors stored one after another (`v` holds 24 scalars) as the
+/// lanes of their `x`, `y` and `z`. With AVX each load fills the two 128-bit
+/// lanes with vectors 0–3 and 4–7, so one pass of shuffles does both.
+#[inline(always)]
+pub(super) fn split3_f32(v: &[f32]) -> [f32x8; 3] {
+    let quads = v[..24].as_chunks::<4>().0;
+    #[cfg(target_feature = "avx")]
+    {
+        let load = |q: usize| load_unaligned_hi_lo_m256(&quads[q + 3], &quads[q]);
+        split3_f32!(shuffle_m256, load(0), load(1), load(2)).map(cast)
+    }
+    #[cfg(not(target_feature = "avx"))]
+    {
+        let load = |q: usize| m128::from_array(quads[q]);
+        let lo = split3_f32!(shuffle_abi_f32_all_m128, load(0), load(1), load(2));
+        let hi = split3_f32!(shuffle_abi_f32_all_m128, load(3), load(4), load(5));
+        core::array::from_fn(|k| cast([lo[k], hi[k]]))
+    }
+}
+
+/// Four 3-vectors stored one after another (`v` holds 12 scalars) as the
+/// lanes of their `x`, `y` and `z`: the pairs `x0 y0 | z0 x1 | y1 z1` give
+/// `[x0 x1]`, `[y0 y1]`, `[z0 z1]` by one `shufpd` each (with AVX, vectors
+/// 0–1 and 2–3 in the two 128-bit lanes at once).
+#[inline(always)]
+pub(super) fn split3_f64(v: &[f64]) -> [f64x4; 3] {
+    let pairs = v[..12].as_chunks::<2>().0;
+    #[cfg(target_feature = "avx")]
+    {
+        let [a, b, c] = [0, 1, 2].map(|p| load_unaligned_hi_lo_m256d(&pairs[p + 3], &pairs[p]));
+        [
+            shuffle_m256d::<0b1010>(a, b),
+            shuffle_m256d::<0b0101>(a, c),
+            shuffle_m256d::<0b1010>(b, c),
+        ]
+        .map(cast)
+    }
+    #[cfg(not(target_feature = "avx"))]
+    {
+        let half = |p: usize| {
+            let [a, b, c] = [p, p + 1, p + 2].map(|p| m128d::from_array(pairs[p]));
+            [
+                shuffle_abi_f64_all_m128d::<0b10>(a, b), // a0 b1
+                shuffle_abi_f64_all_m128d::<0b01>(a, c), // a1 c0
+                shuffle_abi_f64_all_m128d::<0b10>(b, c), // b0 c1
+            ]
+        };
+        let (lo, hi) = (half(0), half(3));
+        core::array::from_fn(|k| cast([lo[k], hi[k]]))
+    }
+}
+
+/// The 4×4 transpose of four `m128` rows: unpacks, then half moves.
+#[cfg(not(target_feature = "avx"))]
+#[inline(always)]
+fn transpose4([a, b, c, d]: [m128; 4]) -> [m128; 4] {
+    let ab_lo = unpack_low_m128(a, b); // a0 b0 a1 b1
+    let cd_lo = unpack_low_m128(c, d); // c0 d0 c1 d1
+    let ab_hi = unpack_high_m128(a, b); // a2 b2 a3 b3
+    let cd_hi = unpack_high_m128(c, d); // c2 d2 c3 d3
+    [
+        move_low_high_m128(ab_lo, cd_lo),
+        move_high_low_m128(cd_lo, ab_lo),
+        move_low_high_m128(ab_hi, cd_hi),
+        move_high_low_m128(cd_hi, ab_hi),
+    ]
+}
+
+/// [`Lanes::transpose`](super::Lanes::transpose) for `f32x8` rows, in 4×4
+/// blocks (a last block of fewer rows padded with zeros, which are not
+/// passed on).
+#[cfg(not(target_feature = "avx"))]
+#[inline(always)]
+pub(super) fn transpose_f32(rows: &[WideF32x8], mut f: impl FnMut(usize, usize, &[f32])) {
+    for (b, block) in rows.chunks(4).enumerate() {
+        let mut halves = [[m128::default(); 4]; 2];
+        for (r, row) in block.iter().enumerate() {
+            let [lo, hi]: [m128; 2] = cast(row.0);
+            halves[0][r] = lo;
+            halves[1][r] = hi;
+        }
+        for (h, half) in halves.into_iter().enumerate() {
+            for (j, column) in transpose4(half).into_iter().enumerate() {
+                f(4 * h + j, 4 * b, &column.to_array()[..block.len()]);
+            }
+        }
+    }
+}
+
+/// [`Lanes::transpose`](super::Lanes::transpose) for `f64x4` rows, in 2×2
+/// blocks (one unpack each way).
+#[cfg(not(target_feature = "avx"))]
+#[inline(always)]
+pub(super) fn transpose_f64(rows: &[WideF64x4], mut f: impl FnMut(usize, usize, &[f64])) {
+    for (b, block) in rows.chunks(2).enumerate() {
+        let first: [m128d; 2] = cast(block[0].0);
+        let second: [m128d; 2] = block.get(1).map_or([m128d::default(); 2], |r| cast(r.0));
+        for h in 0..2 {
+            let low = unpack_low_m128d(first[h], second[h]);
+            let high = unpack_high_m128d(first[h], second[h]);
+            f(2 * h, 2 * b, &low.to_array()[..block.len()]);
+            f(2 * h + 1, 2 * b, &high.to_array()[..block.len()]);
+        }
+    }
+}
