@@ -115,7 +115,7 @@ fn entrywise<T: Lanes, const R: usize, const C: usize>(
 mod x86;
 
 macro_rules! lanes {
-    ($t:ty, $simd:ident, $wide:ty, $n:literal, $split:ident, $transpose:ident) => {
+    ($t:ty, $simd:ident, $n:literal, $split:ident, $transpose:ident) => {
         impl Lanes for $t {
             type Simd = $simd;
             const LANES: usize = $n;
@@ -134,7 +134,8 @@ macro_rules! lanes {
             fn lanes_atan2(y: $simd, x: $simd) -> $simd {
                 $simd(y.0.atan2(x.0))
             }
-            /// Vectors by [`x86`]'s shuffles, other matrices entry by entry.
+            /// Vectors by in-register shuffles (`src/batch/x86.rs`), other
+            /// matrices entry by entry.
             #[cfg(all(
                 any(target_arch = "x86", target_arch = "x86_64"),
                 target_feature = "sse2"
@@ -161,30 +162,14 @@ macro_rules! lanes {
                 let lanes: [$t; $n] = v.into();
                 out[..$n].copy_from_slice(&lanes);
             }
-            /// Blocks of rows by [`x86`]'s shuffles on 128-bit halves.
+            /// Blocks of rows by in-register transposes (`src/batch/x86.rs`).
             #[cfg(all(
                 any(target_arch = "x86", target_arch = "x86_64"),
-                target_feature = "sse2",
-                not(target_feature = "avx")
+                target_feature = "sse2"
             ))]
             #[inline]
             fn transpose(rows: &[$simd], f: impl FnMut(usize, usize, &[$t])) {
                 x86::$transpose(rows, f)
-            }
-            /// Square blocks of `LANES` rows through `wide`'s in-register
-            /// transpose, which is shuffles with AVX.
-            #[cfg(target_feature = "avx")]
-            #[inline]
-            fn transpose(rows: &[$simd], mut f: impl FnMut(usize, usize, &[$t])) {
-                for (b, block) in rows.chunks($n).enumerate() {
-                    let mut square = [<$wide>::splat(0.0); $n];
-                    for (s, r) in square.iter_mut().zip(block) {
-                        *s = r.0;
-                    }
-                    for (i, column) in <$wide>::transpose(square).iter().enumerate() {
-                        f(i, b * $n, &column.to_array()[..block.len()]);
-                    }
-                }
             }
         }
     };
@@ -229,8 +214,8 @@ impl<T: Lanes> Gather for Rotation3<T> {
     }
 }
 
-lanes!(f32, WideF32x8, wide::f32x8, 8, split3_f32, transpose_f32);
-lanes!(f64, WideF64x4, wide::f64x4, 4, split3_f64, transpose_f64);
+lanes!(f32, WideF32x8, 8, split3_f32, transpose_f32);
+lanes!(f64, WideF64x4, 4, split3_f64, transpose_f64);
 
 /// An output whose lane form can be written out element by element.
 pub(crate) trait Scatter<T: Lanes>: Sized {

@@ -6,12 +6,19 @@
 //! registers instead; `safe_arch` wraps the intrinsics safely, so this crate
 //! keeps `unsafe` out.
 //!
-//! The functions work on 128-bit halves: an `f32x8` is two `m128` of four
-//! elements, an `f64x4` two `m128d` of two, whatever the target, so the same
-//! code serves SSE2 and AVX (where the halves are joined or split by one
-//! `vinsertf128` or `vextractf128`). `tests/tests/batch.rs` pins every slice
-//! batch to its scalar kernel bit for bit, which these permutations must
-//! keep.
+//! Gathering: eight `Vector3<f32>` (four `Vector3<f64>`) are 24 (12)
+//! consecutive scalars, three or six loads and five (three) shuffles a
+//! 128-bit lane; with AVX each 256-bit load fills both lanes, so one pass
+//! does all eight (four). Scattering: without AVX, 4×4 (2×2) transposes on
+//! the 128-bit halves; with AVX, `wide`'s own 8×8 (4×4) transposes (4×4
+//! blocks on 256 bits, with half the shuffles for nine rows, measured the
+//! same within this machine's noise, 7.5–12.8 ms against 8.2–9.3 ms for
+//! body 3-2-1 `base_to_body_batch` of 2^20 f32 elements, so the shorter
+//! code stays).
+//!
+//! `tests/tests/batch.rs` pins every slice batch to its scalar kernel bit
+//! for bit, which these permutations must keep; run it with `RUSTFLAGS="-C
+//! target-cpu=native"` too, for the AVX forms.
 
 use bytemuck::cast;
 #[cfg(target_feature = "avx")]
@@ -20,11 +27,9 @@ use safe_arch::{
 };
 #[cfg(not(target_feature = "avx"))]
 use safe_arch::{
-    m128, m128d, move_high_low_m128, move_low_high_m128, shuffle_abi_f32_all_m128,
-    shuffle_abi_f64_all_m128d, unpack_high_m128, unpack_high_m128d, unpack_low_m128,
-    unpack_low_m128d,
+    m128, m128d, shuffle_abi_f32_all_m128, shuffle_abi_f64_all_m128d, unpack_high_m128,
+    unpack_high_m128d, unpack_low_m128, unpack_low_m128d,
 };
-#[cfg(not(target_feature = "avx"))]
 use simba::simd::{WideF32x8, WideF64x4};
 use wide::{f32x8, f64x4};
 
@@ -102,45 +107,73 @@ pub(super) fn split3_f64(v: &[f64]) -> [f64x4; 3] {
     }
 }
 
-/// The 4×4 transpose of four `m128` rows: unpacks, then half moves.
+/// The 4×4 transpose of four `m128`, `[a, b, c, d]` to `[a0 b0 c0 d0]`,
+/// `[a1 …]`, `[a2 …]`, `[a3 …]`: unpacks, then shuffles.
 #[cfg(not(target_feature = "avx"))]
 #[inline(always)]
 fn transpose4([a, b, c, d]: [m128; 4]) -> [m128; 4] {
-    let ab_lo = unpack_low_m128(a, b); // a0 b0 a1 b1
-    let cd_lo = unpack_low_m128(c, d); // c0 d0 c1 d1
-    let ab_hi = unpack_high_m128(a, b); // a2 b2 a3 b3
-    let cd_hi = unpack_high_m128(c, d); // c2 d2 c3 d3
+    let ab_low = unpack_low_m128(a, b); // a0 b0 a1 b1
+    let cd_low = unpack_low_m128(c, d); // c0 d0 c1 d1
+    let ab_high = unpack_high_m128(a, b); // a2 b2 a3 b3
+    let cd_high = unpack_high_m128(c, d); // c2 d2 c3 d3
     [
-        move_low_high_m128(ab_lo, cd_lo),
-        move_high_low_m128(cd_lo, ab_lo),
-        move_low_high_m128(ab_hi, cd_hi),
-        move_high_low_m128(cd_hi, ab_hi),
+        shuffle_abi_f32_all_m128::<{ pick(0, 1, 0, 1) }>(ab_low, cd_low),
+        shuffle_abi_f32_all_m128::<{ pick(2, 3, 2, 3) }>(ab_low, cd_low),
+        shuffle_abi_f32_all_m128::<{ pick(0, 1, 0, 1) }>(ab_high, cd_high),
+        shuffle_abi_f32_all_m128::<{ pick(2, 3, 2, 3) }>(ab_high, cd_high),
     ]
 }
 
-/// [`Lanes::transpose`](super::Lanes::transpose) for `f32x8` rows, in 4×4
-/// blocks (a last block of fewer rows padded with zeros, which are not
+/// With AVX, blocks of as many rows as lanes through `wide`'s in-register
+/// transposes (a last block of fewer rows padded with zeros, which are not
 /// passed on).
+#[cfg(target_feature = "avx")]
+macro_rules! square_blocks {
+    ($name:ident, $simd:ty, $wide:ident, $t:ty, $n:literal) => {
+        #[doc = concat!("[`Lanes::transpose`](super::Lanes::transpose) for `", stringify!($wide), "` rows.")]
+        #[inline(always)]
+        pub(super) fn $name(rows: &[$simd], mut f: impl FnMut(usize, usize, &[$t])) {
+            for (b, block) in rows.chunks($n).enumerate() {
+                let mut square = [$wide::splat(0.0); $n];
+                for (s, row) in square.iter_mut().zip(block) {
+                    *s = row.0;
+                }
+                for (i, column) in $wide::transpose(square).iter().enumerate() {
+                    f(i, $n * b, &column.to_array()[..block.len()]);
+                }
+            }
+        }
+    };
+}
+
+#[cfg(target_feature = "avx")]
+square_blocks!(transpose_f32, WideF32x8, f32x8, f32, 8);
+#[cfg(target_feature = "avx")]
+square_blocks!(transpose_f64, WideF64x4, f64x4, f64, 4);
+
+/// [`Lanes::transpose`](super::Lanes::transpose) for `f32x8` rows without
+/// AVX: a 4×4 transpose per block of four rows and 128-bit half (a last
+/// block of fewer rows padded with zeros, which are not passed on).
 #[cfg(not(target_feature = "avx"))]
 #[inline(always)]
 pub(super) fn transpose_f32(rows: &[WideF32x8], mut f: impl FnMut(usize, usize, &[f32])) {
     for (b, block) in rows.chunks(4).enumerate() {
         let mut halves = [[m128::default(); 4]; 2];
         for (r, row) in block.iter().enumerate() {
-            let [lo, hi]: [m128; 2] = cast(row.0);
-            halves[0][r] = lo;
-            halves[1][r] = hi;
+            let [low, high]: [m128; 2] = cast(row.0);
+            halves[0][r] = low;
+            halves[1][r] = high;
         }
-        for (h, half) in halves.into_iter().enumerate() {
-            for (j, column) in transpose4(half).into_iter().enumerate() {
+        for (h, q) in halves.into_iter().enumerate() {
+            for (j, column) in transpose4(q).into_iter().enumerate() {
                 f(4 * h + j, 4 * b, &column.to_array()[..block.len()]);
             }
         }
     }
 }
 
-/// [`Lanes::transpose`](super::Lanes::transpose) for `f64x4` rows, in 2×2
-/// blocks (one unpack each way).
+/// [`Lanes::transpose`](super::Lanes::transpose) for `f64x4` rows: without
+/// AVX in 2×2 blocks of each 128-bit half (one unpack each way).
 #[cfg(not(target_feature = "avx"))]
 #[inline(always)]
 pub(super) fn transpose_f64(rows: &[WideF64x4], mut f: impl FnMut(usize, usize, &[f64])) {
