@@ -3,14 +3,17 @@
 //! plain-slice entry point (`generated`, gathering into lanes and scattering
 //! back), the column entry point (`columns`, one slice per component in and
 //! out), the lane layout used directly (`lanes`), glam's `from_euler` (f32),
-//! and the memory floor (only storing the outputs). Build with and without
+//! and the memory floor (only storing the outputs). One quantity of every
+//! other output shape (`rates_from_omega_body`, `omega_body`, `quaternion`,
+//! `body_to_base_partials`) and the extraction from matrices compare their
+//! slice form with their lanes form. Build with and without
 //! `RUSTFLAGS="-C target-cpu=native"` to compare targets;
 //! `python3 kinematics/benches/ratios.py` prints the ratios.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use glam::{EulerRot, Mat3};
 use kinematics::batch::{Lanes, WideF32x8, WideF64x4};
-use kinematics::nalgebra::{Matrix3, SimdComplexField, SimdValue, Vector3};
+use kinematics::nalgebra::{Matrix3, SimdComplexField, SimdValue, UnitQuaternion, Vector3};
 use kinematics::{RotationSequence, sequences::Body321};
 use std::hint::black_box;
 
@@ -114,8 +117,72 @@ macro_rules! group {
                 }
             })
         });
+        // One quantity of each output shape (and the matrix input of the
+        // extraction), slices against lanes.
+        let w: Vec<Vector3<$t>> = a.iter().rev().copied().collect();
+        let w_lanes = lanes(&w);
+        let mut v_lanes = vec![Vector3::<$simd>::zeros(); a_lanes.len()];
+        g.bench_function(BenchmarkId::new("lanes", rates_case), |b| {
+            b.iter(|| {
+                for ((o, x), w) in v_lanes.iter_mut().zip(black_box(&a_lanes)).zip(&w_lanes) {
+                    *o = Body321.rates_from_omega_body_lanes(x, w).0;
+                }
+            })
+        });
+        let case = "body 3-2-1 omega_body";
+        g.bench_function(BenchmarkId::new("generated", case), |b| {
+            b.iter(|| Body321.omega_body_batch(black_box(&a), &w, &mut rates))
+        });
+        g.bench_function(BenchmarkId::new("lanes", case), |b| {
+            b.iter(|| {
+                for ((o, x), w) in v_lanes.iter_mut().zip(black_box(&a_lanes)).zip(&w_lanes) {
+                    *o = Body321.omega_body(x, w);
+                }
+            })
+        });
+        let case = "body 3-2-1 quaternion";
+        let mut q = vec![UnitQuaternion::<$t>::identity(); N];
+        let mut q_lanes = vec![UnitQuaternion::<$simd>::identity(); a_lanes.len()];
+        g.bench_function(BenchmarkId::new("generated", case), |b| {
+            b.iter(|| Body321.quaternion_batch(black_box(&a), &mut q))
+        });
+        g.bench_function(BenchmarkId::new("lanes", case), |b| {
+            b.iter(|| {
+                for (o, x) in q_lanes.iter_mut().zip(black_box(&a_lanes)) {
+                    *o = Body321.quaternion(x);
+                }
+            })
+        });
+        let case = "body 3-2-1 body_to_base_partials";
+        let mut p = vec![[Matrix3::<$t>::zeros(); 3]; N];
+        let mut p_lanes = vec![[Matrix3::<$simd>::zeros(); 3]; a_lanes.len()];
+        g.bench_function(BenchmarkId::new("generated", case), |b| {
+            b.iter(|| Body321.body_to_base_partials_batch(black_box(&a), &mut p))
+        });
+        g.bench_function(BenchmarkId::new("lanes", case), |b| {
+            b.iter(|| {
+                for (o, x) in p_lanes.iter_mut().zip(black_box(&a_lanes)) {
+                    *o = Body321.body_to_base_partials(x);
+                }
+            })
+        });
+        let case = "body 3-2-1 angles_from_base_to_body";
+        let rs: Vec<Matrix3<$t>> = a.iter().map(|x| Body321.base_to_body(x)).collect();
+        let rs_lanes: Vec<Matrix3<$simd>> =
+            a_lanes.iter().map(|x| Body321.base_to_body(x)).collect();
+        g.bench_function(BenchmarkId::new("generated", case), |b| {
+            b.iter(|| Body321.angles_from_base_to_body_batch(black_box(&rs), &mut rates))
+        });
+        g.bench_function(BenchmarkId::new("lanes", case), |b| {
+            b.iter(|| {
+                for (o, r) in v_lanes.iter_mut().zip(black_box(&rs_lanes)) {
+                    *o = Body321.angles_from_base_to_body_lanes::<$t>(r);
+                }
+            })
+        });
         $extra(&mut g, &a);
         g.finish();
+        black_box((&v_lanes, &q, &q_lanes, &p, &p_lanes));
         black_box((&out, &out_lanes, &out_columns));
     }};
 }
