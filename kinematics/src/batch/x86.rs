@@ -188,3 +188,60 @@ pub(super) fn transpose_f64(rows: &[WideF64x4], mut f: impl FnMut(usize, usize, 
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use alloc::{vec, vec::Vec};
+
+    /// Scalars numbered by their place in memory: entry `k` of element `e`
+    /// (of `n` entries) is `e * n + k`.
+    fn iota<T: From<u16>>(len: usize) -> Vec<T> {
+        (0..len as u16).map(T::from).collect()
+    }
+
+    #[test]
+    fn split3_takes_every_third_scalar() {
+        let v: Vec<f32> = iota(24);
+        for (c, lanes) in split3_f32(&v).iter().enumerate() {
+            let expected: [f32; 8] = core::array::from_fn(|e| (3 * e + c) as f32);
+            assert_eq!(lanes.to_array(), expected, "component {c}");
+        }
+        let v: Vec<f64> = iota(12);
+        for (c, lanes) in split3_f64(&v).iter().enumerate() {
+            let expected: [f64; 4] = core::array::from_fn(|e| (3 * e + c) as f64);
+            assert_eq!(lanes.to_array(), expected, "component {c}");
+        }
+    }
+
+    /// Every entry of every element is passed once, at its place: rows of
+    /// `k * lanes + e` for any number of rows, whole blocks or not.
+    #[test]
+    fn transposes_pass_every_entry_once_in_place() {
+        for n in 1..=27 {
+            let rows: Vec<WideF32x8> = (0..n)
+                .map(|k| WideF32x8(f32x8::from(core::array::from_fn(|e| (8 * k + e) as f32))))
+                .collect();
+            let mut seen = vec![0; 8 * n];
+            transpose_f32(&rows, |e, first, entries| {
+                for (k, x) in (first..).zip(entries) {
+                    assert_eq!(*x, (8 * k + e) as f32, "{n} rows, element {e}, entry {k}");
+                    seen[8 * k + e] += 1;
+                }
+            });
+            assert!(seen.iter().all(|&s| s == 1), "{n} rows: {seen:?}");
+
+            let rows: Vec<WideF64x4> = (0..n)
+                .map(|k| WideF64x4(f64x4::from(core::array::from_fn(|e| (4 * k + e) as f64))))
+                .collect();
+            let mut seen = vec![0; 4 * n];
+            transpose_f64(&rows, |e, first, entries| {
+                for (k, x) in (first..).zip(entries) {
+                    assert_eq!(*x, (4 * k + e) as f64, "{n} rows, element {e}, entry {k}");
+                    seen[4 * k + e] += 1;
+                }
+            });
+            assert!(seen.iter().all(|&s| s == 1), "{n} rows: {seen:?}");
+        }
+    }
+}
