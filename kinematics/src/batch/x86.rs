@@ -216,32 +216,35 @@ mod tests {
 
     /// Every entry of every element is passed once, at its place: rows of
     /// `k * lanes + e` for any number of rows, whole blocks or not.
+    macro_rules! check_transpose {
+        ($transpose:ident, $simd:ident, $wide:ident, $t:ty, $lanes:literal) => {
+            for n in 1..=27 {
+                let rows: Vec<$simd> = (0..n)
+                    .map(|k| {
+                        $simd($wide::from(core::array::from_fn(|e| {
+                            ($lanes * k + e) as $t
+                        })))
+                    })
+                    .collect();
+                let mut seen = vec![0; $lanes * n];
+                $transpose(&rows, |e, first, entries| {
+                    for (k, x) in (first..).zip(entries) {
+                        assert_eq!(
+                            *x,
+                            ($lanes * k + e) as $t,
+                            "{n} rows, element {e}, entry {k}"
+                        );
+                        seen[$lanes * k + e] += 1;
+                    }
+                });
+                assert!(seen.iter().all(|&s| s == 1), "{n} rows: {seen:?}");
+            }
+        };
+    }
+
     #[test]
     fn transposes_pass_every_entry_once_in_place() {
-        for n in 1..=27 {
-            let rows: Vec<WideF32x8> = (0..n)
-                .map(|k| WideF32x8(f32x8::from(core::array::from_fn(|e| (8 * k + e) as f32))))
-                .collect();
-            let mut seen = vec![0; 8 * n];
-            transpose_f32(&rows, |e, first, entries| {
-                for (k, x) in (first..).zip(entries) {
-                    assert_eq!(*x, (8 * k + e) as f32, "{n} rows, element {e}, entry {k}");
-                    seen[8 * k + e] += 1;
-                }
-            });
-            assert!(seen.iter().all(|&s| s == 1), "{n} rows: {seen:?}");
-
-            let rows: Vec<WideF64x4> = (0..n)
-                .map(|k| WideF64x4(f64x4::from(core::array::from_fn(|e| (4 * k + e) as f64))))
-                .collect();
-            let mut seen = vec![0; 4 * n];
-            transpose_f64(&rows, |e, first, entries| {
-                for (k, x) in (first..).zip(entries) {
-                    assert_eq!(*x, (4 * k + e) as f64, "{n} rows, element {e}, entry {k}");
-                    seen[4 * k + e] += 1;
-                }
-            });
-            assert!(seen.iter().all(|&s| s == 1), "{n} rows: {seen:?}");
-        }
+        check_transpose!(transpose_f32, WideF32x8, f32x8, f32, 8);
+        check_transpose!(transpose_f64, WideF64x4, f64x4, f64, 4);
     }
 }
