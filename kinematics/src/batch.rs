@@ -115,7 +115,7 @@ fn entrywise<T: Lanes, const R: usize, const C: usize>(
 mod x86;
 
 macro_rules! lanes {
-    ($t:ty, $simd:ident, $n:literal, $split:ident, $transpose:ident) => {
+    ($t:ty, $simd:ident, $n:literal, $split:ident, $gather:ident, $transpose:ident) => {
         impl Lanes for $t {
             type Simd = $simd;
             const LANES: usize = $n;
@@ -134,8 +134,8 @@ macro_rules! lanes {
             fn lanes_atan2(y: $simd, x: $simd) -> $simd {
                 $simd(y.0.atan2(x.0))
             }
-            /// Vectors by in-register shuffles (`src/batch/x86.rs`), other
-            /// matrices entry by entry.
+            /// Vectors and 3×3 matrices by in-register shuffles
+            /// (`src/batch/x86.rs`), other matrices entry by entry.
             #[cfg(all(
                 any(target_arch = "x86", target_arch = "x86_64"),
                 target_feature = "sse2"
@@ -144,9 +144,13 @@ macro_rules! lanes {
             fn gather_matrices<const R: usize, const C: usize>(
                 xs: &[SMatrix<$t, R, C>],
             ) -> SMatrix<$simd, R, C> {
+                let v = bytemuck::cast_slice(&xs[..$n]);
                 if R * C == 3 {
-                    let v = x86::$split(bytemuck::cast_slice(&xs[..$n]));
+                    let v = x86::$split(v);
                     SMatrix::from_fn(|i, j| $simd(v[i + R * j]))
+                } else if R * C == 9 {
+                    let rows = x86::$gather::<9>(v);
+                    SMatrix::from_fn(|i, j| rows[i + R * j])
                 } else {
                     entrywise(xs)
                 }
@@ -190,7 +194,7 @@ pub(crate) trait Gather: Sized + Copy {
     /// The scalar type of the lanes.
     type Scalar: Lanes;
     /// The same input over lanes.
-    type Simd;
+    type Simd: Copy;
     /// The lane value whose lane `i` is `xs[i]`, for `xs.len()` = `LANES`.
     fn gather(xs: &[Self]) -> Self::Simd;
 }
@@ -214,8 +218,22 @@ impl<T: Lanes> Gather for Rotation3<T> {
     }
 }
 
-lanes!(f32, WideF32x8, 8, split3_f32, transpose_f32);
-lanes!(f64, WideF64x4, 4, split3_f64, transpose_f64);
+lanes!(
+    f32,
+    WideF32x8,
+    8,
+    split3_f32,
+    gather_rows_f32,
+    transpose_f32
+);
+lanes!(
+    f64,
+    WideF64x4,
+    4,
+    split3_f64,
+    gather_rows_f64,
+    transpose_f64
+);
 
 /// An output whose lane form can be written out element by element.
 pub(crate) trait Scatter<T: Lanes>: Sized {
@@ -445,11 +463,20 @@ where
     Ok(())
 }
 
-/// The lanes of the `LANES` elements from `start` of each input.
+/// The lanes of the `LANES` elements from `start` of each input. A loop
+/// rather than `core::array::from_fn`, whose closure the compiler left out
+/// of line for matrix inputs, returning each gathered matrix through a
+/// `memcpy` (body 3-2-1 `angles_from_base_to_body_batch`).
 #[inline]
 fn gather<I: Gather, const K: usize>(inputs: &[&[I]; K], start: usize) -> [I::Simd; K] {
+    const { assert!(K > 0, "at least one input") };
     let n = <I::Scalar as Lanes>::LANES;
-    core::array::from_fn(|k| I::gather(&inputs[k][start..start + n]))
+    let lanes = |k: usize| I::gather(&inputs[k][start..start + n]);
+    let mut out = [lanes(0); K];
+    for (k, o) in out.iter_mut().enumerate().skip(1) {
+        *o = lanes(k);
+    }
+    out
 }
 
 /// Panics unless every input slice has `n` elements.

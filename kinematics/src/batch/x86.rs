@@ -24,6 +24,7 @@ use bytemuck::cast;
 #[cfg(target_feature = "avx")]
 use safe_arch::{
     load_unaligned_hi_lo_m256, load_unaligned_hi_lo_m256d, shuffle_m256, shuffle_m256d,
+    unpack_hi_m256, unpack_hi_m256d, unpack_lo_m256, unpack_lo_m256d,
 };
 #[cfg(not(target_feature = "avx"))]
 use safe_arch::{
@@ -107,21 +108,116 @@ pub(super) fn split3_f64(v: &[f64]) -> [f64x4; 3] {
     }
 }
 
-/// The 4×4 transpose of four `m128`, `[a, b, c, d]` to `[a0 b0 c0 d0]`,
-/// `[a1 …]`, `[a2 …]`, `[a3 …]`: unpacks, then shuffles.
+/// The 4×4 transposes of four registers' 128-bit lanes, `[a, b, c, d]` to
+/// `[a0 b0 c0 d0]`, `[a1 …]`, `[a2 …]`, `[a3 …]`: unpacks, then shuffles.
+macro_rules! transpose4 {
+    ($unpack_low:ident, $unpack_high:ident, $shuffle:ident, $q:expr) => {{
+        let [a, b, c, d] = $q;
+        let ab_low = $unpack_low(a, b); // a0 b0 a1 b1
+        let cd_low = $unpack_low(c, d); // c0 d0 c1 d1
+        let ab_high = $unpack_high(a, b); // a2 b2 a3 b3
+        let cd_high = $unpack_high(c, d); // c2 d2 c3 d3
+        [
+            $shuffle::<{ pick(0, 1, 0, 1) }>(ab_low, cd_low),
+            $shuffle::<{ pick(2, 3, 2, 3) }>(ab_low, cd_low),
+            $shuffle::<{ pick(0, 1, 0, 1) }>(ab_high, cd_high),
+            $shuffle::<{ pick(2, 3, 2, 3) }>(ab_high, cd_high),
+        ]
+    }};
+}
+/// Entry `k` of eight (`f32`) or four (`f64`) elements of `N` consecutive
+/// scalars each (`v` holds them one after another) as row `k`: blocks of
+/// four (two) entries by 4×4 (2×2) transposes, a last entry or three by
+/// scalars (a block's load would read past the last element). Written out
+/// without `core::array::from_fn`, whose closures the compiler may leave out
+/// of line.
+#[inline(always)]
+pub(super) fn gather_rows_f32<const N: usize>(v: &[f32]) -> [WideF32x8; N] {
+    let v = &v[..8 * N];
+    let quad = |e: usize, k: usize| -> &[f32; 4] {
+        v[e * N + k..e * N + k + 4]
+            .try_into()
+            .expect("in the elements")
+    };
+    let mut rows = [WideF32x8(f32x8::ZERO); N];
+    let full = N / 4 * 4;
+    for k in (0..full).step_by(4) {
+        #[cfg(target_feature = "avx")]
+        {
+            let load = |e: usize| load_unaligned_hi_lo_m256(quad(e + 4, k), quad(e, k));
+            let columns = transpose4!(
+                unpack_lo_m256,
+                unpack_hi_m256,
+                shuffle_m256,
+                [load(0), load(1), load(2), load(3)]
+            );
+            for (row, column) in rows[k..k + 4].iter_mut().zip(columns) {
+                *row = WideF32x8(cast(column));
+            }
+        }
+        #[cfg(not(target_feature = "avx"))]
+        {
+            let load = |e: usize| m128::from_array(*quad(e, k));
+            let low = transpose4([load(0), load(1), load(2), load(3)]);
+            let high = transpose4([load(4), load(5), load(6), load(7)]);
+            for (j, row) in rows[k..k + 4].iter_mut().enumerate() {
+                *row = WideF32x8(cast([low[j], high[j]]));
+            }
+        }
+    }
+    for (k, row) in rows.iter_mut().enumerate().skip(full) {
+        let s = |e: usize| v[e * N + k];
+        *row = WideF32x8(f32x8::new([s(0), s(1), s(2), s(3), s(4), s(5), s(6), s(7)]));
+    }
+    rows
+}
+
+/// [`gather_rows_f32`] for four `f64` elements, in blocks of two entries:
+/// one unpack each way.
+#[inline(always)]
+pub(super) fn gather_rows_f64<const N: usize>(v: &[f64]) -> [WideF64x4; N] {
+    let v = &v[..4 * N];
+    let pair = |e: usize, k: usize| -> &[f64; 2] {
+        v[e * N + k..e * N + k + 2]
+            .try_into()
+            .expect("in the elements")
+    };
+    let mut rows = [WideF64x4(f64x4::ZERO); N];
+    let full = N / 2 * 2;
+    for k in (0..full).step_by(2) {
+        #[cfg(target_feature = "avx")]
+        {
+            // Elements 0 and 2, 1 and 3, entries k and k + 1 of each.
+            let a = load_unaligned_hi_lo_m256d(pair(2, k), pair(0, k));
+            let b = load_unaligned_hi_lo_m256d(pair(3, k), pair(1, k));
+            rows[k] = WideF64x4(cast(unpack_lo_m256d(a, b)));
+            rows[k + 1] = WideF64x4(cast(unpack_hi_m256d(a, b)));
+        }
+        #[cfg(not(target_feature = "avx"))]
+        {
+            let load = |e: usize| m128d::from_array(*pair(e, k));
+            let (a, b, c, d) = (load(0), load(1), load(2), load(3));
+            rows[k] = WideF64x4(cast([unpack_low_m128d(a, b), unpack_low_m128d(c, d)]));
+            rows[k + 1] = WideF64x4(cast([unpack_high_m128d(a, b), unpack_high_m128d(c, d)]));
+        }
+    }
+    for (k, row) in rows.iter_mut().enumerate().skip(full) {
+        let s = |e: usize| v[e * N + k];
+        *row = WideF64x4(f64x4::new([s(0), s(1), s(2), s(3)]));
+    }
+    rows
+}
+
+/// [`transpose4!`] of four `m128`.
 #[cfg(not(target_feature = "avx"))]
 #[inline(always)]
-fn transpose4([a, b, c, d]: [m128; 4]) -> [m128; 4] {
-    let ab_low = unpack_low_m128(a, b); // a0 b0 a1 b1
-    let cd_low = unpack_low_m128(c, d); // c0 d0 c1 d1
-    let ab_high = unpack_high_m128(a, b); // a2 b2 a3 b3
-    let cd_high = unpack_high_m128(c, d); // c2 d2 c3 d3
-    [
-        shuffle_abi_f32_all_m128::<{ pick(0, 1, 0, 1) }>(ab_low, cd_low),
-        shuffle_abi_f32_all_m128::<{ pick(2, 3, 2, 3) }>(ab_low, cd_low),
-        shuffle_abi_f32_all_m128::<{ pick(0, 1, 0, 1) }>(ab_high, cd_high),
-        shuffle_abi_f32_all_m128::<{ pick(2, 3, 2, 3) }>(ab_high, cd_high),
-    ]
+fn transpose4(q: [m128; 4]) -> [m128; 4] {
+    transpose4!(
+        unpack_low_m128,
+        unpack_high_m128,
+        shuffle_abi_f32_all_m128,
+        q
+    )
 }
 
 /// With AVX, blocks of as many rows as lanes through `wide`'s in-register
@@ -212,6 +308,28 @@ mod tests {
             let expected: [f64; 4] = core::array::from_fn(|e| (3 * e + c) as f64);
             assert_eq!(lanes.to_array(), expected, "component {c}");
         }
+    }
+
+    /// Row `k` holds entry `k` of every element, for entry counts with and
+    /// without a partial block.
+    macro_rules! check_gather {
+        ($($n:literal),*) => {$(
+            let v: Vec<f32> = iota(8 * $n);
+            for (k, row) in gather_rows_f32::<$n>(&v).iter().enumerate() {
+                let expected: [f32; 8] = core::array::from_fn(|e| (e * $n + k) as f32);
+                assert_eq!(row.0.to_array(), expected, "{} entries, row {k}", $n);
+            }
+            let v: Vec<f64> = iota(4 * $n);
+            for (k, row) in gather_rows_f64::<$n>(&v).iter().enumerate() {
+                let expected: [f64; 4] = core::array::from_fn(|e| (e * $n + k) as f64);
+                assert_eq!(row.0.to_array(), expected, "{} entries, row {k}", $n);
+            }
+        )*};
+    }
+
+    #[test]
+    fn gathers_put_entry_k_of_every_element_in_row_k() {
+        check_gather!(1, 2, 3, 4, 5, 8, 9);
     }
 
     /// Every entry of every element is passed once, at its place: rows of
