@@ -54,8 +54,8 @@
 //! ```
 
 use nalgebra::{
-    Matrix3, RealField, Rotation3, SMatrix, SimdPartialOrd, SimdRealField, SimdValue,
-    UnitQuaternion, Vector3,
+    Matrix3, RealField, Rotation3, SMatrix, SimdBool, SimdComplexField, SimdPartialOrd,
+    SimdRealField, SimdValue, UnitQuaternion, Vector3,
 };
 pub use simba::simd::{WideF32x8, WideF64x4};
 
@@ -413,10 +413,25 @@ pub(crate) fn run_columns<T, O, const K: usize, const M: usize>(
 }
 
 /// The singularity of the first lane whose singular factor is below the
-/// threshold, as the scalar method would report it.
+/// threshold, as the scalar method would report it: one vector comparison,
+/// the lanes looked at one by one only when it finds one.
 #[inline]
 fn check_factors<T: Lanes>(factors: T::Simd, sequence: Sequence) -> Result<(), Singularity> {
     let threshold = singularity_threshold::<T>();
+    if !factors.simd_abs().simd_lt(T::Simd::splat(threshold)).any() {
+        return Ok(());
+    }
+    first_singular::<T>(factors, threshold, sequence)
+}
+
+/// [`check_factors`]' cold path.
+#[cold]
+#[inline(never)]
+fn first_singular<T: Lanes>(
+    factors: T::Simd,
+    threshold: T,
+    sequence: Sequence,
+) -> Result<(), Singularity> {
     let mut singular = None;
     T::spread(factors, |_, f| {
         if singular.is_none() && f.abs() < threshold {

@@ -65,14 +65,19 @@ pub(super) fn split3_f32(v: &[f32]) -> [f32x8; 3] {
     #[cfg(target_feature = "avx")]
     {
         let load = |q: usize| load_unaligned_hi_lo_m256(&quads[q + 3], &quads[q]);
-        split3_f32!(shuffle_m256, load(0), load(1), load(2)).map(cast)
+        let [x, y, z] = split3_f32!(shuffle_m256, load(0), load(1), load(2));
+        [cast(x), cast(y), cast(z)]
     }
     #[cfg(not(target_feature = "avx"))]
     {
         let load = |q: usize| m128::from_array(quads[q]);
         let lo = split3_f32!(shuffle_abi_f32_all_m128, load(0), load(1), load(2));
         let hi = split3_f32!(shuffle_abi_f32_all_m128, load(3), load(4), load(5));
-        core::array::from_fn(|k| cast([lo[k], hi[k]]))
+        [
+            cast([lo[0], hi[0]]),
+            cast([lo[1], hi[1]]),
+            cast([lo[2], hi[2]]),
+        ]
     }
 }
 
@@ -85,18 +90,19 @@ pub(super) fn split3_f64(v: &[f64]) -> [f64x4; 3] {
     let pairs = v[..12].as_chunks::<2>().0;
     #[cfg(target_feature = "avx")]
     {
-        let [a, b, c] = [0, 1, 2].map(|p| load_unaligned_hi_lo_m256d(&pairs[p + 3], &pairs[p]));
+        let load = |p: usize| load_unaligned_hi_lo_m256d(&pairs[p + 3], &pairs[p]);
+        let (a, b, c) = (load(0), load(1), load(2));
         [
-            shuffle_m256d::<0b1010>(a, b),
-            shuffle_m256d::<0b0101>(a, c),
-            shuffle_m256d::<0b1010>(b, c),
+            cast(shuffle_m256d::<0b1010>(a, b)),
+            cast(shuffle_m256d::<0b0101>(a, c)),
+            cast(shuffle_m256d::<0b1010>(b, c)),
         ]
-        .map(cast)
     }
     #[cfg(not(target_feature = "avx"))]
     {
         let half = |p: usize| {
-            let [a, b, c] = [p, p + 1, p + 2].map(|p| m128d::from_array(pairs[p]));
+            let load = |p: usize| m128d::from_array(pairs[p]);
+            let (a, b, c) = (load(p), load(p + 1), load(p + 2));
             [
                 shuffle_abi_f64_all_m128d::<0b10>(a, b), // a0 b1
                 shuffle_abi_f64_all_m128d::<0b01>(a, c), // a1 c0
@@ -104,7 +110,11 @@ pub(super) fn split3_f64(v: &[f64]) -> [f64x4; 3] {
             ]
         };
         let (lo, hi) = (half(0), half(3));
-        core::array::from_fn(|k| cast([lo[k], hi[k]]))
+        [
+            cast([lo[0], hi[0]]),
+            cast([lo[1], hi[1]]),
+            cast([lo[2], hi[2]]),
+        ]
     }
 }
 
