@@ -84,6 +84,17 @@ pub trait Lanes: RealField + Copy {
     ) -> SMatrix<Self::Simd, R, C> {
         entrywise(xs)
     }
+    /// Writes lane `l` of `m` to `out[l]`, for the `LANES` vectors or
+    /// matrices of `out`.
+    #[inline]
+    fn scatter_matrices<const R: usize, const C: usize>(
+        m: &SMatrix<Self::Simd, R, C>,
+        out: &mut [SMatrix<Self, R, C>],
+    ) {
+        Self::transpose(m.as_slice(), |i, first, entries| {
+            out[i].as_mut_slice()[first..first + entries.len()].copy_from_slice(entries);
+        });
+    }
     /// The lane value of `xs[0..LANES]`.
     fn load(xs: &[Self]) -> Self::Simd;
     /// Writes the lanes of `v` to `out[0..LANES]`.
@@ -115,7 +126,7 @@ fn entrywise<T: Lanes, const R: usize, const C: usize>(
 mod x86;
 
 macro_rules! lanes {
-    ($t:ty, $simd:ident, $n:literal, $split:ident, $gather:ident, $transpose:ident) => {
+    ($t:ty, $simd:ident, $n:literal, $split:ident, $merge:ident, $gather:ident, $transpose:ident) => {
         impl Lanes for $t {
             type Simd = $simd;
             const LANES: usize = $n;
@@ -153,6 +164,30 @@ macro_rules! lanes {
                     SMatrix::from_fn(|i, j| rows[i + R * j])
                 } else {
                     entrywise(xs)
+                }
+            }
+            /// Vectors by in-register shuffles (`src/batch/x86.rs`), other
+            /// matrices by [`Lanes::transpose`].
+            #[cfg(all(
+                any(target_arch = "x86", target_arch = "x86_64"),
+                target_feature = "sse2"
+            ))]
+            #[inline]
+            fn scatter_matrices<const R: usize, const C: usize>(
+                m: &SMatrix<$simd, R, C>,
+                out: &mut [SMatrix<$t, R, C>],
+            ) {
+                if R * C == 3 {
+                    let v = m.as_slice();
+                    x86::$merge(
+                        [v[0].0, v[1].0, v[2].0],
+                        bytemuck::cast_slice_mut(&mut out[..$n]),
+                    );
+                } else {
+                    Self::transpose(m.as_slice(), |i, first, entries| {
+                        out[i].as_mut_slice()[first..first + entries.len()]
+                            .copy_from_slice(entries);
+                    });
                 }
             }
             #[inline]
@@ -223,6 +258,7 @@ lanes!(
     WideF32x8,
     8,
     split3_f32,
+    merge3_f32,
     gather_rows_f32,
     transpose_f32
 );
@@ -231,6 +267,7 @@ lanes!(
     WideF64x4,
     4,
     split3_f64,
+    merge3_f64,
     gather_rows_f64,
     transpose_f64
 );
@@ -248,9 +285,7 @@ impl<T: Lanes, const R: usize, const C: usize> Scatter<T> for SMatrix<T, R, C> {
     type Simd = SMatrix<T::Simd, R, C>;
     #[inline]
     fn scatter(m: &SMatrix<T::Simd, R, C>, out: &mut [Self]) {
-        T::transpose(m.as_slice(), |i, first, entries| {
-            out[i].as_mut_slice()[first..first + entries.len()].copy_from_slice(entries);
-        });
+        T::scatter_matrices(m, out);
     }
 }
 

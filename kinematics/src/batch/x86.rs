@@ -9,12 +9,17 @@
 //! Gathering: eight `Vector3<f32>` (four `Vector3<f64>`) are 24 (12)
 //! consecutive scalars, three or six loads and five (three) shuffles a
 //! 128-bit lane; with AVX each 256-bit load fills both lanes, so one pass
-//! does all eight (four). Scattering: without AVX, 4×4 (2×2) transposes on
-//! the 128-bit halves; with AVX, `wide`'s own 8×8 (4×4) transposes (4×4
-//! blocks on 256 bits, with half the shuffles for nine rows, measured the
-//! same within this machine's noise, 7.5–12.8 ms against 8.2–9.3 ms for
-//! body 3-2-1 `base_to_body_batch` of 2^20 f32 elements, so the shorter
-//! code stays).
+//! does all eight (four). 3×3 matrices go through 4×4 (2×2) transposes, a
+//! block of entries at a time. Scattering: 3-vectors by the inverse
+//! shuffles, other outputs by 4×4 (2×2) transposes on the 128-bit halves
+//! without AVX and `wide`'s own 8×8 (4×4) transposes with it (4×4 blocks on
+//! 256 bits, with half the shuffles for nine rows, measured the same within
+//! this machine's noise, 7.5–12.8 ms against 8.2–9.3 ms for body 3-2-1
+//! `base_to_body_batch` of 2^20 f32 elements, so the shorter code stays).
+//!
+//! No `core::array::from_fn` or array `map` on these paths: their closures
+//! can stay out of line, which for a gathered matrix meant a call and a
+//! `memcpy` per chunk.
 //!
 //! `tests/tests/batch.rs` pins every slice batch to its scalar kernel bit
 //! for bit, which these permutations must keep; run it with `RUSTFLAGS="-C
@@ -23,8 +28,8 @@
 use bytemuck::cast;
 #[cfg(target_feature = "avx")]
 use safe_arch::{
-    load_unaligned_hi_lo_m256, load_unaligned_hi_lo_m256d, shuffle_m256, shuffle_m256d,
-    unpack_hi_m256, unpack_hi_m256d, unpack_lo_m256, unpack_lo_m256d,
+    load_unaligned_hi_lo_m256, load_unaligned_hi_lo_m256d, m256, m256d, shuffle_m256,
+    shuffle_m256d, unpack_hi_m256, unpack_hi_m256d, unpack_lo_m256, unpack_lo_m256d,
 };
 #[cfg(not(target_feature = "avx"))]
 use safe_arch::{
@@ -115,6 +120,96 @@ pub(super) fn split3_f64(v: &[f64]) -> [f64x4; 3] {
             cast([lo[1], hi[1]]),
             cast([lo[2], hi[2]]),
         ]
+    }
+}
+
+/// The inverse of [`split3_f32!`]: `[x, y, z]`, four elements a 128-bit
+/// lane, as `x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3` in each lane: two
+/// unpacks and five shuffles.
+macro_rules! merge3_f32 {
+    ($unpack_low:ident, $unpack_high:ident, $shuffle:ident, $x:expr, $y:expr, $z:expr) => {{
+        let (x, y, z) = ($x, $y, $z);
+        let xy = $unpack_high(x, y); // x2 y2 x3 y3
+        let yz = $unpack_low(y, z); // y0 z0 y1 z1
+        let xxyz = $shuffle::<{ pick(0, 1, 0, 1) }>(x, yz); // x0 x1 y0 z0
+        let zzxy = $shuffle::<{ pick(2, 3, 2, 3) }>(z, xy); // z2 z3 x3 y3
+        [
+            $shuffle::<{ pick(0, 2, 3, 1) }>(xxyz, xxyz),
+            $shuffle::<{ pick(2, 3, 0, 1) }>(yz, xy),
+            $shuffle::<{ pick(0, 2, 3, 1) }>(zzxy, zzxy),
+        ]
+    }};
+}
+
+/// Eight elements' `x`, `y`, `z` lanes written as eight 3-vectors one after
+/// another (`out` holds 24 scalars).
+#[inline(always)]
+pub(super) fn merge3_f32(v: [f32x8; 3], out: &mut [f32]) {
+    let out = out[..24].as_chunks_mut::<4>().0;
+    #[cfg(target_feature = "avx")]
+    {
+        let [x, y, z]: [m256; 3] = [cast(v[0]), cast(v[1]), cast(v[2])];
+        for (q, quads) in merge3_f32!(unpack_lo_m256, unpack_hi_m256, shuffle_m256, x, y, z)
+            .into_iter()
+            .enumerate()
+        {
+            let scalars = quads.to_array();
+            out[q].copy_from_slice(&scalars[..4]);
+            out[q + 3].copy_from_slice(&scalars[4..]);
+        }
+    }
+    #[cfg(not(target_feature = "avx"))]
+    {
+        let [x, y, z]: [[m128; 2]; 3] = [cast(v[0]), cast(v[1]), cast(v[2])];
+        for h in 0..2 {
+            let quads = merge3_f32!(
+                unpack_low_m128,
+                unpack_high_m128,
+                shuffle_abi_f32_all_m128,
+                x[h],
+                y[h],
+                z[h]
+            );
+            for (q, quad) in quads.into_iter().enumerate() {
+                out[3 * h + q] = quad.to_array();
+            }
+        }
+    }
+}
+
+/// Four elements' `x`, `y`, `z` lanes written as four 3-vectors one after
+/// another (`out` holds 12 scalars): per 128-bit lane `[x0 y0]`, `[z0 x1]`,
+/// `[y1 z1]` by one unpack or `shufpd` each.
+#[inline(always)]
+pub(super) fn merge3_f64(v: [f64x4; 3], out: &mut [f64]) {
+    let out = out[..12].as_chunks_mut::<2>().0;
+    #[cfg(target_feature = "avx")]
+    {
+        let [x, y, z]: [m256d; 3] = [cast(v[0]), cast(v[1]), cast(v[2])];
+        let pairs = [
+            unpack_lo_m256d(x, y),
+            shuffle_m256d::<0b1010>(z, x),
+            unpack_hi_m256d(y, z),
+        ];
+        for (p, lanes) in pairs.into_iter().enumerate() {
+            let scalars = lanes.to_array();
+            out[p].copy_from_slice(&scalars[..2]);
+            out[p + 3].copy_from_slice(&scalars[2..]);
+        }
+    }
+    #[cfg(not(target_feature = "avx"))]
+    {
+        let [x, y, z]: [[m128d; 2]; 3] = [cast(v[0]), cast(v[1]), cast(v[2])];
+        for h in 0..2 {
+            let pairs = [
+                unpack_low_m128d(x[h], y[h]),
+                shuffle_abi_f64_all_m128d::<0b10>(z[h], x[h]),
+                unpack_high_m128d(y[h], z[h]),
+            ];
+            for (p, pair) in pairs.into_iter().enumerate() {
+                out[3 * h + p] = pair.to_array();
+            }
+        }
     }
 }
 
@@ -318,6 +413,18 @@ mod tests {
             let expected: [f64; 4] = core::array::from_fn(|e| (3 * e + c) as f64);
             assert_eq!(lanes.to_array(), expected, "component {c}");
         }
+    }
+
+    #[test]
+    fn merge3_undoes_split3() {
+        let v: Vec<f32> = iota(24);
+        let mut out = vec![0.0f32; 24];
+        merge3_f32(split3_f32(&v), &mut out);
+        assert_eq!(out, v);
+        let v: Vec<f64> = iota(12);
+        let mut out = vec![0.0f64; 12];
+        merge3_f64(split3_f64(&v), &mut out);
+        assert_eq!(out, v);
     }
 
     /// Row `k` holds entry `k` of every element, for entry counts with and
