@@ -91,9 +91,7 @@ pub trait Lanes: RealField + Copy {
         m: &SMatrix<Self::Simd, R, C>,
         out: &mut [SMatrix<Self, R, C>],
     ) {
-        Self::transpose(m.as_slice(), |i, first, entries| {
-            out[i].as_mut_slice()[first..first + entries.len()].copy_from_slice(entries);
-        });
+        by_transpose(m, out);
     }
     /// The lane value of `xs[0..LANES]`.
     fn load(xs: &[Self]) -> Self::Simd;
@@ -104,11 +102,29 @@ pub trait Lanes: RealField + Copy {
     /// entries `first, first + 1, …` of element `i`, until every entry of
     /// every element was given once.
     #[inline]
-    fn transpose(rows: &[Self::Simd], mut f: impl FnMut(usize, usize, &[Self])) {
-        for (k, row) in rows.iter().enumerate() {
-            Self::spread(*row, |i, x| f(i, k, &[x]));
-        }
+    fn transpose(rows: &[Self::Simd], f: impl FnMut(usize, usize, &[Self])) {
+        lane_by_lane::<Self>(rows, f);
     }
+}
+
+/// [`Lanes::transpose`] one scalar at a time (where no target-specific form
+/// exists).
+#[inline]
+fn lane_by_lane<T: Lanes>(rows: &[T::Simd], mut f: impl FnMut(usize, usize, &[T])) {
+    for (k, row) in rows.iter().enumerate() {
+        T::spread(*row, |i, x| f(i, k, &[x]));
+    }
+}
+
+/// [`Lanes::scatter_matrices`] through [`Lanes::transpose`].
+#[inline]
+fn by_transpose<T: Lanes, const R: usize, const C: usize>(
+    m: &SMatrix<T::Simd, R, C>,
+    out: &mut [SMatrix<T, R, C>],
+) {
+    T::transpose(m.as_slice(), |i, first, entries| {
+        out[i].as_mut_slice()[first..first + entries.len()].copy_from_slice(entries);
+    });
 }
 
 /// [`Lanes::gather_matrices`] entry by entry, each entry's lanes one by one.
@@ -184,10 +200,7 @@ macro_rules! lanes {
                         bytemuck::cast_slice_mut(&mut out[..$n]),
                     );
                 } else {
-                    Self::transpose(m.as_slice(), |i, first, entries| {
-                        out[i].as_mut_slice()[first..first + entries.len()]
-                            .copy_from_slice(entries);
-                    });
+                    by_transpose(m, out);
                 }
             }
             #[inline]
@@ -595,4 +608,53 @@ where
         *o = scalar(&core::array::from_fn(|k| inputs[k][i]))?;
     }
     Ok(())
+}
+
+/// The portable paths, which on x86 the shuffles of `batch/x86.rs` replace,
+/// checked against them (and so run by this machine's tests too).
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use alloc::vec::Vec;
+
+    fn numbered<T: Lanes, const R: usize, const C: usize>() -> Vec<SMatrix<T, R, C>> {
+        (0..<T as Lanes>::LANES)
+            .map(|e| SMatrix::from_fn(|i, j| nalgebra::convert((100 * e + 10 * i + j) as f64)))
+            .collect()
+    }
+
+    fn portable_paths_agree<T: Lanes + PartialEq, const R: usize, const C: usize>() {
+        let xs = numbered::<T, R, C>();
+        let lanes = entrywise(&xs);
+        assert!(T::gather_matrices(&xs) == lanes, "gather {R}×{C}");
+        for (k, row) in lanes.as_slice().iter().enumerate() {
+            T::spread(*row, |e, x| {
+                assert!(x == xs[e].as_slice()[k], "entry {k} of {e}")
+            });
+        }
+        let mut out = Vec::from_iter(xs.iter().map(|_| SMatrix::<T, R, C>::zeros()));
+        T::scatter_matrices(&lanes, &mut out);
+        assert!(out == xs, "scatter {R}×{C}");
+        let mut seen = Vec::new();
+        lane_by_lane::<T>(lanes.as_slice(), |e, first, entries| {
+            seen.push((e, first, entries.to_vec()));
+        });
+        let mut by_lanes = Vec::from_iter(xs.iter().map(|_| SMatrix::<T, R, C>::zeros()));
+        for (e, first, entries) in seen {
+            by_lanes[e].as_mut_slice()[first..first + entries.len()].copy_from_slice(&entries);
+        }
+        assert!(by_lanes == xs, "lane by lane {R}×{C}");
+    }
+
+    #[test]
+    fn portable_gathers_and_scatters_agree_with_the_target_ones() {
+        portable_paths_agree::<f32, 3, 1>();
+        portable_paths_agree::<f32, 3, 3>();
+        portable_paths_agree::<f32, 4, 1>();
+        portable_paths_agree::<f32, 2, 2>();
+        portable_paths_agree::<f64, 3, 1>();
+        portable_paths_agree::<f64, 3, 3>();
+        portable_paths_agree::<f64, 4, 1>();
+        portable_paths_agree::<f64, 2, 2>();
+    }
 }
