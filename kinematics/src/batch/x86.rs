@@ -272,7 +272,16 @@ pub(super) fn gather_rows_f32<const N: usize>(v: &[f32]) -> [WideF32x8; N] {
     }
     for (k, row) in rows.iter_mut().enumerate().skip(full) {
         let s = |e: usize| v[e * N + k];
-        *row = WideF32x8(f32x8::new([s(0), s(1), s(2), s(3), s(4), s(5), s(6), s(7)]));
+        *row = WideF32x8(f32x8::from([
+            s(0),
+            s(1),
+            s(2),
+            s(3),
+            s(4),
+            s(5),
+            s(6),
+            s(7),
+        ]));
     }
     rows
 }
@@ -308,7 +317,7 @@ pub(super) fn gather_rows_f64<const N: usize>(v: &[f64]) -> [WideF64x4; N] {
     }
     for (k, row) in rows.iter_mut().enumerate().skip(full) {
         let s = |e: usize| v[e * N + k];
-        *row = WideF64x4(f64x4::new([s(0), s(1), s(2), s(3)]));
+        *row = WideF64x4(f64x4::from([s(0), s(1), s(2), s(3)]));
     }
     rows
 }
