@@ -48,6 +48,14 @@ fn lanes<T: Lanes>(a: &[Vector3<T>]) -> Vec<Vector3<T::Simd>> {
         .collect()
 }
 
+/// One quantity's slice form (`generated`) and its lanes form, side by side.
+macro_rules! slices_and_lanes {
+    ($g:expr, $case:expr, $slices:expr, $lanes:expr) => {
+        $g.bench_function(BenchmarkId::new("generated", $case), |b| b.iter(|| $slices));
+        $g.bench_function(BenchmarkId::new("lanes", $case), |b| b.iter(|| $lanes));
+    };
+}
+
 macro_rules! group {
     ($c:expr, $t:ty, $simd:ty, $name:literal, $extra:expr) => {{
         let a = angles::<$t>();
@@ -129,57 +137,45 @@ macro_rules! group {
                 }
             })
         });
-        let case = "body 3-2-1 omega_body";
-        g.bench_function(BenchmarkId::new("generated", case), |b| {
-            b.iter(|| Body321.omega_body_batch(black_box(&a), &w, &mut rates))
-        });
-        g.bench_function(BenchmarkId::new("lanes", case), |b| {
-            b.iter(|| {
-                for ((o, x), w) in v_lanes.iter_mut().zip(black_box(&a_lanes)).zip(&w_lanes) {
-                    *o = Body321.omega_body(x, w);
-                }
-            })
-        });
-        let case = "body 3-2-1 quaternion";
+        slices_and_lanes!(
+            g,
+            "body 3-2-1 omega_body",
+            Body321.omega_body_batch(black_box(&a), &w, &mut rates),
+            for ((o, x), w) in v_lanes.iter_mut().zip(black_box(&a_lanes)).zip(&w_lanes) {
+                *o = Body321.omega_body(x, w);
+            }
+        );
         let mut q = vec![UnitQuaternion::<$t>::identity(); N];
         let mut q_lanes = vec![UnitQuaternion::<$simd>::identity(); a_lanes.len()];
-        g.bench_function(BenchmarkId::new("generated", case), |b| {
-            b.iter(|| Body321.quaternion_batch(black_box(&a), &mut q))
-        });
-        g.bench_function(BenchmarkId::new("lanes", case), |b| {
-            b.iter(|| {
-                for (o, x) in q_lanes.iter_mut().zip(black_box(&a_lanes)) {
-                    *o = Body321.quaternion(x);
-                }
-            })
-        });
-        let case = "body 3-2-1 body_to_base_partials";
+        slices_and_lanes!(
+            g,
+            "body 3-2-1 quaternion",
+            Body321.quaternion_batch(black_box(&a), &mut q),
+            for (o, x) in q_lanes.iter_mut().zip(black_box(&a_lanes)) {
+                *o = Body321.quaternion(x);
+            }
+        );
         let mut p = vec![[Matrix3::<$t>::zeros(); 3]; N];
         let mut p_lanes = vec![[Matrix3::<$simd>::zeros(); 3]; a_lanes.len()];
-        g.bench_function(BenchmarkId::new("generated", case), |b| {
-            b.iter(|| Body321.body_to_base_partials_batch(black_box(&a), &mut p))
-        });
-        g.bench_function(BenchmarkId::new("lanes", case), |b| {
-            b.iter(|| {
-                for (o, x) in p_lanes.iter_mut().zip(black_box(&a_lanes)) {
-                    *o = Body321.body_to_base_partials(x);
-                }
-            })
-        });
-        let case = "body 3-2-1 angles_from_base_to_body";
+        slices_and_lanes!(
+            g,
+            "body 3-2-1 body_to_base_partials",
+            Body321.body_to_base_partials_batch(black_box(&a), &mut p),
+            for (o, x) in p_lanes.iter_mut().zip(black_box(&a_lanes)) {
+                *o = Body321.body_to_base_partials(x);
+            }
+        );
         let rs: Vec<Matrix3<$t>> = a.iter().map(|x| Body321.base_to_body(x)).collect();
         let rs_lanes: Vec<Matrix3<$simd>> =
             a_lanes.iter().map(|x| Body321.base_to_body(x)).collect();
-        g.bench_function(BenchmarkId::new("generated", case), |b| {
-            b.iter(|| Body321.angles_from_base_to_body_batch(black_box(&rs), &mut rates))
-        });
-        g.bench_function(BenchmarkId::new("lanes", case), |b| {
-            b.iter(|| {
-                for (o, r) in v_lanes.iter_mut().zip(black_box(&rs_lanes)) {
-                    *o = Body321.angles_from_base_to_body_lanes::<$t>(r);
-                }
-            })
-        });
+        slices_and_lanes!(
+            g,
+            "body 3-2-1 angles_from_base_to_body",
+            Body321.angles_from_base_to_body_batch(black_box(&rs), &mut rates),
+            for (o, r) in v_lanes.iter_mut().zip(black_box(&rs_lanes)) {
+                *o = Body321.angles_from_base_to_body_lanes::<$t>(r);
+            }
+        );
         $extra(&mut g, &a);
         g.finish();
         black_box((&v_lanes, &q, &q_lanes, &p, &p_lanes));

@@ -237,7 +237,7 @@ pub fn atan2_half_open<T: Lanes>(y: T::Simd, x: T::Simd) -> T::Simd {
     a.select(a.simd_gt(-pi), pi)
 }
 
-/// An input whose lane form is gathered element by element.
+/// An input whose lane form is gathered from `LANES` elements.
 pub(crate) trait Gather: Sized + Copy {
     /// The scalar type of the lanes.
     type Scalar: Lanes;

@@ -230,6 +230,7 @@ macro_rules! transpose4 {
         ]
     }};
 }
+
 /// Entry `k` of eight (`f32`) or four (`f64`) elements of `N` consecutive
 /// scalars each (`v` holds them one after another) as row `k`: blocks of
 /// four (two) entries by 4×4 (2×2) transposes, a last entry or three by
