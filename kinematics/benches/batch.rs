@@ -13,7 +13,9 @@
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use glam::{EulerRot, Mat3};
 use kinematics::batch::{Lanes, WideF32x8, WideF64x4};
-use kinematics::nalgebra::{Matrix3, SimdComplexField, SimdValue, UnitQuaternion, Vector3};
+use kinematics::nalgebra::{
+    Matrix3, Rotation3, SimdComplexField, SimdValue, UnitQuaternion, Vector3,
+};
 use kinematics::{RotationSequence, sequences::Body321};
 use std::hint::black_box;
 
@@ -174,6 +176,22 @@ macro_rules! group {
             Body321.angles_from_base_to_body_batch(black_box(&rs), &mut rates),
             for (o, r) in v_lanes.iter_mut().zip(black_box(&rs_lanes)) {
                 *o = Body321.angles_from_base_to_body_lanes::<$t>(r);
+            }
+        );
+        let rotations: Vec<Rotation3<$t>> = rs
+            .iter()
+            .map(|r| Rotation3::from_matrix_unchecked(r.transpose()))
+            .collect();
+        let rotations_lanes: Vec<Rotation3<$simd>> = rs_lanes
+            .iter()
+            .map(|r| Rotation3::from_matrix_unchecked(r.transpose()))
+            .collect();
+        slices_and_lanes!(
+            g,
+            "body 3-2-1 angles_from_body_to_base",
+            Body321.angles_from_body_to_base_batch(black_box(&rotations), &mut rates),
+            for (o, r) in v_lanes.iter_mut().zip(black_box(&rotations_lanes)) {
+                *o = Body321.angles_from_base_to_body_lanes::<$t>(&r.matrix().transpose());
             }
         );
         $extra(&mut g, &a);

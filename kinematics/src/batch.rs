@@ -93,6 +93,12 @@ pub trait Lanes: RealField + Copy {
     ) {
         by_transpose(m, out);
     }
+    /// The lanes of the `LANES` rotations `xs`, `xs[l]` in lane `l`:
+    /// [`gather_matrices`](Self::gather_matrices) of their matrices.
+    #[inline]
+    fn gather_rotations(xs: &[Rotation3<Self>]) -> Rotation3<Self::Simd> {
+        Rotation3::from_matrix_unchecked(entrywise_rotations(xs))
+    }
     /// The lane value of `xs[0..LANES]`.
     fn load(xs: &[Self]) -> Self::Simd;
     /// Writes the lanes of `v` to `out[0..LANES]`.
@@ -133,6 +139,12 @@ fn entrywise<T: Lanes, const R: usize, const C: usize>(
     xs: &[SMatrix<T, R, C>],
 ) -> SMatrix<T::Simd, R, C> {
     SMatrix::from_fn(|i, j| T::gather(|l| xs[l][(i, j)]))
+}
+
+/// [`Lanes::gather_rotations`] entry by entry, as [`entrywise`].
+#[inline]
+fn entrywise_rotations<T: Lanes>(xs: &[Rotation3<T>]) -> Matrix3<T::Simd> {
+    Matrix3::from_fn(|i, j| T::gather(|l| xs[l][(i, j)]))
 }
 
 #[cfg(all(
@@ -181,6 +193,16 @@ macro_rules! lanes {
                 } else {
                     entrywise(xs)
                 }
+            }
+            /// As 3×3 matrices (`src/batch/x86.rs`).
+            #[cfg(all(
+                any(target_arch = "x86", target_arch = "x86_64"),
+                target_feature = "sse2"
+            ))]
+            #[inline]
+            fn gather_rotations(xs: &[Rotation3<$t>]) -> Rotation3<$simd> {
+                let rows = x86::$gather::<9>(bytemuck::cast_slice(&xs[..$n]));
+                Rotation3::from_matrix_unchecked(Matrix3::from_fn(|i, j| rows[i + 3 * j]))
             }
             /// Vectors by in-register shuffles (`src/batch/x86.rs`), other
             /// matrices by [`Lanes::transpose`].
@@ -262,7 +284,7 @@ impl<T: Lanes> Gather for Rotation3<T> {
     type Simd = Rotation3<T::Simd>;
     #[inline]
     fn gather(xs: &[Self]) -> Self::Simd {
-        Rotation3::from_matrix_unchecked(Matrix3::from_fn(|i, j| T::gather(|l| xs[l][(i, j)])))
+        T::gather_rotations(xs)
     }
 }
 
@@ -656,5 +678,25 @@ mod tests {
         portable_paths_agree::<f64, 3, 3>();
         portable_paths_agree::<f64, 4, 1>();
         portable_paths_agree::<f64, 2, 2>();
+        rotations_gather_as_matrices::<f32>();
+        rotations_gather_as_matrices::<f64>();
+    }
+
+    fn rotations_gather_as_matrices<T: Lanes + PartialEq>() {
+        let xs = Vec::from_iter(
+            numbered::<T, 3, 3>()
+                .into_iter()
+                .map(Rotation3::from_matrix_unchecked),
+        );
+        let lanes = entrywise_rotations(&xs);
+        assert!(
+            *T::gather_rotations(&xs).matrix() == lanes,
+            "gather rotations"
+        );
+        for (k, row) in lanes.as_slice().iter().enumerate() {
+            T::spread(*row, |e, x| {
+                assert!(x == xs[e].matrix().as_slice()[k], "entry {k} of {e}")
+            });
+        }
     }
 }

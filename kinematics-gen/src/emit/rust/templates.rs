@@ -128,6 +128,11 @@ pub fn methods(k: &Kinematics) -> TokenStream {
         /// recipe with `atan2` and the square root on lanes, and the gimbal-lock case
         /// chosen lane by lane instead of by a branch. The same ranges; within a few
         /// ULPs of the scalar method (`wide`'s `atan2` is not libm's).
+        // Always inlined, here and in the trait's forwarder: with two or three
+        // vector `atan2`s the compiler kept it out of line, so a batch stored each
+        // gathered matrix to the stack for the call, and the f32 slices took 1.4×
+        // the time of the lanes form (1.15× inlined; the f64 ones 1.29× → 1.05×).
+        #[inline(always)]
         #[must_use]
         pub fn angles_from_base_to_body_lanes<T: ::kinematics::batch::Lanes>(
             &self,
@@ -219,7 +224,8 @@ pub fn forwards() -> TokenStream {
         fn angles_from_base_to_body<T>(&self, r: &#na::Matrix3<T>) -> #na::Vector3<T> where #bound {
             Self::angles_from_base_to_body(self, r)
         }
-        #[inline]
+        // Always inlined: see the inherent method.
+        #[inline(always)]
         fn angles_from_base_to_body_lanes<T: ::kinematics::batch::Lanes>(
             &self,
             r: &#na::Matrix3<T::Simd>,
