@@ -186,7 +186,10 @@ macro_rules! unfold {
         #[inline(always)]
         fn $name(s: $v, c: $v, quadrant: $u) -> ($v, $v) {
             let one = <$u>::splat(1);
-            let swap = cast::<$u, $v>((quadrant & one).simd_eq(one));
+            // All ones where k is odd: 0 − (k & 1), not a comparison, which
+            // `wide` does lane by lane through memory for 64-bit integers
+            // without SSE4.1.
+            let swap = cast::<$u, $v>(<$u>::splat(0) - (quadrant & one));
             let sin = swap.bitselect(c, s);
             let cos = swap.bitselect(s, c);
             let two = <$u>::splat(2);
@@ -225,7 +228,7 @@ fn outside_fast_path(x: f64x4) -> bool {
 /// Not inlined where debug assertions are on (see the module docs on debug
 /// builds), so that it runs as optimised as this crate was built.
 #[cfg_attr(debug_assertions, inline(never))]
-#[cfg_attr(not(debug_assertions), inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 #[must_use]
 pub fn sin_cos_f64x4(x: f64x4) -> (f64x4, f64x4) {
     let (r, lo, quadrant) = reduce(x);
@@ -291,7 +294,7 @@ pub const HALF_PI_PARTS_F32: [f32; 3] = [
 /// widened `f64` path for the lanes beyond it (see the module docs). Not
 /// inlined where debug assertions are on, as [`sin_cos_f64x4`].
 #[cfg_attr(debug_assertions, inline(never))]
-#[cfg_attr(not(debug_assertions), inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 #[must_use]
 pub fn sin_cos_f32x8(x: f32x8) -> (f32x8, f32x8) {
     let (r, lo, quadrant) = reduce_f32(x);
@@ -340,21 +343,83 @@ fn sin_cos_f32x8_widened(x: f32x8) -> (f32x8, f32x8) {
     (narrow(s0, s1), narrow(c0, c1))
 }
 
+/// `x` padded with zeros to four lanes, set in registers. Built from an
+/// array instead, the vector was stored to the stack as scalars and loaded
+/// back whole, which the processor cannot forward: the stall was a fifth of
+/// a scalar kernel's time.
+#[inline(always)]
+fn pack_f64<const N: usize>(x: &[f64; N]) -> f64x4 {
+    let at = |i: usize| x.get(i).copied().unwrap_or(0.0);
+    #[cfg(all(
+        any(target_arch = "x86", target_arch = "x86_64"),
+        target_feature = "avx"
+    ))]
+    let v = cast(safe_arch::set_reversed_m256d(at(0), at(1), at(2), at(3)));
+    #[cfg(all(
+        any(target_arch = "x86", target_arch = "x86_64"),
+        target_feature = "sse2",
+        not(target_feature = "avx")
+    ))]
+    let v = cast([
+        safe_arch::set_reversed_m128d(at(0), at(1)),
+        safe_arch::set_reversed_m128d(at(2), at(3)),
+    ]);
+    #[cfg(not(all(
+        any(target_arch = "x86", target_arch = "x86_64"),
+        target_feature = "sse2"
+    )))]
+    let v = f64x4::from(core::array::from_fn(at));
+    v
+}
+
+/// [`pack_f64`] for eight `f32` lanes.
+#[inline(always)]
+fn pack_f32<const N: usize>(x: &[f32; N]) -> f32x8 {
+    let at = |i: usize| x.get(i).copied().unwrap_or(0.0);
+    #[cfg(all(
+        any(target_arch = "x86", target_arch = "x86_64"),
+        target_feature = "avx"
+    ))]
+    let v = cast(safe_arch::set_reversed_m256(
+        at(0),
+        at(1),
+        at(2),
+        at(3),
+        at(4),
+        at(5),
+        at(6),
+        at(7),
+    ));
+    #[cfg(all(
+        any(target_arch = "x86", target_arch = "x86_64"),
+        target_feature = "sse2",
+        not(target_feature = "avx")
+    ))]
+    let v = cast([
+        safe_arch::set_reversed_m128(at(0), at(1), at(2), at(3)),
+        safe_arch::set_reversed_m128(at(4), at(5), at(6), at(7)),
+    ]);
+    #[cfg(not(all(
+        any(target_arch = "x86", target_arch = "x86_64"),
+        target_feature = "sse2"
+    )))]
+    let v = f32x8::from(core::array::from_fn(at));
+    v
+}
+
 /// The sine and cosine of each of `N` angles, evaluated together: one SIMD
 /// call for `f64` (N ≤ 4) and `f32` (N ≤ 8), one [`lanes`] call per angle
 /// for the lane types, `simd_sin_cos` per angle for any other type.
 ///
 /// The generated kernels call this with the angles they need.
-#[inline]
+#[cfg_attr(not(debug_assertions), inline(always))]
 #[must_use]
 pub fn packed<T: SimdRealField + Copy, const N: usize>(x: [T; N]) -> [(T, T); N] {
     let any: &dyn Any = &x;
     if N <= 4
         && let Some(x) = any.downcast_ref::<[f64; N]>()
     {
-        let (s, c) = sin_cos_f64x4(f64x4::from(core::array::from_fn(|i| {
-            x.get(i).copied().unwrap_or(0.0)
-        })));
+        let (s, c) = sin_cos_f64x4(pack_f64(x));
         let (s, c) = (s.to_array(), c.to_array());
         let out: [(f64, f64); N] = core::array::from_fn(|i| (s[i], c[i]));
         if let Some(out) = (&out as &dyn Any).downcast_ref::<[(T, T); N]>() {
@@ -364,9 +429,7 @@ pub fn packed<T: SimdRealField + Copy, const N: usize>(x: [T; N]) -> [(T, T); N]
     if N <= 8
         && let Some(x) = any.downcast_ref::<[f32; N]>()
     {
-        let (s, c) = sin_cos_f32x8(f32x8::from(core::array::from_fn(|i| {
-            x.get(i).copied().unwrap_or(0.0)
-        })));
+        let (s, c) = sin_cos_f32x8(pack_f32(x));
         let (s, c) = (s.to_array(), c.to_array());
         let out: [(f32, f32); N] = core::array::from_fn(|i| (s[i], c[i]));
         if let Some(out) = (&out as &dyn Any).downcast_ref::<[(T, T); N]>() {

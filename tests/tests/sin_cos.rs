@@ -247,9 +247,11 @@ fn every_entry_point_gives_the_same_bits() {
         let (s, c) = sin_cos_f64x4(f64x4::from(x));
         let (s, c) = (s.to_array(), c.to_array());
         let three = packed([x[0], x[1], x[2]]);
+        let four = packed(x);
         let (ls, lc) = lanes(WideF64x4(f64x4::from(x)));
         for i in 0..3 {
             assert_eq!(three[i], (s[i], c[i]));
+            assert_eq!(four[i + 1], (s[i + 1], c[i + 1]));
             assert_eq!(lanes(x[i]), (s[i], c[i]));
         }
         assert_eq!((ls.0.to_array(), lc.0.to_array()), (s, c));
@@ -260,6 +262,8 @@ fn every_entry_point_gives_the_same_bits() {
         let (ls, lc) = lanes(WideF32x8(f32x8::from(y)));
         assert_eq!((ls.0.to_array(), lc.0.to_array()), (s, c));
         assert_eq!(packed([y[5], y[6]]), [(s[5], c[5]), (s[6], c[6])]);
+        let eight = packed(y);
+        assert!((0..8).all(|i| eight[i] == (s[i], c[i])), "{y:?}");
         assert_eq!(lanes(y[7]), (s[7], c[7]));
     }
 }
