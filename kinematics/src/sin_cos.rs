@@ -21,12 +21,18 @@
 //!    [`HALF_PI_PARTS`] `P1 + P2 + P3`: `P1` and `P2` are π/2 and its
 //!    remainder rounded to 33 significant bits, so `k·P1` and `k·P2` are exact
 //!    for |k| < 2²⁰, and `x − k·P1` is exact by Sterbenz's lemma.
-//!    `(x − k·P1) − k·P2` is computed as a double word `r_hi + r_lo` (Knuth's
-//!    TwoSum), and `r_lo` takes the last `−k·P3`. `P1 + P2 + P3` is π/2 to
-//!    2⁻¹²² (a test checks it against π's hexadecimal digits), so for
-//!    |x| ≤ [`FAST_LIMIT`] the reduced argument's absolute error is below
-//!    2⁻¹⁰⁰; the doubles nearest the multiples of π/2, where `r` is smallest,
-//!    are among the tested points.
+//!    `(x − k·P1) − k·P2` is computed as a double word `r_hi + r_lo` by
+//!    Dekker's Fast2Sum, `r_lo = ((x − k·P1) − r_hi) − k·P2`, and `r_lo`
+//!    takes the last `−k·P3`. Fast2Sum is exact when the first term is the
+//!    larger, and where it is not the sum itself is exact. For k ≠ 0,
+//!    `x − k·P1` is a multiple of 2⁻⁵³ (of 2⁻²⁴ in `f32`, below) and `k·P2`
+//!    of 2⁻⁶⁶ (2⁻³³), so a sum below 2⁻¹³ (2⁻⁹) has at most 53 (24)
+//!    significant bits and `r_lo` comes out 0; above it
+//!    `|x − k·P1| > |k·P2|`, since `|k·P2| < 2⁻¹⁴` (2⁻¹⁰) in the fast path.
+//!    `P1 + P2 + P3` is π/2 to 2⁻¹²² (a test checks it against π's
+//!    hexadecimal digits), so for |x| ≤ [`FAST_LIMIT`] the reduced argument's
+//!    absolute error is below 2⁻¹⁰⁰; the doubles nearest the multiples of
+//!    π/2, where `r` is smallest, are among the tested points.
 //! 3. **Polynomials on |r| ≤ π/4.** `sin r = r + r³·S(r²)` and
 //!    `cos r = 1 − r²/2 + r⁴·C(r²)`, with `S` and `C` the degree-5 minimax
 //!    polynomials of Sun's fdlibm ([`SIN_COEFFICIENTS`], [`COS_COEFFICIENTS`]
@@ -36,7 +42,8 @@
 //!    rounding, and `r_lo` entering at first order, `r_lo·cos r` and
 //!    `−r_lo·sin r`.
 //! 4. **Quadrant fix-up.** `k mod 4` swaps sine and cosine (bit 0) and sets
-//!    the signs (bits 1 of `k` and of `k + 1`), as bit operations.
+//!    the signs (bit 1 of `k`, and bit 1 of `k + 1`, which is bit 1 of `k`
+//!    XOR bit 0), as bit operations.
 //!
 //! Lanes with |x| > [`FAST_LIMIT`], infinite or NaN, are recomputed by the
 //! platform's scalar `sin_cos` (libm), so huge arguments get libm's full
@@ -45,10 +52,12 @@
 //!
 //! **`f32`** takes the same four steps in `f32` arithmetic for
 //! |x| ≤ [`FAST_LIMIT_F32`]: π/2 split as [`HALF_PI_PARTS_F32`] (16, 16 and
-//! 24 significant bits, exact products for |k| < 2⁸, π/2 to 2⁻⁵⁹), and the
-//! Taylor polynomials to r⁹ and r¹⁰, whose truncation is below 2⁻²⁸ of the
-//! value. Lanes beyond it are widened to `f64` (exactly), reduced as above,
-//! evaluated with the same Taylor polynomials and rounded once to `f32`.
+//! 24 significant bits, exact products for |k| < 2⁸, π/2 to 2⁻⁵⁹), the
+//! Taylor polynomial to r⁹ for the sine and Moshier's minimax polynomial
+//! to r⁸ for the cosine (Cephes's `cosf.c`), in error below 2⁻²⁸·⁵ and
+//! 2⁻³²·⁴ of the value on |r| ≤ π/4 (0.04 ULP of an `f32` at most). Lanes
+//! beyond it are widened to `f64` (exactly), reduced as above, evaluated
+//! with the same polynomials and rounded once to `f32`.
 //! Each lane's result depends on that lane alone, so the scalar kernels and
 //! the lanes agree to the bit.
 //!
@@ -70,7 +79,7 @@
 //! value from `astro-float` at 192 bits) over dense and random points to
 //! |x| ≤ 10⁵, the representable neighbours of the multiples of π/2, and
 //! subnormal, huge and non-finite inputs; TESTING.md records the measured
-//! maxima (0.83 ULP for `f64`, 0.80 for `f32`).
+//! maxima (0.83 ULP for `f64`, 0.79 for `f32`).
 
 use core::any::Any;
 
@@ -117,12 +126,21 @@ pub const COS_COEFFICIENTS: [f64; 6] = [
 ];
 const S: [f64; 6] = SIN_COEFFICIENTS;
 const C: [f64; 6] = COS_COEFFICIENTS;
-/// Taylor coefficients for the `f32` results, sin r ≈ r + r³(−1/3! + r²/5! −
-/// r⁴/7! + r⁶/9!) and cos r ≈ 1 − r²/2 + r⁴(1/4! − r²/6! + r⁴/8! − r⁶/10!):
-/// on |r| ≤ π/4 the first omitted terms, r¹¹/11! and r¹²/12!, are below
-/// 2⁻²⁸ of the value (0.04 ULP of an `f32`).
+/// The `f32` results' sine, the Taylor polynomial sin r ≈ r + r³(−1/3! +
+/// r²/5! − r⁴/7! + r⁶/9!): on |r| ≤ π/4 the first omitted term, r¹¹/11!, is
+/// below 2⁻²⁸·⁵ of the value, and with the coefficients rounded to `f32` the
+/// error measures 2⁻²⁹·⁰.
 const S32: [f64; 4] = [-1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0];
-const C32: [f64; 4] = [1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0];
+/// The `f32` results' cosine, cos r ≈ 1 − r²/2 + r⁴(C1 + r²C2 + r⁴C3) with
+/// Moshier's minimax coefficients from Cephes's `cosf.c` (as `wide`'s):
+/// error measured below 2⁻³²·⁴ of the value at 10⁶ evenly spaced points of
+/// 0 < r ≤ π/4, with the coefficients in `f64` (the widened path) or rounded
+/// to `f32`; one term shorter than the Taylor polynomial it replaced.
+const C32: [f64; 3] = [
+    4.166_664_568_298_827e-2,
+    -1.388_731_625_493_765e-3,
+    2.443_315_711_809_948e-5,
+];
 
 /// Steps 1 and 2 at one width: the reduced argument `r_hi + r_lo` and the
 /// integer vector whose low two bits are `k mod 4`, from the rounder, 2/π
@@ -138,8 +156,7 @@ macro_rules! reduce {
             let t1 = k.mul_neg_add(<$v>::splat(p1), x);
             let w = k * <$v>::splat(p2);
             let hi = t1 - w;
-            let b = hi - t1;
-            let lo = k.mul_neg_add(<$v>::splat(p3), (t1 - (hi - b)) - (w + b));
+            let lo = k.mul_neg_add(<$v>::splat(p3), (t1 - hi) - w);
             (hi, lo, quadrant)
         }
     };
@@ -190,11 +207,12 @@ macro_rules! unfold {
             // `wide` does lane by lane through memory for 64-bit integers
             // without SSE4.1.
             let swap = cast::<$u, $v>(<$u>::splat(0) - (quadrant & one));
-            let sin = swap.bitselect(c, s);
-            let cos = swap.bitselect(s, c);
-            let two = <$u>::splat(2);
-            let sin_sign = cast::<$u, $v>((quadrant & two) << $sign);
-            let cos_sign = cast::<$u, $v>(((quadrant + one) & two) << $sign);
+            let sin = swap.select(c, s);
+            let cos = swap.select(s, c);
+            let sin_sign = (quadrant & <$u>::splat(2)) << $sign;
+            // Bit 1 of k + 1 is bit 1 of k XOR bit 0 of k.
+            let cos_sign = cast::<$u, $v>(sin_sign ^ (quadrant << ($sign + 1)));
+            let sin_sign = cast::<$u, $v>(sin_sign);
             (sin ^ sin_sign, cos ^ cos_sign)
         }
     };
@@ -239,12 +257,10 @@ pub fn sin_cos_f64x4(x: f64x4) -> (f64x4, f64x4) {
     // before the one large addition (a shorter chain than fdlibm's order);
     // cos as fdlibm: w + (((1 − w) − z/2) + (z²·q − r·r_lo)), w = 1 − z/2.
     let p = estrin(z, &S[1..]);
-    let s = r + v.mul_add(
-        z.mul_add(p, f64x4::splat(S[0])),
-        (half * z).mul_neg_add(lo, lo),
-    );
-    // sin(±0) = ±0: the correction is +0 there, and −0 + +0 = +0.
-    let s = x.simd_eq(f64x4::splat(0.0)).bitselect(x, s);
+    // Subtracted rather than added (the same bits, since rounding is
+    // symmetric), so that sin(±0) = ±0: the term is +0 there, and
+    // −0 − +0 = −0 where −0 + +0 would be +0.
+    let s = r - v.mul_neg_add(z.mul_add(p, f64x4::splat(S[0])), (half * z).mul_sub(lo, lo));
     let q = estrin(z, &C);
     let hz = half * z;
     let one = f64x4::splat(1.0);
@@ -303,14 +319,15 @@ pub fn sin_cos_f32x8(x: f32x8) -> (f32x8, f32x8) {
     let z = r * r;
     let v = z * r;
     let p = estrin_f32(z, &S32[1..]);
-    let s = r - v.mul_neg_add(
-        f32x8::splat(S32[0] as f32),
-        z.mul_sub(v.mul_neg_add(p, half * lo), lo),
-    );
-    // sin(±0) = ±0, as in the f64 path.
-    let s = x.simd_eq(f32x8::splat(0.0)).bitselect(x, s);
-    let q = estrin_f32(z, &C32);
     let hz = half * z;
+    let s = r - v.mul_neg_add(
+        z.mul_add(p, f32x8::splat(S32[0] as f32)),
+        hz.mul_sub(lo, lo),
+    );
+    // sin(±0) = ±0: unlike the f64 path's, the reduction gives r = +0 at
+    // x = −0, since P2 is negative (−0 − −0 = +0).
+    let s = x.simd_eq(f32x8::splat(0.0)).select(x, s);
+    let q = estrin_f32(z, &C32);
     let w1 = one - hz;
     let c = w1 + (((one - w1) - hz) + (z * z).mul_sub(q, r * lo));
     let (sin, cos) = unfold_f32(s, c, quadrant);
@@ -320,10 +337,7 @@ pub fn sin_cos_f32x8(x: f32x8) -> (f32x8, f32x8) {
         return (sin, cos);
     }
     let (wide_sin, wide_cos) = sin_cos_f32x8_widened(x);
-    (
-        inside.bitselect(sin, wide_sin),
-        inside.bitselect(cos, wide_cos),
-    )
+    (inside.select(sin, wide_sin), inside.select(cos, wide_cos))
 }
 
 /// The widened path: each half in `f64`, rounded once to `f32`.
