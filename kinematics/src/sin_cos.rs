@@ -257,12 +257,12 @@ pub fn sin_cos_f64x4(x: f64x4) -> (f64x4, f64x4) {
     // before the one large addition (a shorter chain than fdlibm's order);
     // cos as fdlibm: w + (((1 − w) − z/2) + (z²·q − r·r_lo)), w = 1 − z/2.
     let p = estrin(z, &S[1..]);
+    let hz = half * z;
     // Subtracted rather than added (the same bits, since rounding is
     // symmetric), so that sin(±0) = ±0: the term is +0 there, and
     // −0 − +0 = −0 where −0 + +0 would be +0.
-    let s = r - v.mul_neg_add(z.mul_add(p, f64x4::splat(S[0])), (half * z).mul_sub(lo, lo));
+    let s = r - v.mul_neg_add(z.mul_add(p, f64x4::splat(S[0])), hz.mul_sub(lo, lo));
     let q = estrin(z, &C);
-    let hz = half * z;
     let one = f64x4::splat(1.0);
     let w1 = one - hz;
     let c = w1 + (((one - w1) - hz) + (z * z).mul_sub(q, r * lo));
@@ -320,6 +320,8 @@ pub fn sin_cos_f32x8(x: f32x8) -> (f32x8, f32x8) {
     let v = z * r;
     let p = estrin_f32(z, &S32[1..]);
     let hz = half * z;
+    // As in the f64 path, with the low word's terms entering last, which
+    // shortens the chain after the reduction.
     let s = r - v.mul_neg_add(
         z.mul_add(p, f32x8::splat(S32[0] as f32)),
         hz.mul_sub(lo, lo),
