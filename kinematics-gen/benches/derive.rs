@@ -32,7 +32,7 @@ fn derivation(c: &mut Criterion) {
             for s in &all {
                 let k = kinematics_gen::derive(s);
                 for q in Quantity::ALL {
-                    black_box(q.op_count(&k));
+                    black_box(k.op_count(q));
                 }
             }
         })

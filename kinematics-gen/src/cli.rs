@@ -4,8 +4,8 @@
 
 use crate::derivation::Kinematics;
 use crate::emit::{c, figure, json, latex, markdown, python, rust, text};
-use crate::quantity::Quantity;
 use clap::{Parser, ValueEnum};
+use kinematics_spec::Quantity;
 use kinematics_spec::Spec;
 use kinematics_spec::{Frame, ParseSpecError};
 use std::io::Write;
@@ -250,7 +250,7 @@ fn stats(ks: &[(Kinematics, f64)]) -> String {
         String::from("sequence     quantity                    mul  add  neg  div  sin_cos  ops\n");
     for (k, micros) in ks {
         for q in Quantity::ALL {
-            let n = q.op_count(k);
+            let n = k.op_count(q);
             s.push_str(&format!(
                 "{:<12} {:<26} {:>4} {:>4} {:>4} {:>4} {:>8} {:>4}\n",
                 k.sequence.to_string(),

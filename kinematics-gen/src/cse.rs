@@ -214,7 +214,7 @@ impl Dag {
             None => {
                 let mut terms = p
                     .terms()
-                    .map(|(m, c)| Poly::term(*m, c))
+                    .map(|(m, c)| Poly::term(m.clone(), c))
                     .collect::<Vec<_>>()
                     .into_iter();
                 let first = self.signed(&terms.next().expect("two terms"));
@@ -290,7 +290,7 @@ impl Dag {
         if let Some(w) = &mut self.wanted
             && positive.degree() >= 2
         {
-            w.insert(positive);
+            w.insert(positive.clone());
         }
         let mut it = self.product(&positive).into_iter().chain(recips);
         let Some(first) = it.next() else {
@@ -302,7 +302,7 @@ impl Dag {
 
     /// The node of a product of positive powers, `None` for the empty one.
     fn product(&mut self, m: &Mono) -> Option<Id> {
-        if let Some((a, b)) = self.plan.get(m).copied() {
+        if let Some((a, b)) = self.plan.get(m).cloned() {
             let (a, b) = (self.product(&a)?, self.product(&b)?);
             return Some(self.add(Node::Mul(a, b)));
         }
@@ -320,7 +320,7 @@ impl Dag {
     pub fn count(&self, roots: &[Id]) -> OpCount {
         let live = self.live(roots);
         let mut n = OpCount::default();
-        let mut angles = [false; 3];
+        let mut angles = std::collections::BTreeSet::new();
         for (i, node) in self.nodes.iter().enumerate() {
             if !live[i] {
                 continue;
@@ -330,11 +330,13 @@ impl Dag {
                 Node::Add(..) | Node::Sub(..) => n.add += 1,
                 Node::Neg(_) => n.neg += 1,
                 Node::Recip(_) => n.div += 1,
-                Node::Var(Var::Sin(k) | Var::Cos(k)) => angles[usize::from(*k)] = true,
+                Node::Var(Var::Sin(k) | Var::Cos(k) | Var::HalfSin(k) | Var::HalfCos(k)) => {
+                    angles.insert(*k);
+                }
                 Node::Var(_) | Node::Int(_) => {}
             }
         }
-        n.sin_cos = angles.iter().filter(|a| **a).count();
+        n.sin_cos = angles.len();
         n
     }
 
@@ -404,7 +406,7 @@ fn plan(wanted: &BTreeSet<Mono>) -> BTreeMap<Mono, (Mono, Mono)> {
     let mut todo: BTreeSet<(u32, Mono)> = wanted
         .iter()
         .filter(|m| m.degree() >= 3)
-        .map(|m| (m.degree(), *m))
+        .map(|m| (m.degree(), m.clone()))
         .collect();
     let mut plan = BTreeMap::new();
     while let Some((_, m)) = todo.pop_first() {
@@ -412,20 +414,20 @@ fn plan(wanted: &BTreeSet<Mono>) -> BTreeMap<Mono, (Mono, Mono)> {
             .iter()
             .filter(|d| **d != m && d.degree() >= 2 && divides(d, &m))
             .max_by_key(|d| d.degree())
-            .copied();
+            .cloned();
         let part = reuse.unwrap_or_else(|| {
             pairs(&m)
                 .into_iter()
                 .max_by_key(|p| {
                     let n = todo.iter().filter(|(_, t)| divides(p, t)).count();
-                    (n, std::cmp::Reverse(*p))
+                    (n, std::cmp::Reverse(p.clone()))
                 })
                 .expect("a product of three factors has a pair")
         });
         let rest = m.over(&part);
-        for piece in [part, rest] {
-            if piece.degree() >= 2 && have.insert(piece) && piece.degree() >= 3 {
-                todo.insert((piece.degree(), piece));
+        for piece in [&part, &rest] {
+            if piece.degree() >= 2 && have.insert(piece.clone()) && piece.degree() >= 3 {
+                todo.insert((piece.degree(), piece.clone()));
             }
         }
         plan.insert(m, (part, rest));
@@ -440,7 +442,7 @@ fn gcd(a: i64, b: i64) -> i64 {
 fn scale_down(p: &Poly, g: i64) -> Poly {
     let mut q = Poly::zero();
     for (m, c) in p.terms() {
-        q.add_term(*m, c / g);
+        q.add_term(m.clone(), c / g);
     }
     q
 }
@@ -449,7 +451,7 @@ fn scale_down(p: &Poly, g: i64) -> Poly {
 /// power common to all terms, or the reciprocal power common to all.
 fn common_factor(p: &Poly) -> Mono {
     let mut common = Mono::ONE;
-    for v in Var::all() {
+    for v in p.vars() {
         let exps: Vec<i8> = p.terms().map(|(m, _)| m.exp(v)).collect();
         let (lo, hi) = (
             exps.iter().copied().min().unwrap_or(0),
@@ -468,10 +470,10 @@ fn common_factor(p: &Poly) -> Mono {
 /// occurs in at least two; ties go to the first in symbol order.
 fn most_frequent_factor(p: &Poly) -> Option<Mono> {
     let mut best: Option<(usize, Mono)> = None;
-    for v in Var::all() {
+    for v in p.vars() {
         for sign in [1i8, -1] {
             let n = p.terms().filter(|(m, _)| m.exp(v).signum() == sign).count();
-            if n >= 2 && best.is_none_or(|(b, _)| n > b) {
+            if n >= 2 && best.as_ref().is_none_or(|(b, _)| n > *b) {
                 best = Some((n, Mono::ONE.shift(v, sign)));
             }
         }
@@ -486,9 +488,9 @@ fn split(p: &Poly, f: &Mono) -> (Poly, Poly) {
     let (mut with, mut without) = (Poly::zero(), Poly::zero());
     for (m, c) in p.terms() {
         if m.exp(v).signum() == sign {
-            with.add_term(*m, c);
+            with.add_term(m.clone(), c);
         } else {
-            without.add_term(*m, c);
+            without.add_term(m.clone(), c);
         }
     }
     (with, without)
@@ -497,22 +499,25 @@ fn split(p: &Poly, f: &Mono) -> (Poly, Poly) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use kinematics_spec::Along;
 
     fn p(s: &str) -> Poly {
         s.parse().unwrap()
     }
 
     fn value(v: Var) -> f64 {
-        let k = f64::from(v.index()) + 1.0;
+        let k = v.index().get() as f64 + 1.0;
         match v {
             Var::Sin(_) => 0.3 * k,
             Var::Cos(_) => -0.7 + 0.1 * k,
+            Var::HalfSin(_) => 0.2 * k,
+            Var::HalfCos(_) => 0.9 - 0.1 * k,
             Var::Rate(_) => 1.5 - k,
             Var::Accel(_) => 0.25 * k,
-            Var::Omega(_) => 2.0 - 0.5 * k,
-            Var::OmegaDot(_) => 0.5 + 0.125 * k,
-            Var::OmegaBase(_) => 1.0 - 0.75 * k,
-            Var::OmegaDotBase(_) => -0.5 + 0.375 * k,
+            Var::Omega(Along::Body, _) => 2.0 - 0.5 * k,
+            Var::OmegaDot(Along::Body, _) => 0.5 + 0.125 * k,
+            Var::Omega(Along::Base, _) => 1.0 - 0.75 * k,
+            Var::OmegaDot(Along::Base, _) => -0.5 + 0.375 * k,
         }
     }
 
@@ -540,7 +545,7 @@ mod tests {
             assert!((dag.eval(*r, &value) - e.eval(value)).abs() < 1e-12);
         }
         let plan = plan(&BTreeSet::from(
-            ["S1S3", "S1S2S3"].map(|s| *p(s).terms().next().unwrap().0),
+            ["S1S3", "S1S2S3"].map(|s| p(s).terms().next().unwrap().0.clone()),
         ));
         assert_eq!(
             plan.values().next().map(|(a, _)| text(a)),
@@ -564,7 +569,7 @@ mod tests {
     }
 
     fn text(m: &Mono) -> String {
-        crate::emit::text::poly(&Poly::term(*m, 1))
+        crate::emit::text::poly(&Poly::term(m.clone(), 1))
     }
 
     #[test]
@@ -659,8 +664,8 @@ mod tests {
     #[test]
     fn interning_is_deterministic_and_commutative() {
         let mut dag = Dag::default();
-        let a = dag.add(Node::Var(Var::Sin(0)));
-        let b = dag.add(Node::Var(Var::Cos(0)));
+        let a = dag.add(Node::Var(Var::sin(0)));
+        let b = dag.add(Node::Var(Var::cos(0)));
         assert_eq!(dag.add(Node::Mul(a, b)), dag.add(Node::Mul(b, a)));
         assert_eq!(dag.add(Node::Add(b, a)), dag.add(Node::Add(a, b)));
         assert_ne!(dag.add(Node::Sub(a, b)), dag.add(Node::Sub(b, a)));

@@ -1,9 +1,10 @@
 //! The derivation: every quantity of a sequence from its simple rotations,
 //! exact and simplified, held in [`Kinematics`].
 
-use crate::poly::{self, Poly, PolyMatrix, PolyVector, Var};
+use crate::cse::{Dag, Id, OpCount};
+use crate::poly::{self, Index, Poly, PolyMatrix, PolyVector, Var};
 use crate::{diff, inverse, model, recipe, simplify};
-use kinematics_spec::Spec;
+use kinematics_spec::{Along, Quantity, Spec};
 
 /// Every quantity of one sequence, exact and simplified.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -34,7 +35,7 @@ pub struct Kinematics {
     /// dω_base/dt in θ, θ̇, θ̈: the angular acceleration in base components.
     pub omega_dot_base: PolyVector,
     /// The Euler parameters `(q0, q1, q2, q3)` of `[R]ᵀ`, in the half-angle
-    /// symbols `Sk = sin(θk/2)`, `Ck = cos(θk/2)`.
+    /// symbols [`Var::HalfSin`] and [`Var::HalfCos`].
     pub quaternion: [Poly; 4],
     /// `d/dt [R]ᵀ` in θ and θ̇.
     pub body_to_base_dot: PolyMatrix,
@@ -60,14 +61,22 @@ pub fn derive(spec: &Spec) -> Kinematics {
     let omega_base = model::omega_base(&r, &omega_body);
     let omega_map_body = model::omega_map(&omega_body);
     let omega_map_base = model::omega_map(&omega_base);
+    // The inverse finds the factor it divides by in the determinant; the
+    // spec states it from the symmetry rule. They must agree.
     let invert = |w: &PolyMatrix| {
-        inverse::invert(w).unwrap_or_else(|| {
+        let (inverse, factor) = inverse::invert(w).unwrap_or_else(|| {
             panic!("the omega map of {spec} has a determinant other than ±sin θ2 or ±cos θ2")
-        })
+        });
+        assert_eq!(
+            factor,
+            spec.singular_factor(),
+            "the omega map of {spec} divides by another factor than its spec says"
+        );
+        inverse
     };
     let rates_map_body = invert(&omega_map_body);
     let rates_map_base = invert(&omega_map_base);
-    let rates = |m: &PolyMatrix, input: fn(u8) -> Var| {
+    let rates = |m: &PolyMatrix, input: fn(Index) -> Var| {
         poly::matvec(m, &poly::symbols(input)).map(|e| simplify::simplify(&e))
     };
     let omega_dot = |w: &PolyVector| {
@@ -78,17 +87,17 @@ pub fn derive(spec: &Spec) -> Kinematics {
     let omega_dot_base = omega_dot(&omega_base);
     Kinematics {
         sequence: *spec,
-        rates_from_omega_body: rates(&rates_map_body, Var::Omega),
-        rates_from_omega_base: rates(&rates_map_base, Var::OmegaBase),
+        rates_from_omega_body: rates(&rates_map_body, |k| Var::Omega(Along::Body, k)),
+        rates_from_omega_base: rates(&rates_map_base, |k| Var::Omega(Along::Base, k)),
         accels_from_omega_dot_body: model::accels_from_omega_dot(
             &rates_map_body,
             &omega_dot_body,
-            Var::OmegaDot,
+            Along::Body,
         ),
         accels_from_omega_dot_base: model::accels_from_omega_dot(
             &rates_map_base,
             &omega_dot_base,
-            Var::OmegaDotBase,
+            Along::Base,
         ),
         omega_dot_body,
         omega_dot_base,
@@ -110,5 +119,159 @@ impl Kinematics {
     /// `[R]ᵀ`, the body-to-base matrix (columns: body axes in base components).
     pub fn body_to_base(&self) -> PolyMatrix {
         poly::transpose(&self.base_to_body)
+    }
+
+    /// The output expressions of a quantity, in the order of its
+    /// [`Shape`](kinematics_spec::Shape) (row-major for matrices).
+    pub fn outputs(&self, q: Quantity) -> Vec<Poly> {
+        fn flat(m: &PolyMatrix) -> Vec<Poly> {
+            m.iter().flatten().cloned().collect()
+        }
+        type Outputs = fn(&Kinematics) -> Vec<Poly>;
+        const TABLE: [(Quantity, Outputs); 15] = [
+            (Quantity::BaseToBody, |k| flat(&k.base_to_body)),
+            (Quantity::BodyToBase, |k| flat(&k.body_to_base())),
+            (Quantity::OmegaMapBody, |k| flat(&k.omega_map_body)),
+            (Quantity::OmegaMapBase, |k| flat(&k.omega_map_base)),
+            (Quantity::OmegaBody, |k| k.omega_body.to_vec()),
+            (Quantity::OmegaBase, |k| k.omega_base.to_vec()),
+            (Quantity::RatesFromOmegaBody, |k| {
+                k.rates_from_omega_body.to_vec()
+            }),
+            (Quantity::RatesFromOmegaBase, |k| {
+                k.rates_from_omega_base.to_vec()
+            }),
+            (Quantity::OmegaDotBody, |k| k.omega_dot_body.to_vec()),
+            (Quantity::OmegaDotBase, |k| k.omega_dot_base.to_vec()),
+            (Quantity::Quaternion, |k| k.quaternion.to_vec()),
+            (Quantity::BodyToBaseDot, |k| flat(&k.body_to_base_dot)),
+            (Quantity::BodyToBasePartials, |k| {
+                k.body_to_base_partials.iter().flat_map(flat).collect()
+            }),
+            (Quantity::AccelsFromOmegaDotBody, |k| {
+                k.accels_from_omega_dot_body.to_vec()
+            }),
+            (Quantity::AccelsFromOmegaDotBase, |k| {
+                k.accels_from_omega_dot_base.to_vec()
+            }),
+        ];
+        let (_, outputs) = TABLE
+            .iter()
+            .find(|(derived, _)| *derived == q)
+            .expect("every quantity of the descriptor is derived");
+        outputs(self)
+    }
+
+    /// A quantity's outputs as one shared DAG, with their root nodes.
+    pub(crate) fn dag(&self, q: Quantity) -> (Dag, Vec<Id>) {
+        Dag::shared(&self.outputs(q))
+    }
+
+    /// The operation count of a quantity's emitted code, after sharing.
+    pub fn op_count(&self, q: Quantity) -> OpCount {
+        let (dag, roots) = self.dag(q);
+        dag.count(&roots)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kinematics_spec::Spec;
+    use kinematics_spec::{Input, Shape};
+
+    /// The cost of every quantity summed over the 24 sequences (arithmetic
+    /// and divisions, after sharing): pinned, so a change to factoring or
+    /// sharing shows here, for every sequence and not only the snapshotted
+    /// body 3-2-1. These are regression pins; `tests/tests/generated.rs`
+    /// holds the kinematic maps against SymPy's counts, and the numeric tests
+    /// check what the code computes.
+    #[test]
+    fn totals_over_the_24_sequences() {
+        let ks: Vec<Kinematics> = Spec::all().map(|s| derive(&s)).collect();
+        let total = |q: Quantity| -> usize {
+            ks.iter()
+                .map(|k| {
+                    let n = k.op_count(q);
+                    n.arithmetic() + n.div
+                })
+                .sum()
+        };
+        let got: Vec<(&str, usize)> = Quantity::ALL
+            .into_iter()
+            .map(|q| (q.name(), total(q)))
+            .collect();
+        assert_eq!(
+            got,
+            [
+                ("base_to_body", 426),
+                ("body_to_base", 426),
+                ("omega_map_body", 78),
+                ("omega_map_base", 78),
+                ("omega_body", 216),
+                ("omega_base", 216),
+                ("rates_from_omega_body", 246),
+                ("rates_from_omega_base", 246),
+                ("omega_dot_body", 444),
+                ("omega_dot_base", 444),
+                ("quaternion", 336),
+                ("body_to_base_dot", 1122),
+                ("body_to_base_partials", 804),
+                ("accels_from_omega_dot_body", 555),
+                ("accels_from_omega_dot_base", 555),
+            ]
+        );
+    }
+
+    #[test]
+    fn every_shape_fits_its_outputs() {
+        let ks: Vec<Kinematics> = Spec::all().map(|s| derive(&s)).collect();
+        for k in &ks {
+            for q in Quantity::ALL {
+                assert_eq!(k.outputs(q).len(), q.shape().size(), "{q:?}");
+                assert_eq!(q.shape().dims().iter().product::<usize>(), q.shape().size());
+            }
+        }
+    }
+
+    #[test]
+    fn components_name_their_frame() {
+        let vars = |q: Quantity| match q.shape() {
+            Shape::Vector(c) => [0, 1, 2].map(|k| Var::component(c, Index::new(k))),
+            other => panic!("{q:?} is {other:?}"),
+        };
+        let k = Index::new;
+        assert_eq!(vars(Quantity::OmegaBody)[1], Var::Omega(Along::Body, k(1)));
+        assert_eq!(vars(Quantity::OmegaBase)[1], Var::Omega(Along::Base, k(1)));
+        assert_eq!(
+            vars(Quantity::OmegaDotBase)[2],
+            Var::OmegaDot(Along::Base, k(2))
+        );
+        assert_eq!(vars(Quantity::RatesFromOmegaBase)[0], Var::Rate(k(0)));
+        assert_eq!(vars(Quantity::AccelsFromOmegaDotBody)[0], Var::Accel(k(0)));
+    }
+
+    /// Every quantity's outputs are written in the symbols its inputs name,
+    /// and the trigonometric ones of its own angles.
+    #[test]
+    fn outputs_use_only_the_symbols_of_their_inputs() {
+        let k = derive(&Spec::new([3, 1, 3], kinematics_spec::Frame::Space).unwrap());
+        for q in Quantity::ALL {
+            for p in k.outputs(q) {
+                for (m, _) in p.terms() {
+                    for (v, _) in m.factors() {
+                        let ok = match v {
+                            Var::Sin(_) | Var::Cos(_) => q != Quantity::Quaternion,
+                            Var::HalfSin(_) | Var::HalfCos(_) => q == Quantity::Quaternion,
+                            Var::Rate(_) => q.inputs().contains(&Input::Rates),
+                            Var::Accel(_) => q.inputs().contains(&Input::Accels),
+                            Var::Omega(a, _) => q.inputs().contains(&Input::Omega(a)),
+                            Var::OmegaDot(a, _) => q.inputs().contains(&Input::OmegaDot(a)),
+                        };
+                        assert!(ok && v.index().get() < 3, "{q:?} uses {v:?}");
+                    }
+                }
+            }
+        }
     }
 }

@@ -3,10 +3,12 @@
 //! exponents, quotient) rule does the rest. Partial derivatives with respect
 //! to one angle, for the Jacobians, follow the same rules with `∂Sk/∂θk = Ck`.
 
-use crate::poly::{Mono, Poly, Var};
+use crate::poly::{Index, Mono, Poly, Var};
 
 /// The derivative of one symbol, or `None` for the symbols that are not
-/// functions of time here (accelerations and ω components are inputs).
+/// functions of time here (accelerations and ω components are inputs) and
+/// for the half angles, whose derivatives carry a factor ½ that integer
+/// coefficients cannot hold (no stage asks for them).
 fn derivative_of(v: Var) -> Option<Poly> {
     let k = v.index();
     let rate = Mono::var(Var::Rate(k));
@@ -14,26 +16,31 @@ fn derivative_of(v: Var) -> Option<Poly> {
         Var::Sin(_) => Some(Poly::term(Mono::var(Var::Cos(k)).times(&rate), 1)),
         Var::Cos(_) => Some(Poly::term(Mono::var(Var::Sin(k)).times(&rate), -1)),
         Var::Rate(_) => Some(Poly::var(Var::Accel(k))),
-        Var::Accel(_)
-        | Var::Omega(_)
-        | Var::OmegaDot(_)
-        | Var::OmegaBase(_)
-        | Var::OmegaDotBase(_) => None,
+        Var::Accel(_) | Var::Omega(..) | Var::OmegaDot(..) | Var::HalfSin(_) | Var::HalfCos(_) => {
+            None
+        }
     }
+}
+
+/// `c · e`, the coefficient the power rule gives; panics rather than wrap.
+fn times_exponent(c: i64, e: i8) -> i64 {
+    c.checked_mul(i64::from(e))
+        .expect("a coefficient left the i64 range")
 }
 
 /// `d/dt p`.
 ///
 /// # Panics
-/// If `p` contains accelerations or ω components: their derivatives are not
-/// part of the model, and no stage asks for them.
+/// If `p` contains accelerations, ω components or half angles: their
+/// derivatives are not part of the model, and no stage asks for them; and if
+/// a coefficient leaves the `i64` range (the overflow policy of [`Poly`]).
 pub fn time_derivative(p: &Poly) -> Poly {
     let mut out = Poly::zero();
     for (m, c) in p.terms() {
         for (v, e) in m.factors() {
             let dv = derivative_of(v)
                 .unwrap_or_else(|| panic!("{v:?} is an input, not a function of time"));
-            let rest = Poly::term(m.shift(v, -1), c * i64::from(e));
+            let rest = Poly::term(m.clone().shift(v, -1), times_exponent(c, e));
             out = &out + &(&rest * &dv);
         }
     }
@@ -43,9 +50,10 @@ pub fn time_derivative(p: &Poly) -> Poly {
 /// `∂p/∂θk` (0-based `k`), treating every other symbol as a constant.
 ///
 /// # Panics
-/// If `p` contains rates, accelerations or ω components: a partial derivative
-/// with respect to an angle is only asked of functions of the angles.
-pub fn angle_partial(p: &Poly, k: u8) -> Poly {
+/// If `p` contains rates, accelerations, ω components or half angles: a
+/// partial derivative with respect to an angle is only asked of functions of
+/// the angles; and if a coefficient leaves the `i64` range.
+pub fn angle_partial(p: &Poly, k: Index) -> Poly {
     let mut out = Poly::zero();
     for (m, c) in p.terms() {
         for (v, e) in m.factors() {
@@ -55,7 +63,7 @@ pub fn angle_partial(p: &Poly, k: u8) -> Poly {
                 Var::Sin(_) | Var::Cos(_) => continue,
                 _ => panic!("{v:?} is not a function of the angles"),
             };
-            let rest = Poly::term(m.shift(v, -1), c * i64::from(e));
+            let rest = Poly::term(m.clone().shift(v, -1), times_exponent(c, e));
             out = &out + &(&rest * &dv);
         }
     }
@@ -90,21 +98,35 @@ mod tests {
 
     #[test]
     fn partials_hold_the_other_angles_fixed() {
-        assert_eq!(angle_partial(&p("S1C2"), 0), p("C1C2"));
-        assert_eq!(angle_partial(&p("S1C2"), 1), p("-S1S2"));
-        assert_eq!(angle_partial(&p("S1C2"), 2), p("0"));
-        assert_eq!(angle_partial(&p("C3^2 - 4"), 2), p("-2S3C3"));
+        let k = Index::new;
+        assert_eq!(angle_partial(&p("S1C2"), k(0)), p("C1C2"));
+        assert_eq!(angle_partial(&p("S1C2"), k(1)), p("-S1S2"));
+        assert_eq!(angle_partial(&p("S1C2"), k(2)), p("0"));
+        assert_eq!(angle_partial(&p("C3^2 - 4"), k(2)), p("-2S3C3"));
+        assert_eq!(angle_partial(&p("S5C4"), k(4)), p("C5C4"));
     }
 
     #[test]
     #[should_panic(expected = "not a function of the angles")]
     fn partials_refuse_rates() {
-        angle_partial(&p("S1θ̇1"), 0);
+        angle_partial(&p("S1θ̇1"), Index::new(0));
     }
 
     #[test]
     #[should_panic(expected = "is an input")]
     fn inputs_are_not_differentiated() {
         time_derivative(&p("ω1"));
+    }
+
+    #[test]
+    #[should_panic(expected = "a coefficient left the i64 range")]
+    fn the_power_rule_refuses_to_overflow() {
+        let big = Poly::term(Mono::var(Var::sin(0)).shift(Var::sin(0), 99), i64::MAX / 2);
+        time_derivative(&big);
+    }
+
+    #[test]
+    fn a_fifth_angle_differentiates_like_the_first() {
+        assert_eq!(time_derivative(&p("S5C7")), p("C5C7θ̇5 - S5S7θ̇7"));
     }
 }

@@ -5,6 +5,7 @@
 
 use crate::poly::{Mono, Poly, PolyMatrix, Var};
 use crate::simplify::{Keep, reduce, simplify};
+use kinematics_spec::SingularFactor;
 
 /// The determinant, simplified.
 pub fn determinant(w: &PolyMatrix) -> Poly {
@@ -18,18 +19,20 @@ pub fn determinant(w: &PolyMatrix) -> Poly {
 }
 
 /// The inverse of an omega map whose determinant is `±sin θ2` or `±cos θ2`,
-/// with entries simplified; `None` if the determinant is anything else.
-pub fn invert(w: &PolyMatrix) -> Option<PolyMatrix> {
+/// with entries simplified, and the factor the determinant was found to be
+/// (the one the inverse divides by); `None` if the determinant is anything
+/// else.
+pub fn invert(w: &PolyMatrix) -> Option<(PolyMatrix, SingularFactor)> {
     let det = determinant(w);
     let mut terms = det.terms();
     let (mono, sign) = match (terms.next(), terms.next()) {
-        (Some((m, c)), None) if c.abs() == 1 => (*m, c),
+        (Some((m, c)), None) if c.abs() == 1 => (m.clone(), c),
         _ => return None,
     };
-    let (v, keep) = if mono == Mono::var(Var::Cos(1)) {
-        (Var::Cos(1), Keep::Cos)
-    } else if mono == Mono::var(Var::Sin(1)) {
-        (Var::Sin(1), Keep::Sin)
+    let (factor, keep) = if mono == Mono::var(Var::cos(1)) {
+        (SingularFactor::CosTheta2, Keep::Cos)
+    } else if mono == Mono::var(Var::sin(1)) {
+        (SingularFactor::SinTheta2, Keep::Sin)
     } else {
         return None;
     };
@@ -39,15 +42,19 @@ pub fn invert(w: &PolyMatrix) -> Option<PolyMatrix> {
         let (c0, c1) = ((j + 1) % 3, (j + 2) % 3);
         &(&w[r0][c0] * &w[r1][c1]) - &(&w[r0][c1] * &w[r1][c0])
     };
-    Some(std::array::from_fn(|i| {
+    let v = Var::factor(factor);
+    let inverse = std::array::from_fn(|i| {
         std::array::from_fn(|j| {
             // Keep powers of v, so that dividing each term by v cancels
             // wherever v divides the entry.
-            let adj = reduce(&cofactor(j, i), [Keep::Sin, keep, Keep::Sin]);
+            let adj = reduce(&cofactor(j, i), |k| {
+                if k == v.index() { keep } else { Keep::Sin }
+            });
             let adj = &adj * &Poly::constant(sign);
             simplify(&adj.times_mono(&Mono::ONE.shift(v, -1)))
         })
-    }))
+    });
+    Some((inverse, factor))
 }
 
 #[cfg(test)]
@@ -65,7 +72,8 @@ mod tests {
         // Kamman's body 3-2-1 omega map (reference 000).
         let w = m([["-S2", "0", "1"], ["C2S3", "C3", "0"], ["C2C3", "-S3", "0"]]);
         assert_eq!(determinant(&w), "-C2".parse().unwrap());
-        let inv = invert(&w).unwrap();
+        let (inv, factor) = invert(&w).unwrap();
+        assert_eq!(factor, SingularFactor::CosTheta2);
         let expected = m([
             ["0", "S3/C2", "C3/C2"],
             ["0", "C3", "-S3"],
@@ -86,7 +94,11 @@ mod tests {
             invert(&m([["2C2", "0", "0"], ["0", "1", "0"], ["0", "0", "1"]])),
             None
         );
-        assert!(invert(&m([["C2", "0", "0"], ["0", "1", "0"], ["0", "0", "1"]])).is_some());
+        let sine = invert(&m([["S2", "0", "0"], ["0", "1", "0"], ["0", "0", "1"]])).unwrap();
+        assert_eq!(sine.1, SingularFactor::SinTheta2);
+        assert_eq!(sine.0[0][0], "1/S2".parse().unwrap());
+        let cosine = invert(&m([["C2", "0", "0"], ["0", "1", "0"], ["0", "0", "1"]])).unwrap();
+        assert_eq!(cosine.1, SingularFactor::CosTheta2);
         assert_eq!(
             invert(&m([["1", "0", "0"], ["0", "1", "0"], ["0", "0", "1"]])),
             None

@@ -54,16 +54,17 @@ mod inverse;
 mod model;
 mod parse;
 mod poly;
-mod quantity;
 mod recipe;
 mod simplify;
 
 pub use cse::OpCount;
 pub use derivation::{Kinematics, derive};
-pub use kinematics_spec::{Frame, ParseSpecError, Problem, SingularFactor, Spec};
+pub use kinematics_spec::{
+    Along, Component, Descriptor, Frame, Input, Matrix, ParseSpecError, Problem, Quantity, Shape,
+    SingularFactor, Spec,
+};
 pub use parse::ParsePolyError;
-pub use poly::{Mono, Poly, PolyMatrix, PolyVector, Var};
-pub use quantity::{Component, Matrix, Quantity, Shape};
+pub use poly::{Index, Mono, Poly, PolyMatrix, PolyVector, Var};
 pub use simplify::equivalent;
 
 use proc_macro2::TokenStream;

@@ -9,15 +9,14 @@
 //! `[R] = R_A(θ1) R_B(θ2) R_C(θ3)`.
 
 use crate::diff::{angle_partial, time_derivative};
-use crate::poly::{Poly, PolyMatrix, PolyVector, Var, matmul, matvec, symbols, transpose};
+use crate::poly::{Index, Poly, PolyMatrix, PolyVector, Var, matmul, matvec, symbols, transpose};
 use crate::simplify::simplify;
-use kinematics_spec::Frame;
-use kinematics_spec::Spec;
+use kinematics_spec::{Along, Frame, Spec};
 
 /// The passive simple rotation by angle number `k` (0-based) about `axis`
 /// (1-based): it maps components in the frame before the rotation to the
 /// frame after it.
-pub fn simple_rotation(axis: u8, k: u8) -> PolyMatrix {
+pub fn simple_rotation(axis: u8, k: Index) -> PolyMatrix {
     let (s, c) = (Poly::var(Var::Sin(k)), Poly::var(Var::Cos(k)));
     let i = usize::from(axis - 1);
     let (j, l) = ((i + 1) % 3, (i + 2) % 3);
@@ -34,9 +33,9 @@ pub fn simple_rotation(axis: u8, k: u8) -> PolyMatrix {
 pub fn base_to_body(seq: &Spec) -> PolyMatrix {
     let [a, b, c] = seq.axes();
     let (ra, rb, rc) = (
-        simple_rotation(a, 0),
-        simple_rotation(b, 1),
-        simple_rotation(c, 2),
+        simple_rotation(a, Index::new(0)),
+        simple_rotation(b, Index::new(1)),
+        simple_rotation(c, Index::new(2)),
     );
     match seq.frame() {
         Frame::Body => matmul(&matmul(&rc, &rb), &ra),
@@ -60,7 +59,7 @@ pub fn omega_base(r: &PolyMatrix, omega_body: &PolyVector) -> PolyVector {
 /// The map `W` with `ω = W θ̇`: column `j` holds the coefficient of θ̇j.
 pub fn omega_map(omega: &PolyVector) -> PolyMatrix {
     std::array::from_fn(|i| {
-        std::array::from_fn(|j| omega[i].linear_coefficient(Var::Rate(j as u8)))
+        std::array::from_fn(|j| omega[i].linear_coefficient(Var::Rate(Index::new(j))))
     })
 }
 
@@ -86,16 +85,16 @@ pub fn quaternion_product(p: &PolyQuaternion, q: &PolyQuaternion) -> PolyQuatern
 }
 
 /// The Euler parameters of the active rotation by angle number `k` about
-/// `axis`, where `Sk`, `Ck` stand for the sine and cosine of *half* the angle.
-pub fn half_angle_rotation(axis: u8, k: u8) -> PolyQuaternion {
+/// `axis`, in the half-angle symbols sin(θk/2) and cos(θk/2).
+pub fn half_angle_rotation(axis: u8, k: Index) -> PolyQuaternion {
     let mut q: PolyQuaternion = Default::default();
-    q[0] = Poly::var(Var::Cos(k));
-    q[usize::from(axis)] = Poly::var(Var::Sin(k));
+    q[0] = Poly::var(Var::HalfCos(k));
+    q[usize::from(axis)] = Poly::var(Var::HalfSin(k));
     q
 }
 
 /// The Euler parameters `(q0, q1, q2, q3)` of the body-to-base rotation
-/// `[R]ᵀ`, in the half-angle symbols `Sk = sin(θk/2)`, `Ck = cos(θk/2)`.
+/// `[R]ᵀ`, in the half-angle symbols ([`Var::HalfSin`], [`Var::HalfCos`]).
 ///
 /// `[R]ᵀ` is the product of the active simple rotations: for body A-B-C it
 /// is `Rot_A(θ1) Rot_B(θ2) Rot_C(θ3)`, for space A-B-C `Rot_C(θ3) Rot_B(θ2)
@@ -103,9 +102,9 @@ pub fn half_angle_rotation(axis: u8, k: u8) -> PolyQuaternion {
 pub fn euler_parameters(seq: &Spec) -> PolyQuaternion {
     let [a, b, c] = seq.axes();
     let (qa, qb, qc) = (
-        half_angle_rotation(a, 0),
-        half_angle_rotation(b, 1),
-        half_angle_rotation(c, 2),
+        half_angle_rotation(a, Index::new(0)),
+        half_angle_rotation(b, Index::new(1)),
+        half_angle_rotation(c, Index::new(2)),
     );
     let q = match seq.frame() {
         Frame::Body => quaternion_product(&quaternion_product(&qa, &qb), &qc),
@@ -124,28 +123,28 @@ pub fn body_to_base_partials(r: &PolyMatrix) -> [PolyMatrix; 3] {
     let q = transpose(r);
     std::array::from_fn(|k| {
         q.clone()
-            .map(|row| row.map(|e| simplify(&angle_partial(&e, k as u8))))
+            .map(|row| row.map(|e| simplify(&angle_partial(&e, Index::new(k)))))
     })
 }
 
 /// The second-order inverse `θ̈ = W⁻¹ (ω̇ − Ẇ θ̇)`, where `ω̇` is the input
-/// (symbols `input(k)`: ω̇k or Ω̇k) and `Ẇ θ̇` is the part of `omega_dot`
-/// free of θ̈.
+/// (symbols ω̇k or Ω̇k, as `along` says) and `Ẇ θ̇` is the part of
+/// `omega_dot` free of θ̈.
 pub fn accels_from_omega_dot(
     rates_map: &PolyMatrix,
     omega_dot: &PolyVector,
-    input: fn(u8) -> Var,
+    along: Along,
 ) -> PolyVector {
     let centripetal: PolyVector = omega_dot.clone().map(|e| {
         let mut free = Poly::zero();
         for (m, c) in e.terms() {
-            if (0..3).all(|k| m.exp(Var::Accel(k)) == 0) {
-                free.add_term(*m, c);
+            if m.factors().all(|(v, _)| !matches!(v, Var::Accel(_))) {
+                free.add_term(m.clone(), c);
             }
         }
         free
     });
-    let inputs = symbols(input);
+    let inputs = symbols(|k| Var::OmegaDot(along, k));
     let rhs: PolyVector = std::array::from_fn(|i| &inputs[i] - &centripetal[i]);
     matvec(rates_map, &rhs).map(|e| simplify(&e))
 }
@@ -161,13 +160,13 @@ mod tests {
 
     #[test]
     fn simple_rotations_match_kamman() {
-        let x = simple_rotation(1, 0);
+        let x = simple_rotation(1, Index::new(0));
         assert_eq!(x[1], [p("0"), p("C1"), p("S1")]);
         assert_eq!(x[2], [p("0"), p("-S1"), p("C1")]);
-        let y = simple_rotation(2, 1);
+        let y = simple_rotation(2, Index::new(1));
         assert_eq!(y[0], [p("C2"), p("0"), p("-S2")]);
         assert_eq!(y[2], [p("S2"), p("0"), p("C2")]);
-        let z = simple_rotation(3, 2);
+        let z = simple_rotation(3, Index::new(2));
         assert_eq!(z[0], [p("C3"), p("S3"), p("0")]);
         assert_eq!(z[1], [p("-S3"), p("C3"), p("0")]);
     }
@@ -182,7 +181,10 @@ mod tests {
             let unit = |axis: u8| -> PolyVector {
                 std::array::from_fn(|i| Poly::constant(i64::from(i + 1 == usize::from(axis))))
             };
-            let (rb, rc) = (simple_rotation(b, 1), simple_rotation(c, 2));
+            let (rb, rc) = (
+                simple_rotation(b, Index::new(1)),
+                simple_rotation(c, Index::new(2)),
+            );
             let rates = symbols(Var::Rate);
             let u1 = matvec(&matmul(&rc, &rb), &unit(a));
             let u2 = matvec(&rc, &unit(b));
@@ -210,8 +212,8 @@ mod tests {
             let unit = |axis: u8| -> PolyVector {
                 std::array::from_fn(|i| Poly::constant(i64::from(i + 1 == usize::from(axis))))
             };
-            let q2 = transpose(&simple_rotation(b, 1));
-            let q3 = transpose(&simple_rotation(c, 2));
+            let q2 = transpose(&simple_rotation(b, Index::new(1)));
+            let q3 = transpose(&simple_rotation(c, Index::new(2)));
             let rates = symbols(Var::Rate);
             let u1 = matvec(&matmul(&q3, &q2), &unit(a));
             let u2 = matvec(&q3, &unit(b));
@@ -252,14 +254,14 @@ mod tests {
     }
 
     /// `Sk → 2 sk ck`, `Ck → ck² − sk²`: a full-angle polynomial in the
-    /// half-angle symbols (which reuse `Sin`/`Cos`).
+    /// half-angle symbols.
     fn in_half_angles(p: &Poly) -> Poly {
         let mut out = Poly::zero();
         for (m, c) in p.terms() {
             let mut term = Poly::constant(c);
             for (v, e) in m.factors() {
                 let k = v.index();
-                let (s, cc) = (Poly::var(Var::Sin(k)), Poly::var(Var::Cos(k)));
+                let (s, cc) = (Poly::var(Var::HalfSin(k)), Poly::var(Var::HalfCos(k)));
                 let f = match v {
                     Var::Sin(_) => &(&s * &cc) * &Poly::constant(2),
                     Var::Cos(_) => &(&cc * &cc) - &(&s * &s),
@@ -341,30 +343,96 @@ mod tests {
         for seq in Spec::all() {
             let r = base_to_body(&seq);
             let w = omega_body(&r);
-            let rates_map = crate::inverse::invert(&omega_map(&w)).unwrap();
+            let (rates_map, _) = crate::inverse::invert(&omega_map(&w)).unwrap();
             let omega_dot: PolyVector = w.clone().map(|e| time_derivative(&e));
-            let accels = accels_from_omega_dot(&rates_map, &omega_dot, Var::OmegaDot);
+            let accels = accels_from_omega_dot(&rates_map, &omega_dot, Along::Body);
             let base = |v: Var| {
-                let k = f64::from(v.index());
+                let k = v.index().get() as f64;
                 match v {
                     Var::Sin(_) => (0.4 + k).sin(),
                     Var::Cos(_) => (0.4 + k).cos(),
                     Var::Rate(_) => 0.3 - 0.2 * k,
-                    Var::OmegaDot(_) => 1.0 + 0.5 * k,
+                    Var::OmegaDot(Along::Body, _) => 1.0 + 0.5 * k,
                     _ => f64::NAN,
                 }
             };
             let theta_dd: Vec<f64> = accels.iter().map(|e| e.eval(base)).collect();
             for (i, e) in omega_dot.iter().enumerate() {
                 let value = e.eval(|v| match v {
-                    Var::Accel(k) => theta_dd[usize::from(k)],
+                    Var::Accel(k) => theta_dd[k.get()],
                     other => base(other),
                 });
-                let want = base(Var::OmegaDot(i as u8));
+                let want = base(Var::OmegaDot(Along::Body, Index::new(i)));
                 assert!(
                     (value - want).abs() < 1e-12,
                     "{seq} ω̇{}: {value} vs {want}",
                     i + 1
+                );
+            }
+        }
+    }
+
+    /// The term language is not limited to three angles: a four-angle product
+    /// of simple rotations, `[R] = R_3(θ4) R_1(θ3) R_2(θ2) R_3(θ1)`, prints
+    /// with S4 and C4 and agrees with the same product of numeric rotations.
+    #[test]
+    fn four_angles_compose_like_numeric_rotations() {
+        let axes = [3u8, 2, 1, 3];
+        let r = (0..4).fold(simple_rotation(axes[0], Index::new(0)), |acc, k| {
+            if k == 0 {
+                acc
+            } else {
+                matmul(&simple_rotation(axes[k], Index::new(k)), &acc)
+            }
+        });
+        let printed = r[0][0].to_string();
+        assert!(
+            printed.contains("C4") || printed.contains("S4"),
+            "{printed}"
+        );
+        let angles = [0.3, -0.7, 1.1, 2.5f64];
+        let numeric = |axis: u8, a: f64| -> [[f64; 3]; 3] {
+            let (s, c) = a.sin_cos();
+            let i = usize::from(axis - 1);
+            let (j, l) = ((i + 1) % 3, (i + 2) % 3);
+            let mut m = [[0.0; 3]; 3];
+            m[i][i] = 1.0;
+            m[j][j] = c;
+            m[l][l] = c;
+            m[j][l] = s;
+            m[l][j] = -s;
+            m
+        };
+        let times = |a: [[f64; 3]; 3], b: [[f64; 3]; 3]| -> [[f64; 3]; 3] {
+            std::array::from_fn(|i| {
+                std::array::from_fn(|j| (0..3).map(|k| a[i][k] * b[k][j]).sum())
+            })
+        };
+        let want = (1..4).fold(numeric(axes[0], angles[0]), |acc, k| {
+            times(numeric(axes[k], angles[k]), acc)
+        });
+        let value = |v: Var| match v {
+            Var::Sin(k) => angles[k.get()].sin(),
+            Var::Cos(k) => angles[k.get()].cos(),
+            other => panic!("{other:?} in a rotation matrix"),
+        };
+        for i in 0..3 {
+            for j in 0..3 {
+                let got = r[i][j].eval(value);
+                assert!(
+                    (got - want[i][j]).abs() < 1e-15,
+                    "({i},{j}): {got} vs {}",
+                    want[i][j]
+                );
+            }
+        }
+        // Orthogonal: [R][R]ᵀ = I exactly, after simplification.
+        let identity = matmul(&r, &transpose(&r));
+        for (i, row) in identity.iter().enumerate() {
+            for (j, e) in row.iter().enumerate() {
+                assert!(
+                    equivalent(e, &Poly::constant(i64::from(i == j))),
+                    "({i},{j}): {e}"
                 );
             }
         }

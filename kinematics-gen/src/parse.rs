@@ -4,16 +4,19 @@
 //!
 //! Grammar: sums and differences of products; a product is factors written
 //! side by side or joined by `*` and `/`; a factor is an integer, a symbol, or a
-//! parenthesised sum, optionally raised to `^n`. Symbols are `S1`..`S3`,
-//! `C1`..`C3` (either case), `θ̇1` or `d1` (rates), `θ̈1` or `dd1`
+//! parenthesised sum, optionally raised to `^n`. Symbols are `Sk` and `Ck`
+//! for any angle k from 1 (either case), `θ̇1` or `d1` (rates), `θ̈1` or `dd1`
 //! (accelerations), `ω1` or `w1` and `ω̇1` or `wd1` (body components of ω
-//! and ω̇), `Ω1` or `W1` and `Ω̇1` or `Wd1` (base components). Division is by
-//! products of symbols only.
+//! and ω̇), `Ω1` or `W1` and `Ω̇1` or `Wd1` (base components), the index
+//! written in decimal (`S12` is sin θ12). Half-angle symbols have no spelling
+//! of their own: a table of half angles says so in its heading, and its
+//! reader applies [`Poly::halved`]. Division is by products of symbols only.
 
-use crate::poly::{Mono, Poly, Var};
+use crate::poly::{Index, Mono, Poly, Var};
+use kinematics_spec::Along;
 use std::str::FromStr;
 
-/// Why a formula could not be read: the message and the character offset.
+/// Why a formula could not be read: the message and the byte offset.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ParsePolyError {
     /// What was expected.
@@ -113,7 +116,7 @@ impl Reader<'_> {
                 let d = self.power()?;
                 let mut terms = d.terms();
                 let (mono, coef) = match (terms.next(), terms.next()) {
-                    (Some((m, c)), None) if c == 1 || c == -1 => (*m, c),
+                    (Some((m, c)), None) if c == 1 || c == -1 => (m.clone(), c),
                     _ => {
                         return Err(ParsePolyError {
                             message: "can only divide by a product of symbols".into(),
@@ -185,20 +188,20 @@ impl Reader<'_> {
         if self.rest().starts_with(|c: char| c.is_ascii_digit()) {
             return Ok(Poly::constant(self.integer()?));
         }
-        type Symbol = (&'static str, fn(u8) -> Var);
+        type Symbol = (&'static str, fn(Index) -> Var);
         const SYMBOLS: [Symbol; 16] = [
-            ("ω\u{307}", Var::OmegaDot),
-            ("wd", Var::OmegaDot),
-            ("Ω\u{307}", Var::OmegaDotBase),
-            ("Wd", Var::OmegaDotBase),
-            ("Ω", Var::OmegaBase),
-            ("W", Var::OmegaBase),
+            ("ω\u{307}", |k| Var::OmegaDot(Along::Body, k)),
+            ("wd", |k| Var::OmegaDot(Along::Body, k)),
+            ("Ω\u{307}", |k| Var::OmegaDot(Along::Base, k)),
+            ("Wd", |k| Var::OmegaDot(Along::Base, k)),
+            ("Ω", |k| Var::Omega(Along::Base, k)),
+            ("W", |k| Var::Omega(Along::Base, k)),
             ("θ\u{308}", Var::Accel),
             ("θ\u{307}", Var::Rate),
             ("dd", Var::Accel),
             ("d", Var::Rate),
-            ("ω", Var::Omega),
-            ("w", Var::Omega),
+            ("ω", |k| Var::Omega(Along::Body, k)),
+            ("w", |k| Var::Omega(Along::Body, k)),
             ("S", Var::Sin),
             ("s", Var::Sin),
             ("C", Var::Cos),
@@ -206,14 +209,17 @@ impl Reader<'_> {
         ];
         for (name, make) in SYMBOLS {
             if self.rest().starts_with(name) {
-                let after = self.pos + name.len();
-                let index = self.src[after..].chars().next();
-                if let Some(k @ '1'..='3') = index {
-                    self.pos = after + 1;
-                    return Ok(Poly::var(make(k as u8 - b'1')));
-                }
-                self.pos = after;
-                return Err(self.error("expected a symbol index 1, 2 or 3"));
+                self.pos += name.len();
+                let digits = self.rest().bytes().take_while(u8::is_ascii_digit).count();
+                let label = self.rest()[..digits]
+                    .parse::<u16>()
+                    .ok()
+                    .filter(|&k| k >= 1);
+                let Some(label) = label else {
+                    return Err(self.error("expected a symbol index from 1 (S1, θ̇12)"));
+                };
+                self.pos += digits;
+                return Ok(Poly::var(make(Index::new(usize::from(label) - 1))));
             }
         }
         Err(self.error("expected a number, a symbol (S1, C2, θ̇3, θ̈1, ω2) or `(`"))
@@ -248,15 +254,21 @@ mod tests {
     #[test]
     fn division_by_a_product() {
         let q = p("(S3ω2 + C3ω3)/C2");
-        assert_eq!(q.min_exp(Var::Cos(1)), -1);
-        assert_eq!(&q.times_mono(&Mono::var(Var::Cos(1))), &p("S3ω2 + C3ω3"));
+        assert_eq!(q.min_exp(Var::cos(1)), -1);
+        assert_eq!(&q.times_mono(&Mono::var(Var::cos(1))), &p("S3ω2 + C3ω3"));
     }
 
     #[test]
     fn errors_name_the_place() {
-        let e = "S1 + S4".parse::<Poly>().unwrap_err();
+        let e = "S1 + S0".parse::<Poly>().unwrap_err();
         assert_eq!(e.offset, 6);
-        assert_eq!(e.to_string(), "expected a symbol index 1, 2 or 3 at byte 6");
+        assert_eq!(
+            e.to_string(),
+            "expected a symbol index from 1 (S1, θ̇12) at byte 6"
+        );
+        assert_eq!("S1 + C".parse::<Poly>().unwrap_err().offset, 6);
+        assert_eq!(p("S4C12").to_string(), "S4C12");
+        assert_eq!(p("S4"), Poly::var(Var::sin(3)));
         assert!("S1/(2C2)".parse::<Poly>().is_err());
         assert_eq!(p("S1/(-C2)"), p("-S1/C2"));
         let e = "S1/(C1 + C2)".parse::<Poly>().unwrap_err();

@@ -1,6 +1,6 @@
 //! The term representation: exact polynomials with integer coefficients in the
-//! sines and cosines of the three angles, their rates and accelerations, and the
-//! components of ω.
+//! sines and cosines of the angles (and of their halves), their rates and
+//! accelerations, and the components of ω and ω̇, for any number of angles.
 //!
 //! Every quantity of a rotation sequence is such a polynomial, except that the
 //! inverse rate maps divide by cos θ2 or sin θ2; exponents may therefore be
@@ -8,147 +8,214 @@
 //! `BTreeMap`, so iteration order, and with it every printed or emitted form,
 //! is deterministic.
 
-use kinematics_spec::SingularFactor;
+use kinematics_spec::{Along, Component, SingularFactor};
+use std::cmp::Ordering;
 use std::collections::BTreeMap;
+use std::collections::btree_map::Entry;
+use std::fmt;
 use std::ops::{Add, Mul, Neg, Sub};
 
-/// One symbol of the term language. The index `k` is 0-based (`Sin(0)` is S1)
-/// and at most 2: a function given a symbol with a larger index panics (there
-/// is no θ4).
+/// The 0-based position of an angle (or of a vector's component) in its
+/// array: `Index::new(0)` is θ1. Any number of angles fits, so a chain of n
+/// joints is written with the same symbols as a rotation sequence.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum Var {
-    /// sin θk+1, written `Sk+1`.
-    Sin(u8),
-    /// cos θk+1, written `Ck+1`.
-    Cos(u8),
-    /// The angle rate θ̇k+1.
-    Rate(u8),
-    /// The angle acceleration θ̈k+1.
-    Accel(u8),
-    /// The body component ωk+1 of the angular velocity (along body axis
-    /// k+1), an input of `rates_from_omega_body`.
-    Omega(u8),
-    /// The body component ω̇k+1 of the angular acceleration, an input of
-    /// `accels_from_omega_dot_body`.
-    OmegaDot(u8),
-    /// The base component Ωk+1 of the angular velocity (along base axis
-    /// k+1), an input of `rates_from_omega_base`.
-    OmegaBase(u8),
-    /// The base component Ω̇k+1 of the angular acceleration, an input of
-    /// `accels_from_omega_dot_base`.
-    OmegaDotBase(u8),
+pub struct Index(u16);
+
+impl Index {
+    /// The index `k` (0-based); panics past 65 535, a size no kinematic
+    /// chain has.
+    pub fn new(k: usize) -> Index {
+        Index(u16::try_from(k).expect("an index fits in 16 bits"))
+    }
+
+    /// The 0-based position.
+    pub fn get(self) -> usize {
+        usize::from(self.0)
+    }
 }
 
-const VARS: usize = 24;
+/// The 1-based label the tables print: `Index::new(0)` is `1`.
+impl fmt::Display for Index {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.get() + 1)
+    }
+}
+
+/// One symbol of the term language, naming what it is. Each kind is ordered
+/// before the next, and within a kind by index, which gives the canonical
+/// term order of every printed form.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Var {
+    /// sin θk, written `Sk`.
+    Sin(Index),
+    /// cos θk, written `Ck`.
+    Cos(Index),
+    /// sin(θk/2), the half-angle sine of the Euler parameters, written `Sk`
+    /// under a heading that says so.
+    HalfSin(Index),
+    /// cos(θk/2), written `Ck` likewise.
+    HalfCos(Index),
+    /// The angle rate θ̇k.
+    Rate(Index),
+    /// The angle acceleration θ̈k.
+    Accel(Index),
+    /// Component k of the angular velocity along body axes (ωk) or base
+    /// axes (Ωk), an input of the rate maps.
+    Omega(Along, Index),
+    /// Component k of the angular acceleration along body axes (ω̇k) or base
+    /// axes (Ω̇k), an input of the second-order inverse maps.
+    OmegaDot(Along, Index),
+}
 
 const EXPONENT_OVERFLOW: &str = "an exponent left the i8 range";
 const COEFFICIENT_OVERFLOW: &str = "a coefficient left the i64 range";
 
 impl Var {
-    fn slot(self) -> usize {
-        let kind = match self {
-            Var::Sin(_) => 0,
-            Var::Cos(_) => 1,
-            Var::Rate(_) => 2,
-            Var::Accel(_) => 3,
-            Var::Omega(_) => 4,
-            Var::OmegaDot(_) => 5,
-            Var::OmegaBase(_) => 6,
-            Var::OmegaDotBase(_) => 7,
-        };
-        let k = self.index();
-        assert!(k < 3, "{self:?}: a symbol's index is 0, 1 or 2");
-        3 * kind + k as usize
+    /// sin θk (0-based `k`).
+    pub fn sin(k: usize) -> Var {
+        Var::Sin(Index::new(k))
     }
 
-    fn from_slot(slot: usize) -> Var {
-        let k = (slot % 3) as u8;
-        match slot / 3 {
-            0 => Var::Sin(k),
-            1 => Var::Cos(k),
-            2 => Var::Rate(k),
-            3 => Var::Accel(k),
-            4 => Var::Omega(k),
-            5 => Var::OmegaDot(k),
-            6 => Var::OmegaBase(k),
-            _ => Var::OmegaDotBase(k),
+    /// cos θk (0-based `k`).
+    pub fn cos(k: usize) -> Var {
+        Var::Cos(Index::new(k))
+    }
+
+    /// The symbol of entry `k` of a vector quantity, the one the engine
+    /// writes for the same quantity when it is an input (Ω2 for the base
+    /// components of ω).
+    pub fn component(c: Component, k: Index) -> Var {
+        match c {
+            Component::Omega(along) => Var::Omega(along, k),
+            Component::Rate => Var::Rate(k),
+            Component::OmegaDot(along) => Var::OmegaDot(along, k),
+            Component::Accel => Var::Accel(k),
         }
-    }
-
-    /// All symbols, in slot order.
-    pub fn all() -> impl Iterator<Item = Var> {
-        (0..VARS).map(Var::from_slot)
     }
 
     /// The symbol of a singular factor: `C2` for cos θ2, `S2` for sin θ2.
     pub fn factor(f: SingularFactor) -> Var {
         if f.is_sine() {
-            Var::Sin(1)
+            Var::sin(1)
         } else {
-            Var::Cos(1)
+            Var::cos(1)
         }
     }
 
     /// The other trigonometric function of θ2 than the singular factor: the
     /// entry of `[R]` that θ2 is read from, against the factor.
-    pub fn cofactor(f: SingularFactor) -> Var {
+    pub(crate) fn cofactor(f: SingularFactor) -> Var {
         if f.is_sine() {
-            Var::Cos(1)
+            Var::cos(1)
         } else {
-            Var::Sin(1)
+            Var::sin(1)
         }
     }
 
     /// The 0-based index of the angle (or component) this symbol belongs to.
-    pub fn index(self) -> u8 {
+    pub fn index(self) -> Index {
         match self {
             Var::Sin(k)
             | Var::Cos(k)
+            | Var::HalfSin(k)
+            | Var::HalfCos(k)
             | Var::Rate(k)
             | Var::Accel(k)
-            | Var::Omega(k)
-            | Var::OmegaDot(k)
-            | Var::OmegaBase(k)
-            | Var::OmegaDotBase(k) => k,
+            | Var::Omega(_, k)
+            | Var::OmegaDot(_, k) => k,
+        }
+    }
+
+    /// Whether this is the sine or cosine of an angle or of a half angle.
+    pub fn is_trigonometric(self) -> bool {
+        matches!(
+            self,
+            Var::Sin(_) | Var::Cos(_) | Var::HalfSin(_) | Var::HalfCos(_)
+        )
+    }
+}
+
+/// A product of symbols with integer (possibly negative) exponents, stored
+/// sparsely: the symbols with a non-zero exponent, in symbol order, so that
+/// any number of symbols fits.
+///
+/// Its order is that of the dense exponent vectors over all symbols, in
+/// symbol order: the first symbol where two products differ decides, by the
+/// larger exponent. (Sorting by that rule is what gives every table its term
+/// order; see `emit::layout` for the order a printer shows.)
+#[derive(Clone, Debug, PartialEq, Eq, Hash, Default)]
+pub struct Mono(Vec<(Var, i8)>);
+
+impl Ord for Mono {
+    fn cmp(&self, other: &Mono) -> Ordering {
+        let (mut a, mut b) = (self.0.iter().peekable(), other.0.iter().peekable());
+        loop {
+            let (x, y) = match (a.peek(), b.peek()) {
+                (None, None) => return Ordering::Equal,
+                (Some(&&(_, e)), None) => (e, 0),
+                (None, Some(&&(_, e))) => (0, e),
+                (Some(&&(v, e)), Some(&&(w, f))) => match v.cmp(&w) {
+                    Ordering::Equal => {
+                        a.next();
+                        b.next();
+                        if e == f {
+                            continue;
+                        }
+                        (e, f)
+                    }
+                    Ordering::Less => (e, 0),
+                    Ordering::Greater => (0, f),
+                },
+            };
+            return x.cmp(&y);
         }
     }
 }
 
-/// A product of symbols with integer (possibly negative) exponents.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Default)]
-pub struct Mono([i8; VARS]);
+impl PartialOrd for Mono {
+    fn partial_cmp(&self, other: &Mono) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
 
 impl Mono {
     /// The empty product, 1.
-    pub const ONE: Mono = Mono([0; VARS]);
+    pub const ONE: Mono = Mono(Vec::new());
 
     /// The single symbol `v`.
     pub fn var(v: Var) -> Mono {
-        let mut m = Mono::ONE;
-        m.0[v.slot()] = 1;
-        m
+        Mono(vec![(v, 1)])
     }
 
     /// The exponent of `v` in this product.
     pub fn exp(&self, v: Var) -> i8 {
-        self.0[v.slot()]
+        match self.0.binary_search_by(|(w, _)| w.cmp(&v)) {
+            Ok(i) => self.0[i].1,
+            Err(_) => 0,
+        }
     }
 
     /// This product with the exponent of `v` changed by `by`; panics if the
     /// exponent leaves the `i8` range.
     pub fn shift(mut self, v: Var, by: i8) -> Mono {
-        let e = &mut self.0[v.slot()];
-        *e = e.checked_add(by).expect(EXPONENT_OVERFLOW);
+        match self.0.binary_search_by(|(w, _)| w.cmp(&v)) {
+            Ok(i) => {
+                let e = self.0[i].1.checked_add(by).expect(EXPONENT_OVERFLOW);
+                if e == 0 {
+                    self.0.remove(i);
+                } else {
+                    self.0[i].1 = e;
+                }
+            }
+            Err(i) if by != 0 => self.0.insert(i, (v, by)),
+            Err(_) => {}
+        }
         self
     }
 
-    /// The symbols with a non-zero exponent, in slot order.
+    /// The symbols with a non-zero exponent, in symbol order.
     pub fn factors(&self) -> impl Iterator<Item = (Var, i8)> + '_ {
-        self.0
-            .iter()
-            .enumerate()
-            .filter(|(_, e)| **e != 0)
-            .map(|(s, e)| (Var::from_slot(s), *e))
+        self.0.iter().copied()
     }
 
     /// The product of two monomials; panics if an exponent leaves the `i8`
@@ -159,20 +226,51 @@ impl Mono {
 
     /// The product, or `None` if an exponent leaves the `i8` range.
     pub fn checked_times(&self, other: &Mono) -> Option<Mono> {
-        let mut m = *self;
-        for (a, b) in m.0.iter_mut().zip(other.0) {
-            *a = a.checked_add(b)?;
-        }
-        Some(m)
+        self.merge(other, i8::checked_add)
     }
 
     /// The quotient, or `None` if an exponent leaves the `i8` range.
     pub fn checked_over(&self, other: &Mono) -> Option<Mono> {
-        let mut m = *self;
-        for (a, b) in m.0.iter_mut().zip(other.0) {
-            *a = a.checked_sub(b)?;
+        self.merge(other, i8::checked_sub)
+    }
+
+    /// The exponents of both, combined symbol by symbol with `op` (an
+    /// absent symbol has exponent 0), dropping those that come out 0.
+    fn merge(&self, other: &Mono, op: fn(i8, i8) -> Option<i8>) -> Option<Mono> {
+        let mut out = Vec::with_capacity(self.0.len() + other.0.len());
+        let (mut a, mut b) = (self.0.iter().peekable(), other.0.iter().peekable());
+        loop {
+            let (v, e) = match (a.peek(), b.peek()) {
+                (None, None) => break,
+                (Some(&&(v, e)), None) => {
+                    a.next();
+                    (v, op(e, 0)?)
+                }
+                (None, Some(&&(w, f))) => {
+                    b.next();
+                    (w, op(0, f)?)
+                }
+                (Some(&&(v, e)), Some(&&(w, f))) => match v.cmp(&w) {
+                    Ordering::Equal => {
+                        a.next();
+                        b.next();
+                        (v, op(e, f)?)
+                    }
+                    Ordering::Less => {
+                        a.next();
+                        (v, op(e, 0)?)
+                    }
+                    Ordering::Greater => {
+                        b.next();
+                        (w, op(0, f)?)
+                    }
+                },
+            };
+            if e != 0 {
+                out.push((v, e));
+            }
         }
-        Some(m)
+        Some(Mono(out))
     }
 
     /// The quotient of two monomials; panics if an exponent leaves the `i8`
@@ -183,7 +281,7 @@ impl Mono {
 
     /// Sum of the absolute exponents: the number of factors when written out.
     pub fn degree(&self) -> u32 {
-        self.0.iter().map(|e| e.unsigned_abs() as u32).sum()
+        self.0.iter().map(|(_, e)| e.unsigned_abs() as u32).sum()
     }
 }
 
@@ -228,10 +326,18 @@ impl Poly {
         if coef == 0 {
             return;
         }
-        let c = self.terms.entry(mono).or_insert(0);
-        *c = c.checked_add(coef).expect(COEFFICIENT_OVERFLOW);
-        if *c == 0 {
-            self.terms.remove(&mono);
+        match self.terms.entry(mono) {
+            Entry::Vacant(v) => {
+                v.insert(coef);
+            }
+            Entry::Occupied(mut o) => {
+                let c = o.get().checked_add(coef).expect(COEFFICIENT_OVERFLOW);
+                if c == 0 {
+                    o.remove();
+                } else {
+                    *o.get_mut() = c;
+                }
+            }
         }
     }
 
@@ -277,7 +383,7 @@ impl Poly {
         let mut p = Poly::zero();
         for (m, c) in self.terms() {
             if m.exp(v) == 1 {
-                p.add_term(m.shift(v, -1), c);
+                p.add_term(m.clone().shift(v, -1), c);
             }
         }
         p
@@ -293,6 +399,25 @@ impl Poly {
             .sum()
     }
 
+    /// The same polynomial with every sine and cosine of an angle replaced by
+    /// that of its half: how a table of Euler parameters, whose heading says
+    /// `Sk = sin(θk/2)`, reads back into the engine's symbols.
+    pub fn halved(&self) -> Poly {
+        let half = |v: Var| match v {
+            Var::Sin(k) => Var::HalfSin(k),
+            Var::Cos(k) => Var::HalfCos(k),
+            other => other,
+        };
+        let mut p = Poly::zero();
+        for (m, c) in self.terms() {
+            let m = m
+                .factors()
+                .fold(Mono::ONE, |acc, (v, e)| acc.shift(half(v), e));
+            p.add_term(m, c);
+        }
+        p
+    }
+
     /// `self · rhs`, or `None` if a coefficient or an exponent overflows: for
     /// readers of untrusted text; the engine's own formulas stay far inside.
     pub fn checked_mul(&self, rhs: &Poly) -> Option<Poly> {
@@ -301,8 +426,8 @@ impl Poly {
             for (b, y) in rhs.terms() {
                 let c = x.checked_mul(y)?;
                 let m = a.checked_times(b)?;
-                let sum = p.coef(&m).checked_add(c)?;
-                p.add_term(m, sum - p.coef(&m));
+                p.coef(&m).checked_add(c)?;
+                p.add_term(m, c);
             }
         }
         Some(p)
@@ -313,10 +438,26 @@ impl Poly {
         let mut p = self.clone();
         for (m, c) in rhs.terms() {
             let c = c.checked_mul(sign)?;
-            let sum = p.coef(m).checked_add(c)?;
-            p.add_term(*m, sum - p.coef(m));
+            p.coef(m).checked_add(c)?;
+            p.add_term(m.clone(), c);
         }
         Some(p)
+    }
+
+    /// Whether some term holds a half-angle sine or cosine (the Euler
+    /// parameters).
+    pub fn has_half_angles(&self) -> bool {
+        self.vars()
+            .iter()
+            .any(|v| matches!(v, Var::HalfSin(_) | Var::HalfCos(_)))
+    }
+
+    /// The symbols that occur in some term, in symbol order.
+    pub fn vars(&self) -> std::collections::BTreeSet<Var> {
+        self.terms
+            .keys()
+            .flat_map(|m| m.factors().map(|(v, _)| v))
+            .collect()
     }
 
     /// The lowest power of `v` over all terms (0 for the zero polynomial).
@@ -330,7 +471,7 @@ impl Add for &Poly {
     fn add(self, rhs: &Poly) -> Poly {
         let mut p = self.clone();
         for (m, c) in rhs.terms() {
-            p.add_term(*m, c);
+            p.add_term(m.clone(), c);
         }
         p
     }
@@ -341,7 +482,7 @@ impl Sub for &Poly {
     fn sub(self, rhs: &Poly) -> Poly {
         let mut p = self.clone();
         for (m, c) in rhs.terms() {
-            p.add_term(*m, c.checked_neg().expect(COEFFICIENT_OVERFLOW));
+            p.add_term(m.clone(), c.checked_neg().expect(COEFFICIENT_OVERFLOW));
         }
         p
     }
@@ -354,7 +495,7 @@ impl Neg for &Poly {
             terms: self
                 .terms
                 .iter()
-                .map(|(m, c)| (*m, c.checked_neg().expect(COEFFICIENT_OVERFLOW)))
+                .map(|(m, c)| (m.clone(), c.checked_neg().expect(COEFFICIENT_OVERFLOW)))
                 .collect(),
         }
     }
@@ -397,8 +538,8 @@ pub fn transpose(a: &PolyMatrix) -> PolyMatrix {
 }
 
 /// The vector `[v(0), v(1), v(2)]` of symbols, e.g. the rates θ̇.
-pub fn symbols(v: fn(u8) -> Var) -> PolyVector {
-    std::array::from_fn(|k| Poly::var(v(k as u8)))
+pub fn symbols(v: impl Fn(Index) -> Var) -> PolyVector {
+    std::array::from_fn(|k| Poly::var(v(Index::new(k))))
 }
 
 #[cfg(test)]
@@ -406,9 +547,43 @@ mod tests {
     use super::*;
 
     #[test]
-    #[should_panic(expected = "Sin(3): a symbol's index is 0, 1 or 2")]
-    fn a_fourth_angle_is_refused_not_read_as_another_symbol() {
-        let _ = Poly::var(Var::Sin(3));
+    fn any_number_of_angles_is_a_symbol_of_its_own() {
+        let s4 = Poly::var(Var::sin(3));
+        let s1 = Poly::var(Var::sin(0));
+        assert_ne!(s4, s1);
+        let p = &(&s4 * &s1) + &Poly::var(Var::Rate(Index::new(11)));
+        assert_eq!(p.to_string(), "θ̇12 + S1S4");
+        assert_eq!(Var::cos(300).index().get(), 300);
+        assert_eq!(Index::new(9).to_string(), "10");
+    }
+
+    #[test]
+    fn products_are_ordered_as_dense_exponent_vectors() {
+        let m = |s: &str| -> Mono {
+            let p: Poly = s.parse().unwrap();
+            p.terms().next().unwrap().0.clone()
+        };
+        // The first symbol in symbol order decides, by the larger exponent;
+        // an absent symbol has exponent 0.
+        assert!(m("S1") > m("S2"));
+        assert!(m("S1^2") > m("S1S2"));
+        assert!(m("S1C1") < m("S1S2"));
+        assert!(m("C1") > m("1/C2"));
+        assert!(m("1/C1") < Mono::ONE);
+        assert!(m("S3") > Mono::ONE);
+        assert_eq!(m("S1S2").cmp(&m("S2S1")), Ordering::Equal);
+        let mut all = vec![m("S2"), m("S1"), m("C1S2"), Mono::ONE, m("S1C3")];
+        all.sort();
+        assert_eq!(all, [Mono::ONE, m("S2"), m("C1S2"), m("S1"), m("S1C3")]);
+    }
+
+    #[test]
+    fn shifting_to_zero_drops_the_symbol() {
+        let m = Mono::var(Var::sin(1)).shift(Var::sin(1), -1);
+        assert_eq!(m, Mono::ONE);
+        assert_eq!(Mono::ONE.shift(Var::sin(0), 0), Mono::ONE);
+        let m = Mono::var(Var::cos(2)).times(&Mono::var(Var::cos(2)).shift(Var::cos(2), -2));
+        assert_eq!(m, Mono::ONE);
     }
 
     #[test]
@@ -420,20 +595,20 @@ mod tests {
     #[test]
     #[should_panic(expected = "an exponent left the i8 range")]
     fn exponent_overflow_panics_in_every_build() {
-        let m = Mono::ONE.shift(Var::Cos(1), 100);
+        let m = Mono::ONE.shift(Var::cos(1), 100);
         let _ = m.times(&m);
     }
 
     #[test]
     fn arithmetic_cancels_terms() {
-        let s = Poly::var(Var::Sin(0));
-        let c = Poly::var(Var::Cos(0));
+        let s = Poly::var(Var::sin(0));
+        let c = Poly::var(Var::cos(0));
         let sum = &(&s * &c) - &(&c * &s);
         assert!(sum.is_zero());
         let square = &(&s + &c) * &(&s + &c);
         assert_eq!(square.len(), 3);
         assert_eq!(
-            square.coef(&Mono::var(Var::Sin(0)).times(&Mono::var(Var::Cos(0)))),
+            square.coef(&Mono::var(Var::sin(0)).times(&Mono::var(Var::cos(0)))),
             2
         );
     }
@@ -462,7 +637,7 @@ mod tests {
         assert_eq!(big.checked_add(&big, 1), None);
         assert_eq!(big.checked_add(&big, -1), Some(Poly::zero()));
         let s: Poly = "S1".parse().unwrap();
-        let high = Poly::term(Mono::var(Var::Sin(0)).shift(Var::Sin(0), 126), 1);
+        let high = Poly::term(Mono::var(Var::sin(0)).shift(Var::sin(0), 126), 1);
         assert_eq!(high.checked_mul(&s), None);
         assert_eq!(s.checked_mul(&s), Some(&s * &s));
     }
@@ -472,27 +647,30 @@ mod tests {
         let p: Poly = "S1^2/C2 + C2^2S3".parse().unwrap();
         let degrees: Vec<u32> = p.terms().map(|(m, _)| m.degree()).collect();
         assert_eq!(degrees.iter().sum::<u32>(), 6);
-        assert_eq!(p.min_exp(Var::Cos(1)), -1);
-        assert_eq!(p.min_exp(Var::Sin(2)), 0);
-        assert_eq!(p.min_exp(Var::Sin(0)), 0);
-        assert_eq!("S1 + S1^3".parse::<Poly>().unwrap().min_exp(Var::Sin(0)), 1);
+        assert_eq!(p.min_exp(Var::cos(1)), -1);
+        assert_eq!(p.min_exp(Var::sin(2)), 0);
+        assert_eq!(p.min_exp(Var::sin(0)), 0);
+        assert_eq!("S1 + S1^3".parse::<Poly>().unwrap().min_exp(Var::sin(0)), 1);
     }
 
     #[test]
     fn negative_exponents_cancel() {
-        let c = Mono::var(Var::Cos(1));
+        let c = Mono::var(Var::cos(1));
         let m = c.over(&c);
         assert_eq!(m, Mono::ONE);
         assert_eq!(m.degree(), 0);
-        assert_eq!(c.shift(Var::Cos(1), -2).exp(Var::Cos(1)), -1);
+        assert_eq!(c.shift(Var::cos(1), -2).exp(Var::cos(1)), -1);
     }
 
     #[test]
     fn linear_coefficient_extracts_rate_columns() {
         let p: Poly = "S2θ̇1 + C2θ̇2θ̇3 - θ̇3".parse().unwrap();
-        assert_eq!(p.linear_coefficient(Var::Rate(0)), "S2".parse().unwrap());
         assert_eq!(
-            p.linear_coefficient(Var::Rate(2)),
+            p.linear_coefficient(Var::Rate(Index::new(0))),
+            "S2".parse().unwrap()
+        );
+        assert_eq!(
+            p.linear_coefficient(Var::Rate(Index::new(2))),
             "C2θ̇2 - 1".parse().unwrap()
         );
     }
@@ -500,11 +678,16 @@ mod tests {
     #[test]
     fn eval_uses_exponents() {
         let p: Poly = "2S1^2/C2 - ω3".parse().unwrap();
-        let v = p.eval(|v| match v {
-            Var::Sin(0) => 3.0,
-            Var::Cos(1) => 2.0,
-            Var::Omega(2) => 1.0,
-            _ => 0.0,
+        let v = p.eval(|v| {
+            if v == Var::sin(0) {
+                3.0
+            } else if v == Var::cos(1) {
+                2.0
+            } else if v == Var::Omega(Along::Body, Index::new(2)) {
+                1.0
+            } else {
+                0.0
+            }
         });
         assert_eq!(v, 8.0);
     }

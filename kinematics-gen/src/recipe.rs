@@ -21,7 +21,7 @@
 //! At gimbal lock `F` vanishes, θ3 = 0 and θ1 carries the whole rotation.
 
 use crate::model::{base_to_body, simple_rotation};
-use crate::poly::{Mono, Poly, PolyMatrix, Var};
+use crate::poly::{Index, Mono, Poly, PolyMatrix, Var};
 use crate::simplify::equivalent;
 use kinematics_spec::Frame;
 use kinematics_spec::Spec;
@@ -65,12 +65,12 @@ impl Recipe {
         let f = Var::factor(seq.singular_factor());
         let middle_value = Var::cofactor(seq.singular_factor());
         let target = |mono: Mono| Poly::term(mono, 1);
-        let fs3 = target(Mono::var(f).times(&Mono::var(Var::Sin(2))));
-        let fc3 = target(Mono::var(f).times(&Mono::var(Var::Cos(2))));
+        let fs3 = target(Mono::var(f).times(&Mono::var(Var::sin(2))));
+        let fc3 = target(Mono::var(f).times(&Mono::var(Var::cos(2))));
         let last = [find(&r, &fs3), find(&r, &fc3)];
         let middle = find(&r, &target(Mono::var(middle_value)));
         let undone = undo_last(seq, &r);
-        let first = [Var::Sin(0), Var::Cos(0)].map(|v| {
+        let first = [Var::sin(0), Var::cos(0)].map(|v| {
             let e = find(&undone.values, &Poly::var(v));
             undone.terms[e.row][e.col]
                 .iter()
@@ -98,7 +98,7 @@ struct Undone {
 // i, j, k index both matrices, in a pattern that depends on the frame.
 #[allow(clippy::needless_range_loop)]
 fn undo_last(seq: &Spec, r: &PolyMatrix) -> Undone {
-    let rc = simple_rotation(seq.axes()[2], 2);
+    let rc = simple_rotation(seq.axes()[2], Index::new(2));
     let mut values: PolyMatrix = Default::default();
     let mut terms: [[Vec<Term>; 3]; 3] = Default::default();
     for i in 0..3 {

@@ -12,7 +12,7 @@
 //!   - `one-minus-sin-sq`: `a·m − a·m·Sk² → a·m·Ck²`;
 //!   - `one-minus-cos-sq`: `a·m − a·m·Ck² → a·m·Sk²`.
 
-use crate::poly::{Mono, Poly, Var};
+use crate::poly::{Index, Mono, Poly, Var};
 
 /// Which function's square survives a [`reduce`] for one angle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -23,23 +23,27 @@ pub enum Keep {
     Cos,
 }
 
-/// Rewrites, for each angle k, every square of the function that `keep[k]`
-/// eliminates. Negative exponents are left alone.
-pub fn reduce(p: &Poly, keep: [Keep; 3]) -> Poly {
+/// Rewrites, for each angle k, every square of the function that `keep(k)`
+/// eliminates, of the angle and of its half alike. Negative exponents are
+/// left alone.
+pub fn reduce(p: &Poly, keep: impl Fn(Index) -> Keep) -> Poly {
     let mut out = Poly::zero();
-    let mut work: Vec<(Mono, i64)> = p.terms().map(|(m, c)| (*m, c)).collect();
+    let mut work: Vec<(Mono, i64)> = p.terms().map(|(m, c)| (m.clone(), c)).collect();
     while let Some((m, c)) = work.pop() {
-        let square = (0..3u8).find_map(|k| {
-            let (gone, kept) = match keep[k as usize] {
-                Keep::Sin => (Var::Cos(k), Var::Sin(k)),
-                Keep::Cos => (Var::Sin(k), Var::Cos(k)),
+        let square = m.factors().find_map(|(gone, e)| {
+            let kept = match (gone, keep(gone.index())) {
+                (Var::Cos(k), Keep::Sin) => Var::Sin(k),
+                (Var::Sin(k), Keep::Cos) => Var::Cos(k),
+                (Var::HalfCos(k), Keep::Sin) => Var::HalfSin(k),
+                (Var::HalfSin(k), Keep::Cos) => Var::HalfCos(k),
+                _ => return None,
             };
-            (m.exp(gone) >= 2).then_some((gone, kept))
+            (e >= 2).then_some((gone, kept))
         });
         match square {
             Some((gone, kept)) => {
                 let base = m.shift(gone, -2);
-                work.push((base, c));
+                work.push((base.clone(), c));
                 work.push((base.shift(kept, 2), -c));
             }
             None => out.add_term(m, c),
@@ -50,13 +54,13 @@ pub fn reduce(p: &Poly, keep: [Keep; 3]) -> Poly {
 
 /// The canonical normal form: no cosine appears squared.
 pub fn canonical(p: &Poly) -> Poly {
-    reduce(p, [Keep::Sin; 3])
+    reduce(p, |_| Keep::Sin)
 }
 
 /// Multiplies by the smallest monomial that leaves no negative exponent.
 pub fn clear_denominators(p: &Poly) -> Poly {
     let mut d = Mono::ONE;
-    for v in Var::all() {
+    for v in p.vars() {
         let e = p.min_exp(v);
         if e < 0 {
             d = d.shift(v, -e);
@@ -89,25 +93,29 @@ impl Rule {
     /// Applies the rule once, at the first place it matches, or returns `None`.
     pub fn apply(self, p: &Poly) -> Option<Poly> {
         for (m, a) in p.terms() {
-            for k in 0..3u8 {
-                let (s, c) = (Var::Sin(k), Var::Cos(k));
-                let (square, other) = match self {
-                    Rule::Pythagorean | Rule::OneMinusSinSq => (s, c),
-                    Rule::OneMinusCosSq => (c, s),
+            // An angle's square and its half angle's obey the same identity;
+            // the factors come in angle order.
+            for (square, e) in m.factors() {
+                let other = match (self, square) {
+                    (Rule::Pythagorean | Rule::OneMinusSinSq, Var::Sin(k)) => Var::Cos(k),
+                    (Rule::Pythagorean | Rule::OneMinusSinSq, Var::HalfSin(k)) => Var::HalfCos(k),
+                    (Rule::OneMinusCosSq, Var::Cos(k)) => Var::Sin(k),
+                    (Rule::OneMinusCosSq, Var::HalfCos(k)) => Var::HalfSin(k),
+                    _ => continue,
                 };
-                if m.exp(square) < 2 {
+                if e < 2 {
                     continue;
                 }
-                let base = m.shift(square, -2);
+                let base = m.clone().shift(square, -2);
                 let (partner, partner_coef, result, result_coef) = match self {
-                    Rule::Pythagorean => (base.shift(other, 2), a, base, a),
+                    Rule::Pythagorean => (base.clone().shift(other, 2), a, base, a),
                     Rule::OneMinusSinSq | Rule::OneMinusCosSq => {
-                        (base, -a, base.shift(other, 2), -a)
+                        (base.clone(), -a, base.shift(other, 2), -a)
                     }
                 };
                 if p.coef(&partner) == partner_coef {
                     let mut q = p.clone();
-                    q.add_term(*m, -a);
+                    q.add_term(m.clone(), -a);
                     q.add_term(partner, -partner_coef);
                     q.add_term(result, result_coef);
                     return Some(q);
@@ -128,17 +136,28 @@ pub fn rewrite(p: &Poly) -> Poly {
 }
 
 /// The printed form: the fewest terms, then the fewest factors, over every
-/// choice of eliminated square per angle. Deterministic: ties keep the first
-/// candidate in a fixed order.
+/// choice of eliminated square per angle that occurs. Deterministic: ties
+/// keep the first candidate in a fixed order (bit i of the choice number
+/// picks the cosine for the i-th angle that occurs).
 pub fn simplify(p: &Poly) -> Poly {
-    let keeps = (0..8).map(|bits| {
-        std::array::from_fn(|k| {
-            if bits >> k & 1 == 0 {
-                Keep::Sin
-            } else {
-                Keep::Cos
-            }
-        })
+    let angles: Vec<Index> = p
+        .vars()
+        .into_iter()
+        .filter(|v| v.is_trigonometric())
+        .map(Var::index)
+        .collect::<std::collections::BTreeSet<_>>()
+        .into_iter()
+        .collect();
+    let choices = u32::try_from(angles.len())
+        .ok()
+        .and_then(|n| 1usize.checked_shl(n))
+        .expect("fewer angles than bits in a word");
+    let keeps = (0..choices).map(|bits| {
+        let angles = &angles;
+        move |k: Index| match angles.iter().position(|a| *a == k) {
+            Some(i) if bits >> i & 1 == 1 => Keep::Cos,
+            _ => Keep::Sin,
+        }
     });
     std::iter::once(rewrite(p))
         .chain(keeps.map(|keep| rewrite(&reduce(p, keep))))
@@ -225,7 +244,13 @@ mod tests {
 
     #[test]
     fn reduce_keeps_the_chosen_square() {
-        let q = reduce(&p("S2^3"), [Keep::Sin, Keep::Cos, Keep::Sin]);
+        let q = reduce(&p("S2^3"), |k| {
+            if k == Index::new(1) {
+                Keep::Cos
+            } else {
+                Keep::Sin
+            }
+        });
         assert_eq!(q, p("S2 - S2C2^2"));
         assert!(equivalent(&q, &p("S2^3")));
     }

@@ -105,7 +105,7 @@ fn code_formats_get_the_omega_maps_and_both_matrices() {
     let text = stdout(&["3-2-1", "body", "--quantity", "omega"]);
     assert!(!text.contains("omega_map"), "{text}");
     let c = stdout(&["3-2-1", "body", "--format", "c"]);
-    for q in Quantity::MAPS {
+    for &q in Quantity::MAPS {
         assert!(
             c.contains(&format!("body_321_{}(", q.name())),
             "{}",
@@ -158,7 +158,7 @@ fn the_supplementary_quantities_print_in_every_format() {
         "--format",
         "latex",
     ]);
-    assert_eq!(latex, latex::document(&k, &Quantity::SUPPLEMENTARY));
+    assert_eq!(latex, latex::document(&k, Quantity::SUPPLEMENTARY));
     assert!(latex.contains(r"q_0 &= ") && latex.contains(r"\tfrac{\theta_1}{2}"));
     let refused = run(&[
         "3-1-3",
@@ -177,7 +177,7 @@ fn stats_report_the_engine_counts() {
     let out = stdout(&["3-2-1", "body", "--stats"]);
     let k = kinematics_gen::derive(&"3-2-1 body".parse::<Spec>().unwrap());
     for q in Quantity::ALL {
-        let n = q.op_count(&k);
+        let n = k.op_count(q);
         let line = out
             .lines()
             .find(|l| l.split_whitespace().nth(2) == Some(q.name()))

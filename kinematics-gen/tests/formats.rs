@@ -56,18 +56,18 @@ fn points() -> Vec<[f64; 15]> {
 }
 
 /// The value of a symbol at a point (angles, rates, accels, omega,
-/// omega_dot; ω and ω̇ are read in whichever frame the quantity takes them),
-/// with `Sk`, `Ck` of half the angles where `half`.
-fn value(v: Var, p: &[f64; 15], half: bool) -> f64 {
-    let k = usize::from(v.index());
-    let angle = if half { p[k] / 2.0 } else { p[k] };
+/// omega_dot; ω and ω̇ are read in whichever frame the quantity takes them).
+fn value(v: Var, p: &[f64; 15]) -> f64 {
+    let k = v.index().get();
     match v {
-        Var::Sin(_) => angle.sin(),
-        Var::Cos(_) => angle.cos(),
+        Var::Sin(_) => p[k].sin(),
+        Var::Cos(_) => p[k].cos(),
+        Var::HalfSin(_) => (p[k] / 2.0).sin(),
+        Var::HalfCos(_) => (p[k] / 2.0).cos(),
         Var::Rate(_) => p[3 + k],
         Var::Accel(_) => p[6 + k],
-        Var::Omega(_) | Var::OmegaBase(_) => p[9 + k],
-        Var::OmegaDot(_) | Var::OmegaDotBase(_) => p[12 + k],
+        Var::Omega(..) => p[9 + k],
+        Var::OmegaDot(..) => p[12 + k],
     }
 }
 
@@ -75,9 +75,9 @@ fn value(v: Var, p: &[f64; 15], half: bool) -> f64 {
 /// the emitted code must compute (the formulas themselves are checked against
 /// independent numerics in the workspace's `tests` crate).
 fn exact(k: &Kinematics, q: Quantity, p: &[f64; 15]) -> Vec<f64> {
-    q.outputs(k)
+    k.outputs(q)
         .iter()
-        .map(|poly| poly.eval(|v| value(v, p, q.half_angles())))
+        .map(|poly| poly.eval(|v| value(v, p)))
         .collect()
 }
 
@@ -92,7 +92,7 @@ fn arguments(q: Quantity, name: impl Fn(usize) -> String) -> String {
         "omega_dot" => 12,
         other => unreachable!("no quantity reads {other}"),
     };
-    let args: Vec<String> = q.inputs().iter().map(|n| name(offset(n))).collect();
+    let args: Vec<String> = q.inputs().iter().map(|n| name(offset(n.name()))).collect();
     args.join(", ")
 }
 
@@ -415,13 +415,13 @@ fn katex_rejects_broken_math() {
 fn json_reads_back_exactly() {
     for k in all() {
         let v: serde_json::Value =
-            serde_json::from_str(&json::document(std::slice::from_ref(&k), &Quantity::MAPS))
+            serde_json::from_str(&json::document(std::slice::from_ref(&k), Quantity::MAPS))
                 .unwrap();
         assert_eq!(v["sequence"], k.sequence.to_string());
         assert_eq!(v["singularity"], k.sequence.singular_factor().condition());
-        for q in Quantity::MAPS {
+        for &q in Quantity::MAPS {
             let entry = &v["quantities"][q.name()];
-            let outputs = q.outputs(&k);
+            let outputs = k.outputs(q);
             let texts = entry["text"].as_array().unwrap();
             assert_eq!(texts.len(), outputs.len());
             for ((t, p), terms) in texts
@@ -432,7 +432,7 @@ fn json_reads_back_exactly() {
                 assert_eq!(&t.as_str().unwrap().parse::<Poly>().unwrap(), p);
                 assert_eq!(terms.as_array().unwrap().len(), p.len());
             }
-            let n = q.op_count(&k);
+            let n = k.op_count(q);
             assert_eq!(entry["ops"]["mul"], n.mul);
             assert_eq!(entry["ops"]["sin_cos"], n.sin_cos);
             assert_eq!(entry["fallible"], q.is_fallible());
@@ -496,9 +496,9 @@ fn body_321_in_every_format() {
     insta::assert_snapshot!("latex", latex::document(&k, &text::TABLE));
     insta::assert_snapshot!("markdown", markdown::document(one, &text::TABLE));
     insta::assert_snapshot!("rust", rust::pretty(&k));
-    insta::assert_snapshot!("c", c::header(one, &Quantity::MAPS));
-    insta::assert_snapshot!("python", python::module(one, &Quantity::MAPS));
-    insta::assert_snapshot!("json", json::document(one, &Quantity::MAPS));
+    insta::assert_snapshot!("c", c::header(one, Quantity::MAPS));
+    insta::assert_snapshot!("python", python::module(one, Quantity::MAPS));
+    insta::assert_snapshot!("json", json::document(one, Quantity::MAPS));
     insta::assert_snapshot!(
         "figure",
         figure::figure(&k.sequence, [30.0, 20.0, 10.0]).to_string()
@@ -534,8 +534,16 @@ fn mathml_docs_are_well_formed_and_dot_every_rate() {
                 k.sequence,
                 q.name()
             );
-            docs.push(rust::doc(q, &k));
         }
+        // Every item's documentation, as the expansion carries it.
+        let expansion = rust::pretty(&k);
+        let methods: Vec<String> = expansion
+            .split("/**")
+            .skip(1)
+            .map(|doc| doc.split("*/").next().unwrap().to_owned())
+            .collect();
+        assert!(methods.len() > Quantity::ALL.len(), "{expansion}");
+        docs.extend(methods);
         for doc in docs {
             let prose: String = doc.split('`').step_by(2).collect();
             assert!(
@@ -651,8 +659,9 @@ fn every_printer_prints_every_quantity() {
                 "{q:?}"
             );
             let py = python::function(q, k);
-            assert!(py.contains("    return ["), "{q:?}");
-            assert!(!rust::doc(q, k).is_empty());
+            let returned = py.split("    return ").nth(1).expect("a return list");
+            let returned = returned.lines().next().unwrap().replace(['[', ']'], "");
+            assert_eq!(returned.split(", ").count(), shape.size(), "{q:?}\n{py}");
         }
         let every = json::document(std::slice::from_ref(k), &Quantity::ALL);
         let v: serde_json::Value = serde_json::from_str(&every).unwrap();

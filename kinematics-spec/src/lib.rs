@@ -48,14 +48,18 @@
 #![no_std]
 extern crate alloc;
 
+mod along;
 mod factor;
 mod frame;
 mod grammar;
 mod problem;
+mod quantity;
 mod spec;
 
+pub use along::Along;
 pub use factor::SingularFactor;
 pub use frame::Frame;
 pub use grammar::{At, Error, Lexeme, lex, parse};
 pub use problem::Problem;
+pub use quantity::{Component, Descriptor, Input, Matrix, Quantity, Shape};
 pub use spec::{ParseSpecError, Spec};

@@ -56,7 +56,7 @@ fn body_321_operation_counts() {
         .collect::<Vec<_>>()
         .iter()
         .map(|q| {
-            let n = q.op_count(&k);
+            let n = k.op_count(*q);
             format!(
                 "{:<22} {:>3} ops (mul {}, add {}, neg {}), div {}, sin_cos {}\n",
                 q.name(),
@@ -91,7 +91,7 @@ fn operation_counts_are_at_most_sympys() {
         other => panic!("unknown quantity {other} in sympy_ops.txt"),
     };
     let cost = |q: Quantity, k: &kinematics_gen::Kinematics| {
-        let n = q.op_count(k);
+        let n = k.op_count(q);
         n.arithmetic() + n.div
     };
     let kinematics: Vec<_> = Spec::all().map(|s| kinematics_gen::derive(&s)).collect();

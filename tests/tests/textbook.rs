@@ -27,16 +27,17 @@ struct Point {
 
 impl Point {
     fn value(&self, v: Var) -> f64 {
-        let k = usize::from(v.index());
+        let k = v.index().get();
         match v {
             Var::Sin(_) => self.a[k].sin(),
             Var::Cos(_) => self.a[k].cos(),
+            Var::HalfSin(_) | Var::HalfCos(_) => {
+                unreachable!("no textbook table is of half angles")
+            }
             Var::Rate(_) => self.d[k],
             Var::Accel(_) => self.dd[k],
-            Var::Omega(_) | Var::OmegaBase(_) => self.w[k],
-            Var::OmegaDot(_) | Var::OmegaDotBase(_) => {
-                unreachable!("no textbook table reads ω̇")
-            }
+            Var::Omega(..) => self.w[k],
+            Var::OmegaDot(..) => unreachable!("no textbook table reads ω̇"),
         }
     }
 }

@@ -9,7 +9,7 @@
 use super::program::{self, Program, Setup};
 use super::text;
 use crate::derivation::Kinematics;
-use crate::quantity::Quantity;
+use kinematics_spec::Quantity;
 use std::fmt::Write;
 
 /// The function name prefix of a sequence, e.g. `body_321`.
@@ -23,7 +23,7 @@ fn parameters(q: Quantity, outputs: usize) -> String {
     let mut p: Vec<String> = q
         .inputs()
         .iter()
-        .map(|n| format!("const double {n}[3]"))
+        .map(|n| format!("const double {}[3]", n.name()))
         .collect();
     p.push(format!("double out[{outputs}]"));
     p.join(", ")
@@ -48,13 +48,13 @@ pub fn function(q: Quantity, k: &Kinematics) -> String {
         parameters(q, p.roots.len())
     )
     .unwrap();
-    let half = if q.half_angles() { "0.5 * " } else { "" };
     for step in p.setup() {
         match step {
-            Setup::Trig { angle, .. } => {
+            Setup::Trig { angle, half, .. } => {
+                let half = if half { "0.5 * " } else { "" };
                 for (v, f) in step.trig_calls() {
                     let name = program::name(v);
-                    writeln!(s, "    const double {name} = {f}({half}angles[{angle}]);").unwrap();
+                    writeln!(s, "    const double {name} = {f}({half}angles[{}]);", angle.get()).unwrap();
                 }
             }
             Setup::Input(v) => {
@@ -72,7 +72,7 @@ pub fn function(q: Quantity, k: &Kinematics) -> String {
     }
     for (id, _) in p.steps() {
         let value = p.infix(id);
-        writeln!(s, "    const double t{} = {value};", id.0).unwrap();
+        writeln!(s, "    const double t{} = {value};", p.temporary(id)).unwrap();
     }
     for (i, r) in p.roots.iter().enumerate() {
         writeln!(s, "    out[{i}] = {};", p.operand(*r)).unwrap();

@@ -8,8 +8,8 @@ use super::layout::{Order, matrix_order, written_terms};
 use super::{latex, text};
 use crate::derivation::Kinematics;
 use crate::poly::Poly;
-use crate::quantity::Quantity;
-use crate::quantity::Shape;
+use kinematics_spec::Quantity;
+use kinematics_spec::Shape;
 use serde_json::{Map, Value, json};
 
 /// The terms of `p` in the order the text writes them.
@@ -44,20 +44,20 @@ fn orders(q: Quantity, outputs: &[Poly]) -> Vec<Order> {
 pub(crate) fn sequence(k: &Kinematics, quantities: &[Quantity]) -> Value {
     let mut qs = Map::new();
     for q in quantities {
-        let outputs = q.outputs(k);
+        let outputs = k.outputs(*q);
         let orders = orders(*q, &outputs);
         let each = |f: &dyn Fn(&Poly, Order) -> Value| -> Vec<Value> {
             outputs.iter().zip(&orders).map(|(p, o)| f(p, *o)).collect()
         };
-        let n = q.op_count(k);
+        let n = k.op_count(*q);
         qs.insert(
             q.name().to_owned(),
             json!({
                 "description": text::heading(*q),
                 "shape": q.shape().dims(),
                 "text": each(&|p, o| json!(text::poly_in(p, o))),
-                "latex": each(&|p, o| json!(latex::formula_in(*q, p, o))),
-                "half_angles": q.half_angles(),
+                "latex": each(&|p, o| json!(latex::poly_in(p, o))),
+                "half_angles": outputs.iter().any(Poly::has_half_angles),
                 "terms": each(&terms),
                 "ops": { "mul": n.mul, "add": n.add, "neg": n.neg, "div": n.div, "sin_cos": n.sin_cos },
                 "fallible": q.is_fallible(),

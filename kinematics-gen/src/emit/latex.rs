@@ -8,44 +8,32 @@
 use super::layout::{Notation, layout};
 use super::text;
 use crate::derivation::Kinematics;
-use crate::poly::{Poly, Var};
-use crate::quantity::Quantity;
-use crate::quantity::{Matrix, Shape};
-use kinematics_spec::Frame;
+use crate::poly::{Index, Poly, Var};
+use kinematics_spec::{Along, Matrix, Quantity, Shape};
 
-/// LaTeX math notation; with `half`, the trigonometric symbols are of half
-/// the angles (the Euler parameters).
-pub(crate) struct Latex {
-    half: bool,
-}
+/// LaTeX math notation: the half angles of the Euler parameters are
+/// written `\sin(\tfrac{\theta_1}{2})`.
+pub(crate) struct Latex;
 
 impl Notation for Latex {
     fn factor(&self, v: Var, e: i8) -> String {
-        let k = v.index() + 1;
+        let k = v.index();
         let power = if e == 1 {
             String::new()
         } else {
             format!("^{{{e}}}")
         };
         match v {
-            Var::Sin(_) | Var::Cos(_) => {
-                let f = if matches!(v, Var::Sin(_)) {
-                    "sin"
-                } else {
-                    "cos"
-                };
-                if self.half {
-                    format!("\\{f}{power}(\\tfrac{{\\theta_{k}}}{{2}})")
-                } else {
-                    format!("\\{f}{power}(\\theta_{k})")
-                }
-            }
+            Var::Sin(_) => format!("\\sin{power}(\\theta_{k})"),
+            Var::Cos(_) => format!("\\cos{power}(\\theta_{k})"),
+            Var::HalfSin(_) => format!("\\sin{power}(\\tfrac{{\\theta_{k}}}{{2}})"),
+            Var::HalfCos(_) => format!("\\cos{power}(\\tfrac{{\\theta_{k}}}{{2}})"),
             Var::Rate(_) => format!("\\dot{{\\theta}}_{k}{power}"),
             Var::Accel(_) => format!("\\ddot{{\\theta}}_{k}{power}"),
-            Var::Omega(_) => format!("\\omega_{k}{power}"),
-            Var::OmegaDot(_) => format!("\\dot{{\\omega}}_{k}{power}"),
-            Var::OmegaBase(_) => format!("\\Omega_{k}{power}"),
-            Var::OmegaDotBase(_) => format!("\\dot{{\\Omega}}_{k}{power}"),
+            Var::Omega(Along::Body, _) => format!("\\omega_{k}{power}"),
+            Var::OmegaDot(Along::Body, _) => format!("\\dot{{\\omega}}_{k}{power}"),
+            Var::Omega(Along::Base, _) => format!("\\Omega_{k}{power}"),
+            Var::OmegaDot(Along::Base, _) => format!("\\dot{{\\Omega}}_{k}{power}"),
         }
     }
 
@@ -74,31 +62,14 @@ impl Notation for Latex {
 /// assert_eq!(latex::poly(&p), r"\frac{\sin(\theta_3) \omega_2 + \cos(\theta_3) \omega_3}{\cos(\theta_2)}");
 /// ```
 pub fn poly(p: &Poly) -> String {
-    layout(p, &Latex { half: false })
+    layout(p, &Latex)
 }
 
-/// An output of quantity `q` in LaTeX: as [`poly`], but of half angles for
-/// the Euler parameters.
-pub(crate) fn formula(q: Quantity, p: &Poly) -> String {
-    layout(
-        p,
-        &Latex {
-            half: q.half_angles(),
-        },
-    )
-}
-
-/// [`formula`] with the term order `order` (a matrix's, see
+/// [`poly`] with the term order `order` (a matrix's, see
 /// [`super::layout::matrix`]).
 #[cfg(feature = "cli")]
-pub(crate) fn formula_in(q: Quantity, p: &Poly, order: super::layout::Order) -> String {
-    super::layout::layout_in(
-        p,
-        &Latex {
-            half: q.half_angles(),
-        },
-        order,
-    )
+pub(crate) fn poly_in(p: &Poly, order: super::layout::Order) -> String {
+    super::layout::layout_in(p, &Latex, order)
 }
 
 /// The entries of a row-major matrix in LaTeX, ordered alike (see
@@ -106,7 +77,7 @@ pub(crate) fn formula_in(q: Quantity, p: &Poly, order: super::layout::Order) -> 
 pub(crate) fn matrix_cells(entries: &[Poly]) -> [[String; 3]; 3] {
     let m: [[Poly; 3]; 3] =
         std::array::from_fn(|i| std::array::from_fn(|j| entries[3 * i + j].clone()));
-    super::layout::matrix(&m, &Latex { half: false })
+    super::layout::matrix(&m, &Latex)
 }
 
 /// The name a matrix is written with.
@@ -114,8 +85,8 @@ pub(crate) fn matrix_name(m: Matrix) -> &'static str {
     match m {
         Matrix::BaseToBody => "[R]",
         Matrix::BodyToBase => "[R]^{T}",
-        Matrix::OmegaMap(Frame::Body) => "W_{\\mathrm{body}}",
-        Matrix::OmegaMap(Frame::Space) => "W_{\\mathrm{base}}",
+        Matrix::OmegaMap(Along::Body) => "W_{\\mathrm{body}}",
+        Matrix::OmegaMap(Along::Base) => "W_{\\mathrm{base}}",
         Matrix::BodyToBaseDot => "\\frac{\\mathrm{d}[R]^{T}}{\\mathrm{d}t}",
     }
 }
@@ -131,19 +102,19 @@ pub(crate) enum Entries {
 
 /// The entries of quantity `q` of `k`.
 pub(crate) fn entries(q: Quantity, k: &Kinematics) -> Entries {
-    let outputs = q.outputs(k);
+    let outputs = k.outputs(q);
     match q.shape() {
         Shape::Vector(c) => Entries::Equations(
-            (0..3u8)
+            (0..3)
                 .map(|i| {
-                    let lhs = Latex { half: false }.factor(c.var(i), 1);
-                    (lhs, poly(&outputs[usize::from(i)]))
+                    let lhs = Latex.factor(Var::component(c, Index::new(i)), 1);
+                    (lhs, poly(&outputs[i]))
                 })
                 .collect(),
         ),
         Shape::Quaternion => Entries::Equations(
             (0..4)
-                .map(|i| (format!("q_{i}"), formula(q, &outputs[i])))
+                .map(|i| (format!("q_{i}"), poly(&outputs[i])))
                 .collect(),
         ),
         Shape::Matrix(m) => {

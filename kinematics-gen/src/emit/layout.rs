@@ -4,7 +4,8 @@
 //! [`Notation`] says only how to write a symbol, a product and a quotient;
 //! [`super::text`] and [`super::latex`] are the two notations.
 
-use crate::poly::{Mono, Poly, Var};
+use crate::poly::{Index, Mono, Poly, Var};
+use kinematics_spec::Along;
 
 /// How one notation writes the pieces of a formula.
 pub trait Notation {
@@ -43,34 +44,38 @@ fn written_order(m: &Mono) -> Vec<(Var, i8)> {
     let mut f: Vec<_> = m.factors().collect();
     f.sort_by_key(|(v, _)| {
         let group = match v {
-            Var::Sin(_) | Var::Cos(_) => 0,
+            Var::Sin(_) | Var::Cos(_) | Var::HalfSin(_) | Var::HalfCos(_) => 0,
             Var::Rate(_) => 1,
             Var::Accel(_) => 2,
-            Var::Omega(_) | Var::OmegaBase(_) => 3,
-            Var::OmegaDot(_) | Var::OmegaDotBase(_) => 4,
+            Var::Omega(..) => 3,
+            Var::OmegaDot(..) => 4,
         };
-        (group, v.index(), matches!(v, Var::Cos(_)))
+        (group, v.index(), matches!(v, Var::Cos(_) | Var::HalfCos(_)))
     });
     f
 }
 
-/// The order terms are written in: by ω, θ̈, θ̇ (lowest index first), then by
-/// the trigonometric factors in angle order.
-fn term_key(m: &Mono) -> Vec<i8> {
-    let mut key = Vec::new();
-    for family in [
-        Var::OmegaDot,
-        Var::OmegaDotBase,
-        Var::Omega,
-        Var::OmegaBase,
+/// The order terms are written in: by ω̇, ω, θ̈, θ̇ (lowest index first), then
+/// by the trigonometric factors in angle order; `n` is the number of angles
+/// (or components) of the polynomial the term belongs to, so that every term
+/// of one polynomial has a key of the same length. An angle's sine and its
+/// half angle's share a place: no polynomial holds both.
+fn term_key(m: &Mono, n: usize) -> Vec<i8> {
+    let families: [fn(Index) -> Var; 6] = [
+        |k| Var::OmegaDot(Along::Body, k),
+        |k| Var::OmegaDot(Along::Base, k),
+        |k| Var::Omega(Along::Body, k),
+        |k| Var::Omega(Along::Base, k),
         Var::Accel,
         Var::Rate,
-    ] {
-        key.extend((0..3).map(|k| -m.exp(family(k))));
+    ];
+    let mut key = Vec::new();
+    for family in families {
+        key.extend((0..n).map(|k| -m.exp(family(Index::new(k)))));
     }
-    for k in 0..3 {
-        key.push(-m.exp(Var::Sin(k)));
-        key.push(-m.exp(Var::Cos(k)));
+    for k in (0..n).map(Index::new) {
+        key.push(-m.exp(Var::Sin(k)) - m.exp(Var::HalfSin(k)));
+        key.push(-m.exp(Var::Cos(k)) - m.exp(Var::HalfCos(k)));
     }
     key
 }
@@ -140,8 +145,15 @@ enum Part {
 /// denominator with the undivided terms first; for a matrix entry a positive
 /// part is moved to the front.
 fn parts(p: &Poly, order: Order) -> Vec<Part> {
-    let mut terms: Vec<(Mono, i64)> = p.terms().map(|(m, c)| (*m, c)).collect();
-    terms.sort_by_key(|(m, _)| term_key(m));
+    let mut terms: Vec<(Mono, i64)> = p.terms().map(|(m, c)| (m.clone(), c)).collect();
+    let n = p
+        .vars()
+        .iter()
+        .map(|v| v.index().get() + 1)
+        .max()
+        .unwrap_or(0)
+        .max(3);
+    terms.sort_by_key(|(m, _)| term_key(m, n));
     if let Order::Entry { longer_first } = order {
         terms.sort_by_key(|(m, _)| {
             if longer_first {
@@ -217,15 +229,20 @@ pub fn layout_in(p: &Poly, n: &impl Notation, order: Order) -> String {
             }
             Part::Over(d, g) => (d, g),
         };
-        if let [(m, c)] = g[..] {
-            let num = magnitude(&m, c, n);
+        if let [(m, c)] = &g[..] {
+            let (m, c) = (m, *c);
+            let num = magnitude(m, c, n);
             written.push((
                 c < 0,
                 n.quotient("", &num, false, &factors(&d, n), d.degree() > 1),
             ));
             continue;
         }
-        let common = Var::all().fold(Mono::ONE, |acc, v| {
+        let vars: std::collections::BTreeSet<Var> = g
+            .iter()
+            .flat_map(|(m, _)| m.factors().map(|(v, _)| v))
+            .collect();
+        let common = vars.into_iter().fold(Mono::ONE, |acc, v| {
             let e = g.iter().map(|(m, _)| m.exp(v)).min().unwrap_or(0);
             acc.shift(v, e.max(0))
         });

@@ -5,7 +5,7 @@
 use super::latex::{self, Entries};
 use super::text;
 use crate::derivation::Kinematics;
-use crate::quantity::Quantity;
+use kinematics_spec::Quantity;
 use std::fmt::Write;
 
 /// The chosen quantities of one sequence.

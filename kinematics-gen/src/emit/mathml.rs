@@ -12,10 +12,8 @@
 use super::layout::{self, Notation, layout};
 use super::text;
 use crate::derivation::Kinematics;
-use crate::poly::{Poly, Var};
-use crate::quantity::Quantity;
-use crate::quantity::{Matrix, Shape};
-use kinematics_spec::Frame;
+use crate::poly::{Index, Poly, Var};
+use kinematics_spec::{Along, Matrix, Quantity, Shape};
 
 /// MathML Core presentation markup.
 pub(crate) struct MathMl;
@@ -30,14 +28,14 @@ fn dotted(base: &str, accent: char) -> String {
 /// A symbol without its index: `S`, `C`, `θ̇`, `θ̈`, `ω`, `ω̇`, `Ω`, `Ω̇`.
 fn base(v: Var) -> String {
     match v {
-        Var::Sin(_) => "<mi>S</mi>".into(),
-        Var::Cos(_) => "<mi>C</mi>".into(),
+        Var::Sin(_) | Var::HalfSin(_) => "<mi>S</mi>".into(),
+        Var::Cos(_) | Var::HalfCos(_) => "<mi>C</mi>".into(),
         Var::Rate(_) => dotted("θ", '\u{2d9}'),
         Var::Accel(_) => dotted("θ", '\u{a8}'),
-        Var::Omega(_) => "<mi>ω</mi>".into(),
-        Var::OmegaDot(_) => dotted("ω", '\u{2d9}'),
-        Var::OmegaBase(_) => "<mi mathvariant=\"normal\">Ω</mi>".into(),
-        Var::OmegaDotBase(_) => {
+        Var::Omega(Along::Body, _) => "<mi>ω</mi>".into(),
+        Var::OmegaDot(Along::Body, _) => dotted("ω", '\u{2d9}'),
+        Var::Omega(Along::Base, _) => "<mi mathvariant=\"normal\">Ω</mi>".into(),
+        Var::OmegaDot(Along::Base, _) => {
             "<mover><mi mathvariant=\"normal\">Ω</mi><mo>\u{2d9}</mo></mover>".into()
         }
     }
@@ -45,7 +43,7 @@ fn base(v: Var) -> String {
 
 impl Notation for MathMl {
     fn factor(&self, v: Var, e: i8) -> String {
-        let k = v.index() + 1;
+        let k = v.index();
         if e == 1 {
             format!("<msub>{}<mn>{k}</mn></msub>", base(v))
         } else {
@@ -116,8 +114,8 @@ fn matrix_name(m: Matrix) -> String {
     match m {
         Matrix::BaseToBody => R.into(),
         Matrix::BodyToBase => r_transposed(),
-        Matrix::OmegaMap(Frame::Body) => "<msub><mi>W</mi><mtext>body</mtext></msub>".into(),
-        Matrix::OmegaMap(Frame::Space) => "<msub><mi>W</mi><mtext>base</mtext></msub>".into(),
+        Matrix::OmegaMap(Along::Body) => "<msub><mi>W</mi><mtext>body</mtext></msub>".into(),
+        Matrix::OmegaMap(Along::Base) => "<msub><mi>W</mi><mtext>base</mtext></msub>".into(),
         Matrix::BodyToBaseDot => format!(
             "<mfrac><mrow>{d}{}</mrow><mrow>{d}<mi>t</mi></mrow></mfrac>",
             r_transposed()
@@ -171,7 +169,7 @@ fn equations(rows: impl Iterator<Item = (String, String)>) -> String {
 /// The formulas of one quantity as display math: a matrix, three matrices
 /// (the Jacobians, one per angle) or component equations.
 pub fn block(q: Quantity, k: &Kinematics) -> String {
-    let outputs = q.outputs(k);
+    let outputs = k.outputs(q);
     match q.shape() {
         Shape::Matrix(m) => display(&matrix(&matrix_name(m), &outputs)),
         Shape::Partials(m) => (0..3)
@@ -185,7 +183,7 @@ pub fn block(q: Quantity, k: &Kinematics) -> String {
             })
             .collect(),
         Shape::Vector(c) => display(&equations(
-            (0..3u8).map(|i| (MathMl.factor(c.var(i), 1), poly(&outputs[usize::from(i)]))),
+            (0..3).map(|i| (MathMl.factor(Var::component(c, Index::new(i)), 1), poly(&outputs[i]))),
         )),
         Shape::Quaternion => display(&equations(
             (0..4).map(|i| (format!("<msub><mi>q</mi><mn>{i}</mn></msub>"), poly(&outputs[i]))),

@@ -6,17 +6,21 @@
 
 use crate::cse::{Dag, Id, Node};
 use crate::derivation::Kinematics;
-use crate::poly::Var;
-use crate::quantity::Quantity;
-use kinematics_spec::SingularFactor;
+use crate::poly::{Index, Var};
+use kinematics_spec::{Quantity, SingularFactor};
 
 /// One statement of a program's set-up, in the order they are written.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Setup {
-    /// The sine and/or cosine of angle `angle` (0-based), or of half of it
-    /// for a half-angle quantity (the Euler parameters), bound to the names of `Var::Sin`
-    /// and `Var::Cos` of that angle.
-    Trig { angle: u8, sin: bool, cos: bool },
+    /// The sine and/or cosine of angle `angle` (0-based), or with `half` of
+    /// half of it (the Euler parameters), bound to the names of the symbols
+    /// ([`Setup::trig_calls`]).
+    Trig {
+        angle: Index,
+        half: bool,
+        sin: bool,
+        cos: bool,
+    },
     /// Read symbol `v` from its input array ([`source`]).
     Input(Var),
     /// Stop with the singularity error when `|v|` is below the threshold;
@@ -36,17 +40,35 @@ pub struct Program {
     pub guard: Option<Var>,
     factor: SingularFactor,
     live: Vec<bool>,
+    /// The number of each bound operation, in emission order from 1.
+    numbers: Vec<usize>,
 }
 
 impl Setup {
     /// For [`Setup::Trig`], the symbols it binds with the function computing
     /// each (`"sin"`, `"cos"`), for printers that call them one by one.
     pub fn trig_calls(self) -> impl Iterator<Item = (Var, &'static str)> {
-        let (angle, sin, cos) = match self {
-            Setup::Trig { angle, sin, cos } => (angle, sin, cos),
-            Setup::Input(_) | Setup::Guard { .. } => (0, false, false),
+        let calls = match self {
+            Setup::Trig {
+                angle,
+                half: false,
+                sin,
+                cos,
+            } => [(sin, Var::Sin(angle), "sin"), (cos, Var::Cos(angle), "cos")],
+            Setup::Trig {
+                angle,
+                half: true,
+                sin,
+                cos,
+            } => [
+                (sin, Var::HalfSin(angle), "sin"),
+                (cos, Var::HalfCos(angle), "cos"),
+            ],
+            Setup::Input(_) | Setup::Guard { .. } => {
+                [(false, Var::sin(0), "sin"), (false, Var::cos(0), "cos")]
+            }
         };
-        [(sin, Var::Sin(angle), "sin"), (cos, Var::Cos(angle), "cos")]
+        calls
             .into_iter()
             .filter_map(|(on, v, f)| on.then_some((v, f)))
     }
@@ -55,10 +77,22 @@ impl Setup {
 impl Program {
     /// Builds the program of `q` for the sequence of `k`.
     pub fn new(q: Quantity, k: &Kinematics) -> Program {
-        let (dag, roots) = q.dag(k);
+        let (dag, roots) = k.dag(q);
         let live = dag.live(&roots);
         let factor = k.sequence.singular_factor();
         let guard = q.is_fallible().then(|| Var::factor(factor));
+        let mut next = 0;
+        let numbers = dag
+            .nodes()
+            .iter()
+            .enumerate()
+            .map(|(i, n)| {
+                if live[i] && !matches!(n, Node::Var(_) | Node::Int(_)) {
+                    next += 1;
+                }
+                next
+            })
+            .collect();
         Program {
             quantity: q,
             dag,
@@ -66,41 +100,56 @@ impl Program {
             guard,
             factor,
             live,
+            numbers,
         }
     }
 
-    /// Whether the program reads symbol `v`.
-    pub fn uses(&self, v: Var) -> bool {
+    /// The live symbols, in symbol order.
+    fn symbols(&self) -> std::collections::BTreeSet<Var> {
         self.dag
             .nodes()
             .iter()
             .enumerate()
-            .any(|(i, n)| self.live[i] && *n == Node::Var(v))
-            || self.guard == Some(v)
+            .filter_map(|(i, n)| match n {
+                Node::Var(v) if self.live[i] => Some(*v),
+                _ => None,
+            })
+            .chain(self.guard)
+            .collect()
     }
 
-    /// The rates, accelerations, ω and ω̇ components read, in order.
+    /// The rates, accelerations, ω and ω̇ components read, in symbol order.
     pub fn inputs(&self) -> Vec<Var> {
-        [
-            Var::Rate as fn(u8) -> Var,
-            Var::Accel,
-            Var::Omega,
-            Var::OmegaDot,
-            Var::OmegaBase,
-            Var::OmegaDotBase,
-        ]
-        .into_iter()
-        .flat_map(|f| (0..3).map(f))
-        .filter(|v| self.uses(*v))
-        .collect()
+        self.symbols()
+            .into_iter()
+            .filter(|v| !v.is_trigonometric())
+            .collect()
     }
 
     /// The set-up statements: every sine and cosine used, angle by angle;
     /// the inputs read; then the guard, if the quantity has one.
     pub fn setup(&self) -> Vec<Setup> {
-        let trig = (0..3u8).filter_map(|angle| {
-            let (sin, cos) = (self.uses(Var::Sin(angle)), self.uses(Var::Cos(angle)));
-            (sin || cos).then_some(Setup::Trig { angle, sin, cos })
+        let symbols = self.symbols();
+        let angles: std::collections::BTreeSet<(Index, bool)> = symbols
+            .iter()
+            .filter_map(|v| match v {
+                Var::Sin(k) | Var::Cos(k) => Some((*k, false)),
+                Var::HalfSin(k) | Var::HalfCos(k) => Some((*k, true)),
+                _ => None,
+            })
+            .collect();
+        let trig = angles.into_iter().map(|(angle, half)| {
+            let (sin, cos) = if half {
+                (Var::HalfSin(angle), Var::HalfCos(angle))
+            } else {
+                (Var::Sin(angle), Var::Cos(angle))
+            };
+            Setup::Trig {
+                angle,
+                half,
+                sin: symbols.contains(&sin),
+                cos: symbols.contains(&cos),
+            }
         });
         let guard = self.guard.map(|v| Setup::Guard {
             v,
@@ -125,13 +174,19 @@ impl Program {
 }
 
 impl Program {
+    /// The number of the temporary bound to operation `id`: the operations
+    /// are numbered 1, 2, 3, … in the order they are emitted, with no gaps.
+    pub fn temporary(&self, id: Id) -> usize {
+        self.numbers[id.0]
+    }
+
     /// How the C and Python printers name node `id`: a symbol by [`name`], a
     /// constant as a float literal, an operation by its temporary `tN`.
     pub fn operand(&self, id: Id) -> String {
         match self.dag.node(id) {
             Node::Var(v) => name(v),
             Node::Int(k) => format!("{k}.0"),
-            _ => format!("t{}", id.0),
+            _ => format!("t{}", self.temporary(id)),
         }
     }
 
@@ -151,74 +206,89 @@ impl Program {
 
 /// The conventional name of a symbol in generated code: `s1`, `c2`, `r3`
 /// (rate), `a1` (acceleration), `w2` (ω component, body or base: a program
-/// reads only one of the two).
+/// reads only one of the two), `wd1` (ω̇). The half angles of the Euler
+/// parameters are `s1`, `c1` too: a program of half angles has no others.
 pub fn name(v: Var) -> String {
-    let k = v.index() + 1;
+    let k = v.index();
     match v {
-        Var::Sin(_) => format!("s{k}"),
-        Var::Cos(_) => format!("c{k}"),
+        Var::Sin(_) | Var::HalfSin(_) => format!("s{k}"),
+        Var::Cos(_) | Var::HalfCos(_) => format!("c{k}"),
         Var::Rate(_) => format!("r{k}"),
         Var::Accel(_) => format!("a{k}"),
-        Var::Omega(_) | Var::OmegaBase(_) => format!("w{k}"),
-        Var::OmegaDot(_) | Var::OmegaDotBase(_) => format!("wd{k}"),
+        Var::Omega(..) => format!("w{k}"),
+        Var::OmegaDot(..) => format!("wd{k}"),
     }
 }
 
 /// The name of the input array a symbol is read from, and its index.
 pub fn source(v: Var) -> (&'static str, usize) {
     let array = match v {
-        Var::Sin(_) | Var::Cos(_) => "angles",
+        Var::Sin(_) | Var::Cos(_) | Var::HalfSin(_) | Var::HalfCos(_) => "angles",
         Var::Rate(_) => "rates",
         Var::Accel(_) => "accels",
-        Var::Omega(_) | Var::OmegaBase(_) => "omega",
-        Var::OmegaDot(_) | Var::OmegaDotBase(_) => "omega_dot",
+        Var::Omega(..) => "omega",
+        Var::OmegaDot(..) => "omega_dot",
     };
-    (array, usize::from(v.index()))
+    (array, v.index().get())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use kinematics_spec::Frame;
-    use kinematics_spec::Spec;
+    use kinematics_spec::{Along, Frame, Spec};
 
     #[test]
     fn body_321_omega_body_needs_no_theta1() {
         let k = crate::derivation::derive(&Spec::new([3, 2, 1], Frame::Body).unwrap());
         let p = Program::new(Quantity::OmegaBody, &k);
-        assert!(!p.uses(Var::Sin(0)) && !p.uses(Var::Cos(0)));
-        assert!(p.uses(Var::Sin(1)) && p.uses(Var::Cos(2)));
-        assert_eq!(p.inputs(), vec![Var::Rate(0), Var::Rate(1), Var::Rate(2)]);
+        let used = p.symbols();
+        assert!(!used.contains(&Var::sin(0)) && !used.contains(&Var::cos(0)));
+        assert!(used.contains(&Var::sin(1)) && used.contains(&Var::cos(2)));
+        let k3 = [0, 1, 2].map(Index::new);
+        assert_eq!(p.inputs(), k3.map(Var::Rate));
         assert_eq!(p.guard, None);
         let r = Program::new(Quantity::RatesFromOmegaBody, &k);
-        assert_eq!(r.guard, Some(Var::Cos(1)));
+        assert_eq!(r.guard, Some(Var::cos(1)));
         assert_eq!(
             r.setup(),
             [
                 Setup::Trig {
-                    angle: 1,
+                    angle: k3[1],
+                    half: false,
                     sin: true,
                     cos: true
                 },
                 Setup::Trig {
-                    angle: 2,
+                    angle: k3[2],
+                    half: false,
                     sin: true,
                     cos: true
                 },
-                Setup::Input(Var::Omega(0)),
-                Setup::Input(Var::Omega(1)),
-                Setup::Input(Var::Omega(2)),
+                Setup::Input(Var::Omega(Along::Body, k3[0])),
+                Setup::Input(Var::Omega(Along::Body, k3[1])),
+                Setup::Input(Var::Omega(Along::Body, k3[2])),
                 Setup::Guard {
-                    v: Var::Cos(1),
+                    v: Var::cos(1),
                     factor: SingularFactor::CosTheta2
                 },
             ]
         );
         let q = Program::new(Quantity::RatesFromOmegaBase, &k);
-        assert!(q.inputs().iter().all(|v| matches!(v, Var::OmegaBase(_))));
+        assert!(
+            q.inputs()
+                .iter()
+                .all(|v| matches!(v, Var::Omega(Along::Base, _)))
+        );
+        let h = Program::new(Quantity::Quaternion, &k);
+        assert!(
+            h.setup()
+                .iter()
+                .all(|s| matches!(s, Setup::Trig { half: true, .. }))
+        );
+        assert_eq!(h.setup().len(), 3);
         let s = crate::derivation::derive(&Spec::new([3, 1, 3], Frame::Space).unwrap());
         let a = Program::new(Quantity::AccelsFromOmegaDotBase, &s);
-        assert_eq!(a.guard, Some(Var::Sin(1)));
+        assert_eq!(a.guard, Some(Var::sin(1)));
         assert_eq!(
             r.steps()
                 .iter()

@@ -8,8 +8,8 @@ use super::c::prefix;
 use super::program::{self, Program, Setup};
 use super::text;
 use crate::derivation::Kinematics;
-use crate::quantity::Quantity;
-use crate::quantity::Shape;
+use kinematics_spec::Quantity;
+use kinematics_spec::Shape;
 use std::fmt::Write;
 
 /// One function.
@@ -21,7 +21,11 @@ pub fn function(q: Quantity, k: &Kinematics) -> String {
         "def {}_{}({}):",
         prefix(k),
         q.name(),
-        q.inputs().join(", ")
+        q.inputs()
+            .iter()
+            .map(|i| i.name())
+            .collect::<Vec<_>>()
+            .join(", ")
     )
     .unwrap();
     writeln!(
@@ -32,13 +36,13 @@ pub fn function(q: Quantity, k: &Kinematics) -> String {
     )
     .unwrap();
     writeln!(s, "    \"\"\"").unwrap();
-    let half = if q.half_angles() { "0.5 * " } else { "" };
     for step in p.setup() {
         match step {
-            Setup::Trig { angle, .. } => {
+            Setup::Trig { angle, half, .. } => {
+                let half = if half { "0.5 * " } else { "" };
                 for (v, f) in step.trig_calls() {
                     let name = program::name(v);
-                    writeln!(s, "    {name} = math.{f}({half}angles[{angle}])").unwrap();
+                    writeln!(s, "    {name} = math.{f}({half}angles[{}])", angle.get()).unwrap();
                 }
             }
             Setup::Input(v) => {
@@ -60,7 +64,7 @@ pub fn function(q: Quantity, k: &Kinematics) -> String {
     }
     for (id, _) in p.steps() {
         let value = p.infix(id);
-        writeln!(s, "    t{} = {value}", id.0).unwrap();
+        writeln!(s, "    t{} = {value}", p.temporary(id)).unwrap();
     }
     let outs: Vec<String> = p.roots.iter().map(|r| p.operand(*r)).collect();
     let rows = |o: &[String]| -> String {

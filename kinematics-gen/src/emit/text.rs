@@ -7,12 +7,9 @@
 
 use super::layout::{Notation, layout};
 use crate::derivation::Kinematics;
-use crate::poly::{Poly, Var};
-use crate::quantity::Quantity;
-use crate::quantity::Shape;
+use crate::poly::{Index, Poly, Var};
 use crate::recipe::{Entry, Term};
-use kinematics_spec::Frame;
-use kinematics_spec::Spec;
+use kinematics_spec::{Along, Frame, Quantity, Shape, Spec};
 
 /// Kamman's notation, in plain Unicode text.
 pub(crate) struct Text;
@@ -84,18 +81,20 @@ impl std::fmt::Display for Poly {
     }
 }
 
-/// The symbol's name: `S1`, `C2`, `θ̇3`, `θ̈1`, `ω2`, `Ω2`.
+/// The symbol's name: `S1`, `C2`, `θ̇3`, `θ̈1`, `ω2`, `Ω2`. The half angles
+/// are written `Sk`, `Ck` too, under a heading that says so, as the
+/// references write the Euler parameters.
 pub(crate) fn symbol(v: Var) -> String {
-    let k = v.index() + 1;
+    let k = v.index();
     match v {
-        Var::Sin(_) => format!("S{k}"),
-        Var::Cos(_) => format!("C{k}"),
+        Var::Sin(_) | Var::HalfSin(_) => format!("S{k}"),
+        Var::Cos(_) | Var::HalfCos(_) => format!("C{k}"),
         Var::Rate(_) => format!("θ\u{307}{k}"),
         Var::Accel(_) => format!("θ\u{308}{k}"),
-        Var::Omega(_) => format!("ω{k}"),
-        Var::OmegaDot(_) => format!("ω\u{307}{k}"),
-        Var::OmegaBase(_) => format!("Ω{k}"),
-        Var::OmegaDotBase(_) => format!("Ω\u{307}{k}"),
+        Var::Omega(Along::Body, _) => format!("ω{k}"),
+        Var::OmegaDot(Along::Body, _) => format!("ω\u{307}{k}"),
+        Var::Omega(Along::Base, _) => format!("Ω{k}"),
+        Var::OmegaDot(Along::Base, _) => format!("Ω\u{307}{k}"),
     }
 }
 
@@ -161,7 +160,7 @@ pub fn heading(q: Quantity) -> String {
 /// One quantity: its heading, then its matrix, matrices or numbered
 /// components.
 pub fn section(q: Quantity, k: &Kinematics) -> String {
-    let outputs = q.outputs(k);
+    let outputs = k.outputs(q);
     let block = |o: &[Poly]| {
         matrix(&std::array::from_fn(|i| {
             std::array::from_fn(|j| o[3 * i + j].clone())
@@ -172,12 +171,12 @@ pub fn section(q: Quantity, k: &Kinematics) -> String {
         Shape::Partials(_) => (0..3)
             .map(|i| format!("  ∂/∂θ{}:\n{}", i + 1, block(&outputs[9 * i..9 * i + 9])))
             .collect(),
-        Shape::Vector(c) => (0..3u8)
+        Shape::Vector(c) => (0..3)
             .map(|i| {
                 format!(
                     "  {} = {}\n",
-                    symbol(c.var(i)),
-                    poly(&outputs[usize::from(i)])
+                    symbol(Var::component(c, Index::new(i))),
+                    poly(&outputs[i])
                 )
             })
             .collect(),
@@ -205,7 +204,7 @@ pub(crate) fn recipe(k: &Kinematics) -> String {
                     .terms()
                     .next()
                     .expect("a coefficient is a single term");
-                let factor = poly(&Poly::term(*mono, 1));
+                let factor = poly(&Poly::term(mono.clone(), 1));
                 let factor = if factor == "1" { String::new() } else { factor };
                 let e = format!("{factor}{}", entry(Entry { sign: 1, ..t.entry }));
                 ((c < 0) != (t.entry.sign < 0), e)
@@ -239,7 +238,7 @@ pub fn supplementary(k: &Kinematics) -> String {
     let mut s = header(&k.sequence);
     s.push('\n');
     s.push_str(&recipe(k));
-    for q in Quantity::SUPPLEMENTARY {
+    for &q in Quantity::SUPPLEMENTARY {
         s.push('\n');
         s.push_str(&section(q, k));
     }

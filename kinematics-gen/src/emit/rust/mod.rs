@@ -16,11 +16,11 @@ use crate::emit::mathml;
 use crate::emit::program::{self, Program, Setup};
 use crate::emit::text;
 use crate::input::ItemHead;
-use crate::poly::Var;
-use crate::quantity::{Matrix, Quantity, Shape};
+use crate::poly::{Poly, Var};
 use kinematics_spec::Frame;
 use kinematics_spec::SingularFactor;
 use kinematics_spec::Spec;
+use kinematics_spec::{Matrix, Quantity, Shape};
 use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 
@@ -137,36 +137,32 @@ fn nalgebra() -> TokenStream {
     quote!(::kinematics::__private::nalgebra)
 }
 
-/// The parameters after `&self`, and the return type.
+/// The parameters after `&self`, and the return type: by the shape of the
+/// outputs, in the convention each nalgebra type states (the body-to-base
+/// matrix is a `Rotation3`, the Euler parameters a `UnitQuaternion`).
 fn signature(q: Quantity) -> (TokenStream, TokenStream) {
     let na = nalgebra();
-    let names = q.inputs().iter().map(|n| format_ident!("{n}"));
+    let names = q.inputs().iter().map(|i| format_ident!("{}", i.name()));
     let params = quote!(#(#names: &#na::Vector3<T>),*);
-    let vector = quote!(#na::Vector3<T>);
-    let ret = match q {
-        Quantity::BaseToBody
-        | Quantity::OmegaMapBody
-        | Quantity::OmegaMapBase
-        | Quantity::BodyToBaseDot => quote!(#na::Matrix3<T>),
-        Quantity::BodyToBase => quote!(#na::Rotation3<T>),
-        Quantity::Quaternion => quote!(#na::UnitQuaternion<T>),
-        Quantity::BodyToBasePartials => quote!([#na::Matrix3<T>; 3]),
-        Quantity::OmegaBody
-        | Quantity::OmegaBase
-        | Quantity::OmegaDotBody
-        | Quantity::OmegaDotBase => vector,
-        Quantity::RatesFromOmegaBody
-        | Quantity::RatesFromOmegaBase
-        | Quantity::AccelsFromOmegaDotBody
-        | Quantity::AccelsFromOmegaDotBase => {
-            quote!(::core::result::Result<#vector, ::kinematics::Singularity>)
+    let value = match q.shape() {
+        Shape::Vector(_) => quote!(#na::Vector3<T>),
+        Shape::Matrix(Matrix::BodyToBase) => quote!(#na::Rotation3<T>),
+        Shape::Matrix(Matrix::BaseToBody | Matrix::OmegaMap(_) | Matrix::BodyToBaseDot) => {
+            quote!(#na::Matrix3<T>)
         }
+        Shape::Quaternion => quote!(#na::UnitQuaternion<T>),
+        Shape::Partials(_) => quote!([#na::Matrix3<T>; 3]),
+    };
+    let ret = if q.is_fallible() {
+        quote!(::core::result::Result<#value, ::kinematics::Singularity>)
+    } else {
+        value
     };
     (params, ret)
 }
 
 fn arguments(q: Quantity) -> TokenStream {
-    let names = q.inputs().iter().map(|n| format_ident!("{n}"));
+    let names = q.inputs().iter().map(|i| format_ident!("{}", i.name()));
     quote!(#(#names),*)
 }
 
@@ -210,70 +206,21 @@ fn forward(q: Quantity) -> TokenStream {
     }
 }
 
-/// The method's documentation: what it maps, in which convention, and its
-/// formulas.
-pub fn doc(q: Quantity, k: &Kinematics) -> String {
-    let d = k.sequence.singular_factor().condition();
-    let factor = k.sequence.singular_factor().name();
-    let frame = |body: Quantity| if q == body { "body" } else { "base" };
-    let what = match q {
-        Quantity::BaseToBody => "Kamman's `[R]`, the base-to-body matrix: body components = \
-             `[R]` · base components."
-            .to_owned(),
-        Quantity::BodyToBase => "`[R]ᵀ`, the body-to-base rotation (the robotics texts' ᴺ_B R): \
-             base components = `[R]ᵀ` · body components; its columns are the body axes in base \
-             components."
-            .to_owned(),
-        Quantity::OmegaMapBody | Quantity::OmegaMapBase => {
-            let frame = frame(Quantity::OmegaMapBody);
-            format!("`W_{frame}`, with ω along {frame} axes = `W_{frame}` · (θ̇1, θ̇2, θ̇3).")
-        }
-        Quantity::OmegaBody | Quantity::OmegaBase => format!(
-            "The angular velocity ω of the body relative to the base, along {} axes, from the \
-             angles and their rates θ̇ (rad/s when the rates are).",
-            frame(Quantity::OmegaBody)
-        ),
-        Quantity::RatesFromOmegaBody | Quantity::RatesFromOmegaBase => format!(
-            "The angle rates θ̇ from ω given along {} axes (the kinematic equations).\n\n\
-             # Errors\n\n[`Singularity`](::kinematics::Singularity) where {d} as floating \
+/// The method's documentation: what it maps, in which convention (the
+/// descriptor's summary), where it fails, and its formulas.
+pub(crate) fn doc(q: Quantity, k: &Kinematics) -> String {
+    let mut what = q.describe().summary.to_owned();
+    if q.is_fallible() {
+        let d = k.sequence.singular_factor().condition();
+        let factor = k.sequence.singular_factor().name();
+        what.push_str(&format!(
+            "\n\n# Errors\n\n[`Singularity`](::kinematics::Singularity) where {d} as floating \
              point produces it: when |{factor}| is below \
              [`singularity_threshold`](::kinematics::singularity_threshold) (√ε: \
-             1.5e-8 for f64, 3.5e-4 for f32). NaN angles give NaN rates.",
-            frame(Quantity::RatesFromOmegaBody)
-        ),
-        Quantity::OmegaDotBody => "The angular acceleration ω̇ along body axes: d/dt of the body \
-             components of ω, which equals the base-frame derivative of ω written along body \
-             axes, from the angles, their rates θ̇ and accelerations θ̈."
-            .to_owned(),
-        Quantity::OmegaDotBase => "The angular acceleration ω̇ along base axes: d/dt of the base \
-             components of ω, from the angles, their rates θ̇ and accelerations θ̈."
-            .to_owned(),
-        Quantity::Quaternion => "The Euler parameters of the body-to-base rotation `[R]ᵀ` \
-             (reference 002, 7.57), in closed form from half angles: `q0 + q1 i + q2 j + q3 k`, \
-             the product of the three simple rotations' quaternions. Its rotation matrix is \
-             `body_to_base`; the sign is the one the product gives (q0 may be negative)."
-            .to_owned(),
-        Quantity::BodyToBaseDot => {
-            "The rate of the body-to-base matrix, `d[R]ᵀ/dt = S(ω_base) [R]ᵀ` \
-             (reference 002, 7.38), in closed form from the angles and their rates θ̇."
-                .to_owned()
-        }
-        Quantity::BodyToBasePartials => "The Jacobians of the body-to-base matrix: \
-             `[∂[R]ᵀ/∂θ1, ∂[R]ᵀ/∂θ2, ∂[R]ᵀ/∂θ3]`, in closed form, for optimisers and Kalman \
-             filters."
-            .to_owned(),
-        Quantity::AccelsFromOmegaDotBody | Quantity::AccelsFromOmegaDotBase => {
-            let frame = frame(Quantity::AccelsFromOmegaDotBody);
-            format!(
-                "The angle accelerations θ̈ from the rates θ̇ and the angular acceleration ω̇ \
-                 given along {frame} axes: θ̈ = W⁻¹ (ω̇ − Ẇ θ̇), the inverse of \
-                 `omega_dot_{frame}`, simplified in closed form.\n\n# Errors\n\n\
-                 [`Singularity`](::kinematics::Singularity) where {d}, exactly as \
-                 `rates_from_omega_{frame}`.",
-            )
-        }
-    };
-    let notation = if q.half_angles() {
+             1.5e-8 for f64, 3.5e-4 for f32). NaN angles give NaN results."
+        ));
+    }
+    let notation = if k.outputs(q).iter().any(Poly::has_half_angles) {
         "Sk = sin(θk/2), Ck = cos(θk/2)"
     } else {
         "Sk = sin θk, Ck = cos θk"
@@ -338,8 +285,9 @@ fn symbol(v: Var) -> proc_macro2::Ident {
     format_ident!("{}", program::name(v))
 }
 
-/// The tokens standing for node `id` once it is bound.
-fn operand(dag: &Dag, id: Id) -> TokenStream {
+/// The tokens standing for node `id` once it is bound; an operation is the
+/// temporary `t{temporary(id)}`.
+fn operand(dag: &Dag, id: Id, temporary: &dyn Fn(Id) -> usize) -> TokenStream {
     let na = nalgebra();
     match dag.node(id) {
         Node::Var(v) => {
@@ -353,7 +301,7 @@ fn operand(dag: &Dag, id: Id) -> TokenStream {
             quote!(#na::convert::<f64, T>(#lit))
         }
         _ => {
-            let t = format_ident!("t{}", id.0);
+            let t = format_ident!("t{}", temporary(id));
             quote!(#t)
         }
     }
@@ -369,35 +317,40 @@ fn body(program: &Program, k: &Kinematics, lanes: bool) -> TokenStream {
     let dag = &program.dag;
     let variant = format_ident!("{}", k.sequence.type_name());
     let mut stmts = Vec::new();
-    let half = q
-        .half_angles()
+    let setup = program.setup();
+    let trig: Vec<Setup> = setup
+        .iter()
+        .copied()
+        .filter(|step| matches!(step, Setup::Trig { .. }))
+        .collect();
+    let half = trig
+        .iter()
+        .any(|step| matches!(step, Setup::Trig { half: true, .. }))
         .then(|| quote!(let half: T = #na::convert::<f64, T>(0.5f64);));
     stmts.extend(half);
-    let setup = program.setup();
-    let trig: Vec<_> = setup
-        .iter()
-        .filter_map(|step| match *step {
-            Setup::Trig { angle, sin, cos } => Some((angle, sin, cos)),
-            _ => None,
-        })
-        .collect();
     if !trig.is_empty() {
-        let pattern = trig.iter().map(|&(angle, sin, cos)| {
-            let bind = |used: bool, v: Var| {
-                let name = symbol(v);
-                if used { quote!(#name) } else { quote!(_) }
+        let pattern = trig.iter().map(|step| {
+            let bind = |f: &str| match step.trig_calls().find(|(_, g)| *g == f) {
+                Some((v, _)) => {
+                    let name = symbol(v);
+                    quote!(#name)
+                }
+                None => quote!(_),
             };
-            let (s, c) = (bind(sin, Var::Sin(angle)), bind(cos, Var::Cos(angle)));
+            let (s, c) = (bind("sin"), bind("cos"));
             quote!((#s, #c))
         });
         // Half angles bound first: an operator inside the array, with every
         // token at the call site, reads to clippy as a missing comma.
         let args: Vec<_> = trig
             .iter()
-            .map(|&(angle, _, _)| {
-                let i = usize::from(angle);
-                if q.half_angles() {
-                    let h = format_ident!("h{}", i + 1);
+            .map(|step| {
+                let Setup::Trig { angle, half, .. } = *step else {
+                    unreachable!("filtered to the trigonometric set-up")
+                };
+                let i = Literal::usize_unsuffixed(angle.get());
+                if half {
+                    let h = format_ident!("h{angle}");
                     stmts.push(quote!(let #h: T = angles[#i] * half;));
                     quote!(#h)
                 } else {
@@ -413,6 +366,7 @@ fn body(program: &Program, k: &Kinematics, lanes: bool) -> TokenStream {
             Setup::Input(v) => {
                 let (array, i) = program::source(v);
                 let (name, array) = (symbol(v), format_ident!("{array}"));
+                let i = Literal::usize_unsuffixed(i);
                 quote!(let #name = #array[#i];)
             }
             Setup::Guard { .. } if lanes => continue,
@@ -429,8 +383,8 @@ fn body(program: &Program, k: &Kinematics, lanes: bool) -> TokenStream {
         });
     }
     for (id, node) in program.steps() {
-        let t = format_ident!("t{}", id.0);
-        let o = |id: Id| operand(dag, id);
+        let t = format_ident!("t{}", program.temporary(id));
+        let o = |id: Id| operand(dag, id, &|id| program.temporary(id));
         let value = match node {
             Node::Var(_) | Node::Int(_) => unreachable!("steps are operations"),
             Node::Recip(a) => {
@@ -456,7 +410,11 @@ fn body(program: &Program, k: &Kinematics, lanes: bool) -> TokenStream {
         };
         stmts.push(quote!(let #t: T = #value;));
     }
-    let outs: Vec<TokenStream> = program.roots.iter().map(|r| operand(dag, *r)).collect();
+    let outs: Vec<TokenStream> = program
+        .roots
+        .iter()
+        .map(|r| operand(dag, *r, &|id| program.temporary(id)))
+        .collect();
     if let (true, Some(d)) = (lanes, program.guard) {
         let d = symbol(d);
         return quote! {
@@ -516,14 +474,14 @@ mod tests {
             dag.add(Node::Int(2)),
         );
         assert_eq!(
-            operand(&dag, zero).to_string(),
+            operand(&dag, zero, &|_| unreachable!()).to_string(),
             quote!(::kinematics::__private::nalgebra::zero::<T>()).to_string()
         );
         assert_eq!(
-            operand(&dag, one).to_string(),
+            operand(&dag, one, &|_| unreachable!()).to_string(),
             quote!(::kinematics::__private::nalgebra::one::<T>()).to_string()
         );
-        let two = operand(&dag, two).to_string();
+        let two = operand(&dag, two, &|_| unreachable!()).to_string();
         assert!(two.contains("convert :: < f64 , T > (2f64)"), "{two}");
     }
 }

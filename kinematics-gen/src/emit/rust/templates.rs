@@ -42,8 +42,8 @@ fn combination(terms: &[Term]) -> TokenStream {
         let e = entry(Entry { sign: 1, ..t.entry });
         let factor = match mono.factors().next() {
             None => e,
-            Some((Var::Sin(2), 1)) => quote!(s3 * #e),
-            Some((Var::Cos(2), 1)) => quote!(c3 * #e),
+            Some((v, 1)) if v == Var::sin(2) => quote!(s3 * #e),
+            Some((v, 1)) if v == Var::cos(2) => quote!(c3 * #e),
             Some(other) => unreachable!("coefficient {other:?} is not 1, S3 or C3"),
         };
         let negative = (c < 0) != (t.entry.sign < 0);
