@@ -95,6 +95,16 @@ pub fn seq(tokens: TokenStream) -> TokenStream {
         .unwrap_or_else(|e| fallback::expand(&form, e))
 }
 
+/// The runtime crate's quantity methods, from the descriptor table:
+/// `declarations` (inside `trait RotationSequence`) or `dispatch` (inside
+/// `impl Sequence`). Plumbing of the `kinematics` crate, not for users.
+#[doc(hidden)]
+pub fn quantities(tokens: TokenStream) -> TokenStream {
+    emit::rust::api::parse(tokens)
+        .map(|api| emit::rust::api::expand(&api))
+        .unwrap_or_else(syn::Error::into_compile_error)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -8,3 +8,11 @@
 pub fn seq(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
     kinematics_gen::seq(input.into()).into()
 }
+
+/// Plumbing of the `kinematics` crate: its trait's and its run-time
+/// `Sequence`'s quantity methods, expanded from the one descriptor table.
+#[doc(hidden)]
+#[proc_macro]
+pub fn __quantities(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
+    kinematics_gen::quantities(input.into()).into()
+}

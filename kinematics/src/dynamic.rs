@@ -5,95 +5,13 @@
 
 use crate::batch::Lanes;
 use crate::sequences::*;
-use crate::{Frame, NotARotation, RotationSequence, SingularFactor, Singularity};
+use crate::{Frame, NotARotation, RotationSequence, SingularFactor};
 use alloc::string::String;
 use alloc::vec::Vec;
 use core::fmt;
 use core::str::FromStr;
 use kinematics_spec::{ParseSpecError, Problem, Spec};
 use nalgebra::{Isometry3, Matrix3, RealField, Rotation3, UnitQuaternion, Vector3};
-
-/// `match self { Sequence::X => X.method(args), … }` over the listed types.
-macro_rules! on_each {
-    ([$($name:ident),*], $self:ident, $method:ident, $args:tt) => {
-        match $self { $(Sequence::$name => $name.$method $args),* }
-    };
-}
-
-/// The `*_batch` methods of [`RotationSequence`](crate::RotationSequence),
-/// dispatched on the variant.
-macro_rules! batch {
-    ($names:tt ; $($method:ident($($arg:ident),+) -> $out:ty;)*) => {
-        $(
-            #[doc = concat!("[`RotationSequence::", stringify!($method), "`](crate::RotationSequence::", stringify!($method), ") for this sequence.")]
-            ///
-            /// # Panics
-            /// If an input slice and `out` differ in length.
-            pub fn $method<T: Lanes>(self, $($arg: &[Vector3<T>],)+ out: &mut [$out]) {
-                on_each!($names, self, $method, ($($arg,)+ out))
-            }
-        )*
-    };
-}
-
-/// The checked `*_batch` methods of the rate maps, dispatched on the variant.
-macro_rules! checked_batch {
-    ($names:tt ; $($method:ident($($arg:ident),+);)*) => {
-        $(
-            #[doc = concat!("[`RotationSequence::", stringify!($method), "`](crate::RotationSequence::", stringify!($method), ") for this sequence.")]
-            ///
-            /// # Errors
-            /// [`Singularity`] for the first singular element.
-            ///
-            /// # Panics
-            /// If an input slice and `out` differ in length.
-            pub fn $method<T: Lanes>(
-                self,
-                $($arg: &[Vector3<T>],)+
-                out: &mut [Vector3<T>],
-            ) -> Result<(), Singularity> {
-                on_each!($names, self, $method, ($($arg,)+ out))
-            }
-        )*
-    };
-}
-
-/// The `*_columns` methods, dispatched on the variant.
-macro_rules! columns {
-    ($names:tt ; $($method:ident($($arg:ident),+) -> $n:literal;)*) => {
-        $(
-            #[doc = concat!("[`RotationSequence::", stringify!($method), "`](crate::RotationSequence::", stringify!($method), ") for this sequence.")]
-            ///
-            /// # Panics
-            /// If the columns, in and out, differ in length.
-            pub fn $method<T: Lanes>(self, $($arg: [&[T]; 3],)+ out: [&mut [T]; $n]) {
-                on_each!($names, self, $method, ($($arg,)+ out))
-            }
-        )*
-    };
-}
-
-/// The checked `*_columns` methods of the rate maps, dispatched on the variant.
-macro_rules! checked_columns {
-    ($names:tt ; $($method:ident($($arg:ident),+);)*) => {
-        $(
-            #[doc = concat!("[`RotationSequence::", stringify!($method), "`](crate::RotationSequence::", stringify!($method), ") for this sequence.")]
-            ///
-            /// # Errors
-            /// [`Singularity`] for the first chunk holding a singular element.
-            ///
-            /// # Panics
-            /// If the columns, in and out, differ in length.
-            pub fn $method<T: Lanes>(
-                self,
-                $($arg: [&[T]; 3],)+
-                out: [&mut [T]; 3],
-            ) -> Result<(), Singularity> {
-                on_each!($names, self, $method, ($($arg,)+ out))
-            }
-        )*
-    };
-}
 
 macro_rules! dispatch {
     ($($name:ident),* $(,)?) => {
@@ -148,109 +66,6 @@ macro_rules! dispatch {
             /// Every formula, as a textbook table.
             pub fn formulas(self) -> &'static str {
                 match self { $(Sequence::$name => $name::FORMULAS),* }
-            }
-
-            /// Kamman's `[R]`: body components = `[R]` · base components.
-            pub fn base_to_body<T: RealField + Copy>(self, angles: &Vector3<T>) -> Matrix3<T> {
-                match self { $(Sequence::$name => $name.base_to_body(angles)),* }
-            }
-
-            /// `[R]ᵀ`: base components = `[R]ᵀ` · body components.
-            pub fn body_to_base<T: RealField + Copy>(self, angles: &Vector3<T>) -> Rotation3<T> {
-                match self { $(Sequence::$name => $name.body_to_base(angles)),* }
-            }
-
-            /// `W_body` with ω along body axes = `W_body` θ̇.
-            pub fn omega_map_body<T: RealField + Copy>(self, angles: &Vector3<T>) -> Matrix3<T> {
-                match self { $(Sequence::$name => $name.omega_map_body(angles)),* }
-            }
-
-            /// `W_base` with ω along base axes = `W_base` θ̇.
-            pub fn omega_map_base<T: RealField + Copy>(self, angles: &Vector3<T>) -> Matrix3<T> {
-                match self { $(Sequence::$name => $name.omega_map_base(angles)),* }
-            }
-
-            /// ω along body axes.
-            pub fn omega_body<T: RealField + Copy>(self, angles: &Vector3<T>, rates: &Vector3<T>) -> Vector3<T> {
-                match self { $(Sequence::$name => $name.omega_body(angles, rates)),* }
-            }
-
-            /// ω along base axes.
-            pub fn omega_base<T: RealField + Copy>(self, angles: &Vector3<T>, rates: &Vector3<T>) -> Vector3<T> {
-                match self { $(Sequence::$name => $name.omega_base(angles, rates)),* }
-            }
-
-            /// θ̇ from ω along body axes, or [`Singularity`].
-            pub fn rates_from_omega_body<T: RealField + Copy>(
-                self,
-                angles: &Vector3<T>,
-                omega: &Vector3<T>,
-            ) -> Result<Vector3<T>, Singularity> {
-                match self { $(Sequence::$name => $name.rates_from_omega_body(angles, omega)),* }
-            }
-
-            /// θ̇ from ω along base axes, or [`Singularity`].
-            pub fn rates_from_omega_base<T: RealField + Copy>(
-                self,
-                angles: &Vector3<T>,
-                omega: &Vector3<T>,
-            ) -> Result<Vector3<T>, Singularity> {
-                match self { $(Sequence::$name => $name.rates_from_omega_base(angles, omega)),* }
-            }
-
-            /// dω/dt along body axes.
-            pub fn omega_dot_body<T: RealField + Copy>(
-                self,
-                angles: &Vector3<T>,
-                rates: &Vector3<T>,
-                accels: &Vector3<T>,
-            ) -> Vector3<T> {
-                match self { $(Sequence::$name => $name.omega_dot_body(angles, rates, accels)),* }
-            }
-
-            /// dω/dt along base axes.
-            pub fn omega_dot_base<T: RealField + Copy>(
-                self,
-                angles: &Vector3<T>,
-                rates: &Vector3<T>,
-                accels: &Vector3<T>,
-            ) -> Vector3<T> {
-                match self { $(Sequence::$name => $name.omega_dot_base(angles, rates, accels)),* }
-            }
-
-            /// The Euler parameters of `body_to_base`, in closed form.
-            pub fn quaternion<T: RealField + Copy>(self, angles: &Vector3<T>) -> UnitQuaternion<T> {
-                match self { $(Sequence::$name => $name.quaternion(angles)),* }
-            }
-
-            /// `d/dt body_to_base`.
-            pub fn body_to_base_dot<T: RealField + Copy>(self, angles: &Vector3<T>, rates: &Vector3<T>) -> Matrix3<T> {
-                match self { $(Sequence::$name => $name.body_to_base_dot(angles, rates)),* }
-            }
-
-            /// `[∂R/∂θ1, ∂R/∂θ2, ∂R/∂θ3]` of `body_to_base`.
-            pub fn body_to_base_partials<T: RealField + Copy>(self, angles: &Vector3<T>) -> [Matrix3<T>; 3] {
-                match self { $(Sequence::$name => $name.body_to_base_partials(angles)),* }
-            }
-
-            /// θ̈ from θ, θ̇ and ω̇ along body axes, or [`Singularity`].
-            pub fn accels_from_omega_dot_body<T: RealField + Copy>(
-                self,
-                angles: &Vector3<T>,
-                rates: &Vector3<T>,
-                omega_dot: &Vector3<T>,
-            ) -> Result<Vector3<T>, Singularity> {
-                match self { $(Sequence::$name => $name.accels_from_omega_dot_body(angles, rates, omega_dot)),* }
-            }
-
-            /// θ̈ from θ, θ̇ and ω̇ along base axes, or [`Singularity`].
-            pub fn accels_from_omega_dot_base<T: RealField + Copy>(
-                self,
-                angles: &Vector3<T>,
-                rates: &Vector3<T>,
-                omega_dot: &Vector3<T>,
-            ) -> Result<Vector3<T>, Singularity> {
-                match self { $(Sequence::$name => $name.accels_from_omega_dot_base(angles, rates, omega_dot)),* }
             }
 
             /// The angles of a base-to-body matrix `[R]`; θ3 = 0 at gimbal lock.
@@ -356,50 +171,14 @@ macro_rules! dispatch {
             pub fn transform<T: RealField + Copy>(self, angles: &Vector3<T>, origin: &Vector3<T>) -> Isometry3<T> {
                 match self { $(Sequence::$name => $name.transform(angles, origin)),* }
             }
-
-            batch! { [$($name),*] ;
-                base_to_body_batch(angles) -> Matrix3<T>;
-                body_to_base_batch(angles) -> Rotation3<T>;
-                omega_map_body_batch(angles) -> Matrix3<T>;
-                omega_map_base_batch(angles) -> Matrix3<T>;
-                omega_body_batch(angles, rates) -> Vector3<T>;
-                omega_base_batch(angles, rates) -> Vector3<T>;
-                omega_dot_body_batch(angles, rates, accels) -> Vector3<T>;
-                omega_dot_base_batch(angles, rates, accels) -> Vector3<T>;
-                quaternion_batch(angles) -> UnitQuaternion<T>;
-                body_to_base_dot_batch(angles, rates) -> Matrix3<T>;
-                body_to_base_partials_batch(angles) -> [Matrix3<T>; 3];
-            }
-
-            checked_batch! { [$($name),*] ;
-                rates_from_omega_body_batch(angles, omega);
-                rates_from_omega_base_batch(angles, omega);
-                accels_from_omega_dot_body_batch(angles, rates, omega_dot);
-                accels_from_omega_dot_base_batch(angles, rates, omega_dot);
-            }
-
-            columns! { [$($name),*] ;
-                base_to_body_columns(angles) -> 9;
-                body_to_base_columns(angles) -> 9;
-                omega_map_body_columns(angles) -> 9;
-                omega_map_base_columns(angles) -> 9;
-                omega_body_columns(angles, rates) -> 3;
-                omega_base_columns(angles, rates) -> 3;
-                omega_dot_body_columns(angles, rates, accels) -> 3;
-                omega_dot_base_columns(angles, rates, accels) -> 3;
-                quaternion_columns(angles) -> 4;
-                body_to_base_dot_columns(angles, rates) -> 9;
-                body_to_base_partials_columns(angles) -> 27;
-            }
-
-            checked_columns! { [$($name),*] ;
-                rates_from_omega_body_columns(angles, omega);
-                rates_from_omega_base_columns(angles, omega);
-                accels_from_omega_dot_body_columns(angles, rates, omega_dot);
-                accels_from_omega_dot_base_columns(angles, rates, omega_dot);
-            }
         }
     };
+}
+
+// Every quantity of the descriptor table, dispatched on the variant with
+// its `_batch` and `_columns` forms.
+impl Sequence {
+    kinematics_macros::__quantities!(dispatch);
 }
 
 dispatch!(

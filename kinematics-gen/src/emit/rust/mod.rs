@@ -8,6 +8,7 @@
 //! expansion compiles in a crate that depends on `kinematics` alone and under
 //! `#![no_implicit_prelude]`.
 
+pub(crate) mod api;
 mod templates;
 
 use crate::cse::{Dag, Id, Node};
