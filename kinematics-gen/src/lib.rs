@@ -2,10 +2,13 @@
 //!
 //! It turns a rotation sequence such as body 3-2-1 into exact closed forms of
 //! every kinematic quantity, then prints them as Rust tokens or as a textbook
-//! table. Nothing here uses floating point: each quantity is a polynomial with
-//! integer coefficients in `Sk = sin θk`, `Ck = cos θk`, the rates θ̇k, the
+//! table. The derivation is exact, with no floating point: each quantity is
+//! a polynomial with integer coefficients in `Sk = sin θk`, `Ck = cos θk`
+//! (and the half angles of the Euler parameters), the rates θ̇k, the
 //! accelerations θ̈k, and the components of ω and ω̇ along body axes (ωk,
-//! ω̇k) or base axes (Ωk, Ω̇k) (see [`Poly`]).
+//! ω̇k) or base axes (Ωk, Ω̇k) (see [`Poly`]). Floating point appears only
+//! where a formula is evaluated at a point ([`Poly::eval`], for tests and
+//! tools) and where the figure printer draws.
 //!
 //! The pipeline, one module a stage:
 //!
@@ -95,11 +98,13 @@ pub fn seq(tokens: TokenStream) -> TokenStream {
         .unwrap_or_else(|e| fallback::expand(&form, e))
 }
 
-/// The runtime crate's quantity methods, from the descriptor table:
-/// `declarations` (inside `trait RotationSequence`) or `dispatch` (inside
-/// `impl Sequence`). Plumbing of the `kinematics` crate, not for users.
+/// The runtime crate's lists, from the quantity descriptor and `Spec::ALL`:
+/// `declarations` (inside `trait RotationSequence`), `dispatch` (inside
+/// `impl Sequence`), `types` (the 24 prebuilt types), `variants` (the
+/// `Sequence` enum) or `on_each` (its dispatch macro). Plumbing of the
+/// `kinematics` crate, not for users.
 #[doc(hidden)]
-pub fn quantities(tokens: TokenStream) -> TokenStream {
+pub fn runtime(tokens: TokenStream) -> TokenStream {
     emit::rust::api::parse(tokens)
         .map(|api| emit::rust::api::expand(&api))
         .unwrap_or_else(syn::Error::into_compile_error)

@@ -673,11 +673,12 @@ fn every_printer_prints_every_quantity() {
         assert!(latex::document(k, &Quantity::ALL).contains("accels_from_omega_dot_base"));
         assert!(text::supplementary(k).contains("body_to_base_partials"));
     }
-    assert!(
+    // One second-level heading per sequence.
+    assert_eq!(
         markdown::document(&ks, &Quantity::ALL)
-            .matches("## ")
-            .count()
-            >= 24
+            .matches("\n## ")
+            .count(),
+        24
     );
     assert!(c::header(&ks, &Quantity::ALL).contains("body_to_base_partials"));
     assert!(python::module(&ks, &Quantity::ALL).contains("def space_323_quaternion("));

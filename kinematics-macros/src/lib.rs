@@ -9,10 +9,11 @@ pub fn seq(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
     kinematics_gen::seq(input.into()).into()
 }
 
-/// Plumbing of the `kinematics` crate: its trait's and its run-time
-/// `Sequence`'s quantity methods, expanded from the one descriptor table.
+/// Plumbing of the `kinematics` crate: its lists (the trait's and the
+/// run-time `Sequence`'s quantity methods, the prebuilt types, the variants),
+/// expanded from the quantity descriptor and the one list of sequences.
 #[doc(hidden)]
 #[proc_macro]
-pub fn __quantities(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
-    kinematics_gen::quantities(input.into()).into()
+pub fn __runtime(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
+    kinematics_gen::runtime(input.into()).into()
 }

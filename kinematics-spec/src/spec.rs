@@ -61,13 +61,65 @@ impl Spec {
         Ok(Spec { axes, frame })
     }
 
-    /// All 24 sequences: the 12 patterns body-fixed, then space-fixed.
+    /// All 24 sequences, the one list of them: the 12 patterns body-fixed,
+    /// then space-fixed. The runtime's `Sequence` has one variant per entry,
+    /// in this order.
+    pub const ALL: [Spec; 24] = {
+        let mut all = [Spec {
+            axes: [1, 2, 3],
+            frame: Frame::Body,
+        }; 24];
+        let mut i = 0;
+        while i < 24 {
+            all[i] = Spec {
+                axes: Spec::PATTERNS[i % 12],
+                frame: if i < 12 { Frame::Body } else { Frame::Space },
+            };
+            i += 1;
+        }
+        all
+    };
+
+    /// All 24 sequences, in the order of [`Spec::ALL`].
     pub fn all() -> impl Iterator<Item = Spec> {
-        [Frame::Body, Frame::Space].into_iter().flat_map(|frame| {
-            Spec::PATTERNS
-                .into_iter()
-                .map(move |axes| Spec { axes, frame })
-        })
+        Spec::ALL.into_iter()
+    }
+
+    /// The position in [`Spec::ALL`].
+    pub const fn index(&self) -> usize {
+        let mut pattern = 0;
+        // Every validated spec's axes are one of the patterns.
+        while pattern < 11 && !same(Spec::PATTERNS[pattern], self.axes) {
+            pattern += 1;
+        }
+        match self.frame {
+            Frame::Body => pattern,
+            Frame::Space => 12 + pattern,
+        }
+    }
+
+    /// The sequence in words, `"body 3-2-1"`, as [`Display`](fmt::Display)
+    /// writes it, as a `&'static str`.
+    pub const fn name(&self) -> &'static str {
+        let bytes = &NAMES[self.index()];
+        let len = match self.frame {
+            Frame::Body => 10,
+            Frame::Space => 11,
+        };
+        match core::str::from_utf8(bytes.split_at(len).0) {
+            Ok(name) => name,
+            Err(_) => "",
+        }
+    }
+
+    /// The sign ε of the permutation (first axis, second axis, the axis
+    /// neither of them is): +1 when the second axis follows the first
+    /// cyclically (1→2, 2→3, 3→1), −1 otherwise. For an asymmetric sequence
+    /// it is the sign of the permutation of its axes; the extraction
+    /// formulas and the gimbal-lock rule carry it.
+    pub const fn parity(&self) -> i8 {
+        let [a, b, _] = self.axes;
+        if (b + 3 - a) % 3 == 1 { 1 } else { -1 }
     }
 
     /// The axes, 1-based, in order of application.
@@ -118,6 +170,40 @@ impl Spec {
         }
     }
 }
+
+/// Whether two axis triples are equal, in a `const fn`.
+const fn same(x: [u8; 3], y: [u8; 3]) -> bool {
+    x[0] == y[0] && x[1] == y[1] && x[2] == y[2]
+}
+
+/// The names of [`Spec::ALL`] as bytes, `"body 3-2-1"` padded to the length
+/// of `"space 3-2-1"`: what [`Spec::name`] reads.
+const NAMES: [[u8; 11]; 24] = {
+    let mut names = [[b' '; 11]; 24];
+    let mut i = 0;
+    while i < 24 {
+        let spec = Spec::ALL[i];
+        let (word, at): (&[u8], usize) = match spec.frame {
+            Frame::Body => (b"body ", 5),
+            Frame::Space => (b"space ", 6),
+        };
+        let mut j = 0;
+        while j < at {
+            names[i][j] = word[j];
+            j += 1;
+        }
+        let mut k = 0;
+        while k < 3 {
+            names[i][at + 2 * k] = b'0' + spec.axes[k];
+            if k < 2 {
+                names[i][at + 2 * k + 1] = b'-';
+            }
+            k += 1;
+        }
+        i += 1;
+    }
+    names
+};
 
 /// `"body 3-2-1"`, which [`Spec::from_str`] reads back.
 impl fmt::Display for Spec {
@@ -179,6 +265,28 @@ mod tests {
     use super::*;
     use alloc::string::ToString;
     use alloc::vec::Vec;
+
+    #[test]
+    fn the_list_indexes_names_and_parities() {
+        for (i, s) in Spec::all().enumerate() {
+            assert_eq!(s.index(), i);
+            assert_eq!(s.name(), s.to_string());
+            assert_eq!(Spec::ALL[i], s);
+            assert_eq!(s.mirror().mirror(), s);
+            assert_eq!(s.mirror().index() % 12 == i % 12, s.is_symmetric());
+        }
+        let p = |axes, frame| Spec::new(axes, frame).unwrap().parity();
+        assert_eq!(p([1, 2, 3], Frame::Body), 1);
+        assert_eq!(p([3, 1, 2], Frame::Space), 1);
+        assert_eq!(p([3, 2, 1], Frame::Body), -1);
+        assert_eq!(p([1, 3, 2], Frame::Body), -1);
+        assert_eq!(p([3, 1, 3], Frame::Body), 1);
+        assert_eq!(p([3, 2, 3], Frame::Body), -1);
+        assert_eq!(
+            Spec::new([2, 3, 2], Frame::Space).unwrap().name(),
+            "space 2-3-2"
+        );
+    }
 
     #[test]
     fn all_has_24_distinct_valid_sequences() {

@@ -25,8 +25,10 @@
 //!
 //! The lanes and the scalar kernels compute their sines and cosines with
 //! the crate's own SIMD polynomial ([`crate::sin_cos`], within 1 ULP of the
-//! exact values), lane by lane, then the same arithmetic: a batch gives the
-//! scalar kernel's results bit for bit (`tests/tests/batch.rs`).
+//! exact values), lane by lane, then the same arithmetic: a batch of a
+//! closed form gives the scalar kernel's results bit for bit. The extraction
+//! batches use a SIMD `atan2` of their own and agree with the scalar
+//! extraction within a few ULPs, not bit for bit (`tests/tests/batch.rs`).
 //!
 //! ```
 //! use kinematics::batch::WideF32x8;
@@ -59,25 +61,42 @@ use nalgebra::{
 };
 pub use simba::simd::{WideF32x8, WideF64x4};
 
-use crate::{Sequence, Singularity, singularity_threshold};
+use crate::{Singularity, singularity_threshold};
+use kinematics_spec::Spec;
+
+/// The sealing of [`Lanes`]: only this crate implements it.
+mod sealed {
+    /// Implemented for `f32` and `f64` alone.
+    pub trait Sealed {}
+    impl Sealed for f32 {}
+    impl Sealed for f64 {}
+}
 
 /// A scalar type with a SIMD lane type: `f32` runs 8 lanes
 /// ([`WideF32x8`]), `f64` 4 ([`WideF64x4`]).
-pub trait Lanes: RealField + Copy {
+///
+/// Sealed: `f32` and `f64` are its only implementations, so its methods,
+/// the plumbing of the batch forms (hidden from these docs), may change
+/// without breaking code that names `T: Lanes`.
+pub trait Lanes: RealField + Copy + sealed::Sealed {
     /// The lane type.
     type Simd: SimdRealField<Element = Self> + Copy;
     /// How many scalars one lane value holds.
     const LANES: usize;
     /// The lane value of `LANES` scalars, `f(0)` to `f(LANES − 1)`.
+    #[doc(hidden)]
     fn gather(f: impl FnMut(usize) -> Self) -> Self::Simd;
     /// Calls `f(i, lane i)` for every lane of `v`, unpacking it once.
+    #[doc(hidden)]
     fn spread(v: Self::Simd, f: impl FnMut(usize, Self));
     /// `atan2(y, x)` of each lane, with the `wide` crate's vectorised
     /// rational approximation (after Agner Fog's vector class library) rather
     /// than one libm call per lane; `tests/tests/batch.rs` bounds its error.
+    #[doc(hidden)]
     fn lanes_atan2(y: Self::Simd, x: Self::Simd) -> Self::Simd;
     /// The lanes of the `LANES` vectors or matrices `xs`, `xs[l]` in lane
     /// `l`.
+    #[doc(hidden)]
     #[inline]
     fn gather_matrices<const R: usize, const C: usize>(
         xs: &[SMatrix<Self, R, C>],
@@ -86,6 +105,7 @@ pub trait Lanes: RealField + Copy {
     }
     /// Writes lane `l` of `m` to `out[l]`, for the `LANES` vectors or
     /// matrices of `out`.
+    #[doc(hidden)]
     #[inline]
     fn scatter_matrices<const R: usize, const C: usize>(
         m: &SMatrix<Self::Simd, R, C>,
@@ -95,18 +115,22 @@ pub trait Lanes: RealField + Copy {
     }
     /// The lanes of the `LANES` rotations `xs`, `xs[l]` in lane `l`:
     /// [`gather_matrices`](Self::gather_matrices) of their matrices.
+    #[doc(hidden)]
     #[inline]
     fn gather_rotations(xs: &[Rotation3<Self>]) -> Rotation3<Self::Simd> {
         Rotation3::from_matrix_unchecked(entrywise_rotations(xs))
     }
     /// The lane value of `xs[0..LANES]`.
+    #[doc(hidden)]
     fn load(xs: &[Self]) -> Self::Simd;
     /// Writes the lanes of `v` to `out[0..LANES]`.
+    #[doc(hidden)]
     fn store(v: Self::Simd, out: &mut [Self]);
     /// From lane-major to element-major: with `rows[k]` holding entry `k` of
     /// `LANES` elements, calls `f(i, first, entries)` with the consecutive
     /// entries `first, first + 1, …` of element `i`, until every entry of
     /// every element was given once.
+    #[doc(hidden)]
     #[inline]
     fn transpose(rows: &[Self::Simd], f: impl FnMut(usize, usize, &[Self])) {
         lane_by_lane::<Self>(rows, f);
@@ -247,16 +271,6 @@ macro_rules! lanes {
             }
         }
     };
-}
-
-/// `atan2(y, x)` of each lane in (−π, π]: [`Lanes::lanes_atan2`] with −π turned
-/// into π, as the scalar extraction does.
-#[doc(hidden)]
-#[inline]
-pub fn atan2_half_open<T: Lanes>(y: T::Simd, x: T::Simd) -> T::Simd {
-    let a = T::lanes_atan2(y, x);
-    let pi = T::Simd::splat(T::pi());
-    a.select(a.simd_gt(-pi), pi)
 }
 
 /// An input whose lane form is gathered from `LANES` elements.
@@ -486,22 +500,18 @@ pub(crate) fn run_columns<T, O, const K: usize, const M: usize>(
 /// threshold, as the scalar method would report it: one vector comparison,
 /// the lanes looked at one by one only when it finds one.
 #[inline]
-fn check_factors<T: Lanes>(factors: T::Simd, sequence: Sequence) -> Result<(), Singularity> {
+fn check_factors<T: Lanes>(factors: T::Simd, spec: Spec) -> Result<(), Singularity> {
     let threshold = singularity_threshold::<T>();
     if !factors.simd_abs().simd_lt(T::Simd::splat(threshold)).any() {
         return Ok(());
     }
-    first_singular::<T>(factors, threshold, sequence)
+    first_singular::<T>(factors, threshold, spec)
 }
 
 /// [`check_factors`]' cold path.
 #[cold]
 #[inline(never)]
-fn first_singular<T: Lanes>(
-    factors: T::Simd,
-    threshold: T,
-    sequence: Sequence,
-) -> Result<(), Singularity> {
+fn first_singular<T: Lanes>(factors: T::Simd, threshold: T, spec: Spec) -> Result<(), Singularity> {
     let mut singular = None;
     T::spread(factors, |_, f| {
         if singular.is_none() && f.abs() < threshold {
@@ -509,7 +519,7 @@ fn first_singular<T: Lanes>(
         }
     });
     match singular {
-        Some(f) => Err(Singularity::new(sequence, f)),
+        Some(f) => Err(Singularity::new(spec, f)),
         None => Ok(()),
     }
 }
@@ -524,7 +534,7 @@ pub(crate) fn run_columns_checked<T, const K: usize>(
     mut out: [&mut [T]; 3],
     simd: impl Fn(&[Vector3<T::Simd>; K]) -> (Vector3<T::Simd>, T::Simd),
     scalar: impl Fn(&[Vector3<T>; K]) -> Result<Vector3<T>, Singularity>,
-    sequence: Sequence,
+    spec: Spec,
 ) -> Result<(), Singularity>
 where
     T: Lanes,
@@ -534,7 +544,7 @@ where
     let full = len / n * n;
     for start in (0..full).step_by(n) {
         let (v, factors) = simd(&lanes_of(&inputs, start));
-        check_factors::<T>(factors, sequence)?;
+        check_factors::<T>(factors, spec)?;
         for (k, column) in out.iter_mut().enumerate() {
             T::store(v[k], &mut column[start..]);
         }
@@ -613,7 +623,7 @@ pub(crate) fn run_checked<T, const K: usize>(
     out: &mut [Vector3<T>],
     simd: impl Fn(&[Vector3<T::Simd>; K]) -> (Vector3<T::Simd>, T::Simd),
     scalar: impl Fn(&[Vector3<T>; K]) -> Result<Vector3<T>, Singularity>,
-    sequence: Sequence,
+    spec: Spec,
 ) -> Result<(), Singularity>
 where
     T: Lanes,
@@ -623,7 +633,7 @@ where
     let full = out.len() / n * n;
     for (c, chunk) in out[..full].chunks_exact_mut(n).enumerate() {
         let (values, factors) = simd(&gather(&inputs, c * n));
-        check_factors::<T>(factors, sequence)?;
+        check_factors::<T>(factors, spec)?;
         Vector3::<T>::scatter(&values, chunk);
     }
     for (i, o) in out.iter_mut().enumerate().skip(full) {

@@ -48,15 +48,17 @@ fn squared_distance<T: RealField + Copy>(a: &Vector3<T>, b: &Vector3<T>) -> T {
 /// determines, for a triple on the branch of `theta2`.
 fn lock_sign<T: RealField + Copy>(sequence: Sequence, theta2: T) -> T {
     let sign = |x: T| if x < T::zero() { -T::one() } else { T::one() };
-    let [a, b, _] = sequence.axes();
-    let frame = sequence.frame();
-    if sequence.singular_factor().is_sine() {
+    let spec = sequence.spec();
+    if spec.is_symmetric() {
         return sign(theta2.cos());
     }
     // The sign of the permutation (a, b, c) of (1, 2, 3).
-    let even = (b + 3 - a) % 3 == 1;
-    let epsilon = if even { T::one() } else { -T::one() };
-    match frame {
+    let epsilon = if spec.parity() > 0 {
+        T::one()
+    } else {
+        -T::one()
+    };
+    match spec.frame() {
         Frame::Body => epsilon * sign(theta2.sin()),
         Frame::Space => -epsilon * sign(theta2.sin()),
     }
@@ -70,7 +72,7 @@ pub(crate) fn nearest<T: RealField + Copy>(
     previous: &Vector3<T>,
 ) -> Vector3<T> {
     let pi = T::pi();
-    let symmetric = sequence.singular_factor().is_sine();
+    let symmetric = sequence.spec().is_symmetric();
     let other_middle = if symmetric {
         -primary[1]
     } else {
@@ -81,8 +83,7 @@ pub(crate) fn nearest<T: RealField + Copy>(
         Vector3::new(primary[0] + pi, other_middle, primary[2] + pi),
     ];
     let epsilon = T::default_epsilon();
-    let mut best = *primary;
-    let mut best_distance = T::max_value().unwrap_or_else(T::one);
+    let mut best: Option<(Vector3<T>, T)> = None;
     for branch in branches {
         let theta2 = nearest_turn(branch[1], previous[1]);
         let factor = if symmetric {
@@ -109,13 +110,14 @@ pub(crate) fn nearest<T: RealField + Copy>(
                 nearest_turn(theta3 - sigma * t, previous[2]),
             );
             let d = squared_distance(&candidate, previous);
-            if d < best_distance {
-                best = candidate;
-                best_distance = d;
+            if d.is_finite() && best.is_none_or(|(_, b)| d < b) {
+                best = Some((candidate, d));
             }
         }
     }
-    best
+    // A distance that is not finite (NaN or infinite input) never wins, and
+    // leaves the plain extraction.
+    best.map_or(*primary, |(b, _)| b)
 }
 
 /// The angles of a series of rotations, each nearest the one before: the

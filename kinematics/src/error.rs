@@ -1,8 +1,8 @@
 //! The ways a kinematic map fails: a singular configuration, or a matrix
 //! that is not a rotation; and the thresholds that decide both.
 
-use crate::{Sequence, SingularFactor};
 use core::fmt;
+use kinematics_spec::{SingularFactor, Spec};
 use nalgebra::{Matrix3, RealField};
 
 /// The magnitude below which the singular factor of a rate map (cos θ2 or
@@ -129,27 +129,23 @@ impl core::error::Error for NotARotation {}
 
 /// A rate map was asked for rates at a singular configuration (gimbal lock).
 ///
-/// It names the sequence, the condition that holds, and the value of the
-/// singular factor that triggered it. It is 24 bytes, so the `Result` of a
-/// rate map is barely larger than its `Vector3`.
+/// It names the sequence (by its [`Spec`]), the condition that holds, and
+/// the value of the singular factor that triggered it. It is 24 bytes, so the
+/// `Result` of a rate map is barely larger than its `Vector3`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Singularity {
-    sequence: Sequence,
+    spec: Spec,
     value: f64,
     threshold: f64,
 }
 
 impl Singularity {
-    /// Used by generated code: `value` is the value of the singular factor
-    /// (cos θ2 or sin θ2). Cold and out of line, so that the rate maps'
-    /// regular path carries only the test.
-    #[doc(hidden)]
-    #[cold]
-    #[inline(never)]
-    pub fn new<T: RealField + Copy>(sequence: Sequence, value: T) -> Self {
+    /// `value` is the value of the singular factor (cos θ2 or sin θ2) of
+    /// `spec`; generated code reaches it through `__private::singularity`.
+    pub(crate) fn new<T: RealField + Copy>(spec: Spec, value: T) -> Self {
         let f64_of = |x: T| nalgebra::try_convert::<T, f64>(x).unwrap_or(f64::NAN);
         Singularity {
-            sequence,
+            spec,
             value: f64_of(value),
             threshold: f64_of(singularity_threshold::<T>()),
         }
@@ -157,17 +153,23 @@ impl Singularity {
 
     /// The sequence, e.g. `"body 3-2-1"`.
     pub fn sequence(&self) -> &'static str {
-        self.sequence.name()
+        self.spec.name()
+    }
+
+    /// The sequence's spec: its axes and frame (`Sequence::from` gives the
+    /// run-time sequence).
+    pub fn spec(&self) -> Spec {
+        self.spec
     }
 
     /// The condition that holds, e.g. `"cos θ2 = 0"`.
     pub fn condition(&self) -> &'static str {
-        self.sequence.singularity()
+        self.factor().condition()
     }
 
     /// The factor that vanished: cos θ2 or sin θ2.
     pub fn factor(&self) -> SingularFactor {
-        self.sequence.singular_factor()
+        self.spec.singular_factor()
     }
 
     /// The value of the singular factor, e.g. cos θ2 ≈ 6.1e-17.
@@ -181,12 +183,22 @@ impl Singularity {
     }
 }
 
+/// The error of a generated rate map: [`Singularity`] of `spec`, with the
+/// singular factor's `value`. Out of line and cold, so that the rate maps'
+/// regular path carries only the test.
+#[doc(hidden)]
+#[cold]
+#[inline(never)]
+pub fn singularity<T: RealField + Copy>(spec: Spec, value: T) -> Singularity {
+    Singularity::new(spec, value)
+}
+
 impl fmt::Display for Singularity {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
             "{} is singular here: {} ({} = {:e}, below the threshold {:e})",
-            self.sequence,
+            self.spec,
             self.factor().condition(),
             self.factor(),
             self.value,
@@ -246,7 +258,9 @@ mod tests {
 
     #[test]
     fn message_says_which_condition_holds() {
-        let e = Singularity::new(Sequence::Body321, 6.123e-17f64);
+        let spec = |s: &str| s.parse::<Spec>().unwrap();
+        let e = Singularity::new(spec("3-2-1 body"), 6.123e-17f64);
+        assert_eq!(e.spec(), spec("body 3-2-1"));
         assert_eq!(e.sequence(), "body 3-2-1");
         assert_eq!(e.condition(), "cos θ2 = 0");
         assert_eq!(e.factor(), SingularFactor::CosTheta2);
@@ -255,7 +269,7 @@ mod tests {
             e.to_string(),
             "body 3-2-1 is singular here: cos θ2 = 0 (cos θ2 = 6.123e-17, below the threshold 1.4901161193847656e-8)"
         );
-        let e32 = Singularity::new(Sequence::Body313, 1e-5f32);
+        let e32 = Singularity::new(spec("3-1-3 body"), 1e-5f32);
         assert_eq!(e32.factor(), SingularFactor::SinTheta2);
         assert_eq!(core::mem::size_of::<Singularity>(), 24);
         let result = core::mem::size_of::<Result<nalgebra::Vector3<f64>, Singularity>>();

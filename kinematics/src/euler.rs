@@ -19,8 +19,10 @@
 //! the magnitudes give β. At gimbal lock one magnitude vanishes, only one
 //! combination is defined, and θ3 = 0 puts all of it into θ1.
 
+use crate::batch::Lanes;
 use crate::{Frame, gimbal_lock_threshold};
-use nalgebra::{RealField, UnitQuaternion, Vector3};
+use kinematics_spec::Spec;
+use nalgebra::{RealField, SimdPartialOrd, SimdValue, UnitQuaternion, Vector3};
 
 /// `atan2(y, x)` in (−π, π]. atan2 returns −π, the same direction as π,
 /// for `y = −0` and for a negative `y` too small to move the result off −π
@@ -29,6 +31,17 @@ use nalgebra::{RealField, UnitQuaternion, Vector3};
 pub fn atan2_half_open<T: RealField + Copy>(y: T, x: T) -> T {
     let a = y.atan2(x);
     if a <= -T::pi() { T::pi() } else { a }
+}
+
+#[doc(hidden)]
+/// `atan2(y, x)` of each lane in (−π, π]: `Lanes::lanes_atan2` with −π turned
+/// into π, as [`atan2_half_open`] does for one scalar: the generated
+/// extraction's lanes form.
+#[inline]
+pub fn lanes_atan2_half_open<T: Lanes>(y: T::Simd, x: T::Simd) -> T::Simd {
+    let a = T::lanes_atan2(y, x);
+    let pi = T::Simd::splat(T::pi());
+    a.select(a.simd_gt(-pi), pi)
 }
 
 /// `x` moved into (−π, π] by a multiple of 2π, for `x` in (−3π, 3π]: exact
@@ -44,18 +57,21 @@ fn wrap<T: RealField + Copy>(x: T) -> T {
     }
 }
 
-/// The angles of sequence `axes`/`frame` whose body-to-base rotation is `q`.
+/// The angles of sequence `spec` whose body-to-base rotation is `q`.
+///
+/// A space sequence is read as its mirror (the body sequence of the axes
+/// reversed), whose symmetry and parity the formulas take from the spec.
 #[doc(hidden)]
 pub fn angles_from_quaternion<T: RealField + Copy>(
-    axes: [u8; 3],
-    frame: Frame,
+    spec: Spec,
     q: &UnitQuaternion<T>,
 ) -> Vector3<T> {
-    let [a, b, c] = axes.map(usize::from);
-    let (i, j, k) = match frame {
-        Frame::Body => (a, b, c),
-        Frame::Space => (c, b, a),
+    let frame = spec.frame();
+    let order = match frame {
+        Frame::Body => spec,
+        Frame::Space => spec.mirror(),
     };
+    let [i, j, k] = order.axes().map(usize::from);
     // q and −q are one rotation: read the one with w > 0 (or, for w = ±0,
     // whose first non-zero component is positive), so both give the same
     // angles to the bit.
@@ -68,14 +84,16 @@ pub fn angles_from_quaternion<T: RealField + Copy>(
     let w = coords[3];
     let comp = |axis: usize| coords[axis - 1];
     let two = T::one() + T::one();
-    let cyclic = |x: usize, y: usize| (y + 3 - x) % 3 == 1;
+    let eps = if order.parity() > 0 {
+        T::one()
+    } else {
+        -T::one()
+    };
     // (first pair, second pair, whether β is measured from the first pair)
-    let (sum, diff, symmetric, eps) = if i == k {
+    let (sum, diff, symmetric, eps) = if order.is_symmetric() {
         let l = 6 - i - j;
-        let eps = if cyclic(i, j) { T::one() } else { -T::one() };
         ((w, comp(i)), (comp(j), eps * comp(l)), true, eps)
     } else {
-        let eps = if cyclic(i, j) { T::one() } else { -T::one() };
         (
             (w + comp(j), comp(i) + eps * comp(k)),
             (w - comp(j), eps * comp(k) - comp(i)),

@@ -16,6 +16,7 @@ pub mod motion;
 pub mod propagate;
 pub mod quaternion;
 mod rotation_sequence;
+mod sequence;
 pub mod sequences;
 pub mod sin_cos;
 
@@ -25,7 +26,6 @@ pub mod sin_cos;
 #[doc = include_str!("../REFERENCES.md")]
 pub mod references {}
 
-pub use dynamic::{ParseSequenceError, Sequence};
 pub use error::{
     NotARotation, Singularity, gimbal_lock_threshold, rotation_tolerance, singularity_threshold,
 };
@@ -36,6 +36,7 @@ pub use kinematics_spec as spec;
 pub use kinematics_spec::{Frame, SingularFactor};
 pub use nalgebra;
 pub use rotation_sequence::RotationSequence;
+pub use sequence::{ParseSequenceError, Sequence};
 
 /// Generates closed-form kinematics for a rotation sequence at compile time.
 ///
@@ -88,7 +89,7 @@ pub use rotation_sequence::RotationSequence;
 ///     pub fn base_to_body<T: SimdRealField + Copy>(&self, angles: &Vector3<T>) -> Matrix3<T> {
 ///         let [(s1, c1), (s2, c2), (s3, c3)] =
 ///             kinematics::sin_cos::packed([angles[0], angles[1], angles[2]]);
-///         Matrix3::new(t3, t5, t6, …)
+///         Matrix3::new(t1, t2, t3, …)
 ///     }
 ///     // body_to_base, omega_map_body, omega_map_base, omega_body, omega_base,
 ///     // rates_from_omega_body, rates_from_omega_base, omega_dot_body, omega_dot_base
@@ -110,6 +111,7 @@ pub use kinematics_macros::seq;
 
 #[doc(hidden)]
 pub mod __private {
-    pub use crate::euler::{angles_from_quaternion, atan2_half_open};
+    pub use crate::error::singularity;
+    pub use crate::euler::{angles_from_quaternion, atan2_half_open, lanes_atan2_half_open};
     pub use nalgebra;
 }

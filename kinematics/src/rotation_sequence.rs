@@ -47,7 +47,7 @@ macro_rules! checked_batch {
                 out,
                 |[$($arg),+]| self.$lanes($($arg),+),
                 |[$($arg),+]| self.$kernel($($arg),+),
-                (*self).into(),
+                Into::<crate::Sequence>::into(*self).spec(),
             )
         }
     };
@@ -101,7 +101,7 @@ macro_rules! checked_columns {
                 out,
                 |[$($arg),+]| self.$lanes($($arg),+),
                 |[$($arg),+]| self.$kernel($($arg),+),
-                (*self).into(),
+                Into::<crate::Sequence>::into(*self).spec(),
             )
         }
     };
@@ -142,7 +142,7 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
     // Every quantity of the descriptor table (`kinematics_spec::Quantity`),
     // with its lanes form where it can fail and its `_batch` and `_columns`
     // forms (the macros above).
-    kinematics_macros::__quantities!(declarations);
+    kinematics_macros::__runtime!(declarations);
 
     /// The angles of a base-to-body matrix `[R]` (reference 001, 2.66 and 2.74,
     /// generated for each sequence), by `atan2` only: θ2 in [−π/2, π/2]

@@ -11,30 +11,5 @@
 //! - asymmetric sequences (Tait–Bryan, such as 3-2-1) are singular where
 //!   cos θ2 = 0, symmetric ones (proper Euler, such as 3-1-3) where sin θ2 = 0.
 
-use crate::seq;
-
-seq!(pub Body123 = 1-2-3, body);
-seq!(pub Body132 = 1-3-2, body);
-seq!(pub Body213 = 2-1-3, body);
-seq!(pub Body231 = 2-3-1, body);
-seq!(pub Body312 = 3-1-2, body);
-seq!(pub Body321 = 3-2-1, body);
-seq!(pub Body121 = 1-2-1, body);
-seq!(pub Body131 = 1-3-1, body);
-seq!(pub Body212 = 2-1-2, body);
-seq!(pub Body232 = 2-3-2, body);
-seq!(pub Body313 = 3-1-3, body);
-seq!(pub Body323 = 3-2-3, body);
-
-seq!(pub Space123 = 1-2-3, space);
-seq!(pub Space132 = 1-3-2, space);
-seq!(pub Space213 = 2-1-3, space);
-seq!(pub Space231 = 2-3-1, space);
-seq!(pub Space312 = 3-1-2, space);
-seq!(pub Space321 = 3-2-1, space);
-seq!(pub Space121 = 1-2-1, space);
-seq!(pub Space131 = 1-3-1, space);
-seq!(pub Space212 = 2-1-2, space);
-seq!(pub Space232 = 2-3-2, space);
-seq!(pub Space313 = 3-1-3, space);
-seq!(pub Space323 = 3-2-3, space);
+// One `seq!(pub Body321 = 3-2-1, body)` expansion per entry of `Spec::ALL`.
+kinematics_macros::__runtime!(types);

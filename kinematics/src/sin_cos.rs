@@ -18,7 +18,7 @@
 //!    is exact and the low two bits of `t`'s representation are `k mod 4`,
 //!    two's complement included: no float-to-integer conversion.
 //! 2. **Reduction (Cody and Waite).** `r = x − k·π/2` with π/2 split as
-//!    [`HALF_PI_PARTS`] `P1 + P2 + P3`: `P1` and `P2` are π/2 and its
+//!    `HALF_PI_PARTS` `P1 + P2 + P3`: `P1` and `P2` are π/2 and its
 //!    remainder rounded to 33 significant bits, so `k·P1` and `k·P2` are exact
 //!    for |k| < 2²⁰, and `x − k·P1` is exact by Sterbenz's lemma.
 //!    `(x − k·P1) − k·P2` is computed as a double word `r_hi + r_lo` by
@@ -35,7 +35,7 @@
 //!    π/2, where `r` is smallest, are among the tested points.
 //! 3. **Polynomials on |r| ≤ π/4.** `sin r = r + r³·S(r²)` and
 //!    `cos r = 1 − r²/2 + r⁴·C(r²)`, with `S` and `C` the degree-5 minimax
-//!    polynomials of Sun's fdlibm ([`SIN_COEFFICIENTS`], [`COS_COEFFICIENTS`]
+//!    polynomials of Sun's fdlibm (`SIN_COEFFICIENTS`, `COS_COEFFICIENTS`
 //!    from `k_sin.c` and `k_cos.c`; error below 2⁻⁵⁸ on the interval),
 //!    evaluated by Estrin's scheme, with the corrections summed first so that
 //!    the final addition to `r` (or to `1 − r²/2`) is the only large
@@ -51,7 +51,7 @@
 //! special case (`sin x = x`, `cos x = 1`).
 //!
 //! **`f32`** takes the same four steps in `f32` arithmetic for
-//! |x| ≤ [`FAST_LIMIT_F32`]: π/2 split as [`HALF_PI_PARTS_F32`] (16, 16 and
+//! |x| ≤ [`FAST_LIMIT_F32`]: π/2 split as `HALF_PI_PARTS_F32` (16, 16 and
 //! 24 significant bits, exact products for |k| < 2⁸, π/2 to 2⁻⁵⁹), the
 //! Taylor polynomial to r⁹ for the sine and Moshier's minimax polynomial
 //! to r⁸ for the cosine (Cephes's `cosf.c`), in error below 2⁻²⁸·⁵ and
@@ -98,7 +98,7 @@ const ROUNDER: f64 = 6_755_399_441_055_744.0;
 /// π/2 as `P1 + P2 + P3`: π/2 rounded to 33 significant bits, the
 /// remainder rounded to 33, and the next remainder rounded to 53 (their sum
 /// is π/2 to 2⁻¹²²).
-pub const HALF_PI_PARTS: [f64; 3] = [
+pub(crate) const HALF_PI_PARTS: [f64; 3] = [
     f64::from_bits(0x3FF9_21FB_5440_0000),
     f64::from_bits(0x3DD0_B461_1A60_0000),
     f64::from_bits(0x3BA3_198A_2E03_7073),
@@ -107,7 +107,7 @@ pub const HALF_PI_PARTS: [f64; 3] = [
 /// fdlibm's `k_sin.c`: sin r ≈ r + r³(S1 + r²S2 + … + r¹⁰S6) on |r| ≤ π/4, as
 /// the bit patterns fdlibm prints beside its decimals (−1.66666666666666324348e-01,
 /// …; `tests/tests/sin_cos.rs` checks that both spell the same doubles).
-pub const SIN_COEFFICIENTS: [f64; 6] = [
+pub(crate) const SIN_COEFFICIENTS: [f64; 6] = [
     f64::from_bits(0xBFC5_5555_5555_5549),
     f64::from_bits(0x3F81_1111_1110_F8A6),
     f64::from_bits(0xBF2A_01A0_19C1_61D5),
@@ -116,7 +116,7 @@ pub const SIN_COEFFICIENTS: [f64; 6] = [
     f64::from_bits(0x3DE5_D93A_5ACF_D57C),
 ];
 /// fdlibm's `k_cos.c`: cos r ≈ 1 − r²/2 + r⁴(C1 + r²C2 + … + r¹⁰C6).
-pub const COS_COEFFICIENTS: [f64; 6] = [
+pub(crate) const COS_COEFFICIENTS: [f64; 6] = [
     f64::from_bits(0x3FA5_5555_5555_554C),
     f64::from_bits(0xBF56_C16C_16C1_5177),
     f64::from_bits(0x3EFA_01A0_19CB_1590),
@@ -293,13 +293,13 @@ fn sin_cos_f64x4_for_f32(x: f64x4) -> (f64x4, f64x4) {
 }
 
 /// Beyond this |x| an `f32` lane takes the widened `f64` path: `k·P1` and
-/// `k·P2` of [`HALF_PI_PARTS_F32`] stay exact for |k| < 2⁸.
+/// `k·P2` of `HALF_PI_PARTS_F32` stay exact for |k| < 2⁸.
 pub const FAST_LIMIT_F32: f32 = 256.0;
 /// 1.5·2²³, the `f32` rounder.
 const ROUNDER_F32: f32 = 12_582_912.0;
 /// π/2 as three `f32`s: π/2 rounded to 16 significant bits, the remainder
 /// rounded to 16, and the next remainder to 24 (their sum is π/2 to 2⁻⁵⁹).
-pub const HALF_PI_PARTS_F32: [f32; 3] = [
+pub(crate) const HALF_PI_PARTS_F32: [f32; 3] = [
     f32::from_bits(0x3FC9_1000),
     f32::from_bits(0xB695_7700),
     f32::from_bits(0xAE74_B9EE),
@@ -489,4 +489,78 @@ pub fn lanes<T: SimdRealField + Copy>(x: T) -> (T, T) {
         }
     }
     x.simd_sin_cos()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_reduction_constants_split_half_pi() {
+        // π·2¹²⁴ rounded down, from π's hexadecimal digits 3.243F6A88 85A308D3 …
+        let half_pi_2_125: u128 = 0x3243_f6a8_885a_308d_3131_98a2_e037_0734;
+        let exact = |x: f64| {
+            // x = m·2^e with m a 53-bit integer; as an integer count of 2⁻¹²⁵.
+            let bits = x.to_bits();
+            let e = ((bits >> 52) & 0x7ff) as i32 - 1075;
+            let m = (bits & ((1 << 52) - 1)) | (1 << 52);
+            assert!(e + 125 >= 0, "{x:e} has bits below 2^-125");
+            (m as u128) << (e + 125)
+        };
+        let p = HALF_PI_PARTS;
+        let sum = exact(p[0]) + exact(p[1]) + exact(p[2]);
+        assert!(
+            half_pi_2_125.abs_diff(sum) <= 8,
+            "P1 + P2 + P3 is π/2 to 2⁻¹²²"
+        );
+        for part in &p[..2] {
+            let m = part.to_bits() & ((1 << 52) - 1) | (1 << 52);
+            assert!(
+                53 - m.trailing_zeros() <= 33,
+                "{part:e} has at most 33 significant bits"
+            );
+        }
+        let q = HALF_PI_PARTS_F32.map(f64::from);
+        assert!(q[1] < 0.0 && q[2] < 0.0, "the f32 remainders are negative");
+        let sum = exact(q[0]) as i128 - exact(-q[1]) as i128 - exact(-q[2]) as i128;
+        assert!(
+            half_pi_2_125.abs_diff(sum as u128) < 1 << 66,
+            "the f32 parts are π/2 to 2⁻⁵⁹"
+        );
+        for part in &q[..2] {
+            let m = part.abs().to_bits() & ((1 << 52) - 1) | (1 << 52);
+            assert!(
+                53 - m.trailing_zeros() <= 16,
+                "{part:e} has at most 16 significant bits"
+            );
+        }
+    }
+
+    #[test]
+    fn the_polynomials_are_fdlibms() {
+        // fdlibm's decimals for k_sin.c's S1..S6 and k_cos.c's C1..C6.
+        let sin = [
+            "-1.66666666666666324348e-01",
+            "8.33333333332248946124e-03",
+            "-1.98412698298579493134e-04",
+            "2.75573137070700676789e-06",
+            "-2.50507602534068634195e-08",
+            "1.58969099521155010221e-10",
+        ];
+        let cos = [
+            "4.16666666666666019037e-02",
+            "-1.38888888888741095749e-03",
+            "2.48015872894767294178e-05",
+            "-2.75573143513906633035e-07",
+            "2.08757232129817482790e-09",
+            "-1.13596475577881948265e-11",
+        ];
+        for (bits, decimal) in SIN_COEFFICIENTS
+            .iter()
+            .zip(sin)
+            .chain(COS_COEFFICIENTS.iter().zip(cos))
+        {
+            assert_eq!(*bits, decimal.parse::<f64>().unwrap(), "{decimal}");
+        }
+    }
 }

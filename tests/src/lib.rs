@@ -3,6 +3,8 @@
 //! nalgebra's axis-angle rotations. Nothing here uses the engine, so the
 //! tests compare the generated code with something derived another way.
 
+pub mod modules;
+
 use kinematics::{Frame, Sequence};
 use nalgebra::{Matrix3, RealField, Rotation3, Unit, Vector3};
 

@@ -198,10 +198,8 @@ fn bad_omega_is_an_error_not_a_hang() {
     )
     .unwrap_err();
     assert_eq!(err.reason(), &Reason::NotFinite);
-    let few = Tolerance {
-        max_steps: 3,
-        ..tolerance
-    };
+    let mut few = tolerance;
+    few.max_steps = 3;
     let fast = |_t: f64| Vector3::new(50.0, 0.0, 0.0);
     let err = propagate::quaternion_adaptive(
         &UnitQuaternion::identity(),

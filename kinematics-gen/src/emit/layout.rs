@@ -2,7 +2,8 @@
 //! order factors and terms come in, how terms over a common denominator are
 //! grouped with their common factor in front, and where signs go. A
 //! [`Notation`] says only how to write a symbol, a product and a quotient;
-//! [`super::text`] and [`super::latex`] are the two notations.
+//! [`super::text`], [`super::latex`] and [`super::mathml`] are the three
+//! notations.
 
 use crate::poly::{Index, Mono, Poly, Var};
 use kinematics_spec::Along;

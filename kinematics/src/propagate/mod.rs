@@ -47,14 +47,9 @@ use crate::{Sequence, Singularity};
 use core::fmt;
 use nalgebra::{Quaternion, RealField, UnitQuaternion, Vector3, Vector4};
 
-/// Along which axes ω(t) is given.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Along {
-    /// Body components: what a rate gyro strapped to the body measures.
-    Body,
-    /// Base components.
-    Base,
-}
+/// Along which axes ω(t) is given: the project's one type for body or base
+/// components, shared with the quantity descriptor (`kinematics_spec`).
+pub use kinematics_spec::Along;
 
 /// What the angle propagator needs of a sequence: θ̇ from ω. Implemented by
 /// every generated type (prebuilt or declared with `seq!`) and by the
@@ -196,7 +191,11 @@ where
 }
 
 /// The tolerance and limits of the error-controlled propagators.
+///
+/// `#[non_exhaustive]`: limits may be added. Build it with
+/// [`Tolerance::new`] and set fields on the value.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub struct Tolerance<T> {
     /// The absolute error allowed per step in each state component (radians
     /// for angles; quaternion components are unitless).

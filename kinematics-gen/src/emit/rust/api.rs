@@ -1,44 +1,123 @@
-//! The runtime crate's quantity methods, expanded from the descriptor table
-//! rather than written out by hand: the declarations of the
-//! `RotationSequence` trait (each quantity, the lanes form of each fallible
-//! one, and their `_batch` and `_columns` forms) and the run-time
-//! `Sequence`'s dispatch of the same methods to the 24 generated types.
-//! A quantity added to `kinematics_spec::Quantity` appears in both without
-//! an edit here.
+//! The runtime crate's lists, expanded from the one list of each rather than
+//! written out by hand. From the quantity descriptor table: the declarations
+//! of the `RotationSequence` trait (each quantity, the lanes form of each
+//! fallible one, and their `_batch` and `_columns` forms) and the run-time
+//! `Sequence`'s dispatch of the same methods. From `Spec::ALL`: the 24
+//! prebuilt types, the variants of `Sequence`, and the `on_each!` macro that
+//! dispatches its other methods. A quantity added to
+//! `kinematics_spec::Quantity` appears in each without an edit here.
 
-use crate::emit::rust::{arguments, bound, nalgebra, signature};
+use crate::derivation::derive;
+use crate::emit::rust::{arguments, bound, item, nalgebra, signature};
+use crate::input::ItemHead;
 use kinematics_spec::{Quantity, Shape, Spec};
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
-/// What `__quantities!` expands: the trait's declarations or the dispatch.
+/// What `__runtime!` expands.
 pub(crate) enum Api {
-    /// Inside `trait RotationSequence { … }`.
+    /// Inside `trait RotationSequence { … }`: every quantity's declarations.
     Declarations,
-    /// Inside `impl Sequence { … }`.
+    /// Inside `impl Sequence { … }`: every quantity's dispatch.
     Dispatch,
+    /// The 24 prebuilt types of `kinematics::sequences`.
+    Types,
+    /// `pub enum Sequence` with one variant per spec, and `Sequence::ALL`.
+    Variants,
+    /// `macro_rules! on_each`: `on_each!(self, T => body)` matches on the
+    /// variant and evaluates `body` with `T` the variant's generated type.
+    OnEach,
 }
 
-/// Reads the macro's one word: `declarations` or `dispatch`.
+/// Reads the macro's one word.
 pub(crate) fn parse(tokens: TokenStream) -> syn::Result<Api> {
     let word: syn::Ident = syn::parse2(tokens)?;
     match word.to_string().as_str() {
         "declarations" => Ok(Api::Declarations),
         "dispatch" => Ok(Api::Dispatch),
+        "types" => Ok(Api::Types),
+        "variants" => Ok(Api::Variants),
+        "on_each" => Ok(Api::OnEach),
         _ => Err(syn::Error::new(
             word.span(),
-            "expected `declarations` or `dispatch`",
+            "expected `declarations`, `dispatch`, `types`, `variants` or `on_each`",
         )),
     }
 }
 
-/// The items of `api`, for every quantity.
+/// The items of `api`.
 pub(crate) fn expand(api: &Api) -> TokenStream {
-    let items = Quantity::ALL.into_iter().map(|q| match api {
-        Api::Declarations => declarations(q),
-        Api::Dispatch => dispatch(q),
+    match api {
+        Api::Declarations => Quantity::ALL.into_iter().map(declarations).collect(),
+        Api::Dispatch => Quantity::ALL.into_iter().map(dispatch).collect(),
+        Api::Types => Spec::all().map(prebuilt).collect(),
+        Api::Variants => variants(),
+        Api::OnEach => on_each_macro(),
+    }
+}
+
+/// The prebuilt type of one spec, as `seq!(pub Body321 = 3-2-1, body)`
+/// writes it.
+fn prebuilt(spec: Spec) -> TokenStream {
+    let head = ItemHead {
+        attrs: Vec::new(),
+        vis: syn::parse_quote!(pub),
+        name: format_ident!("{}", spec.type_name()),
+    };
+    item(&head, &derive(&spec))
+}
+
+/// The enum of the 24, in the order of `Spec::ALL`.
+fn variants() -> TokenStream {
+    let names: Vec<_> = Spec::all()
+        .map(|s| format_ident!("{}", s.type_name()))
+        .collect();
+    let docs =
+        Spec::all().map(|s| format!("{s}: [`{0}`](::kinematics::sequences::{0}).", s.type_name()));
+    quote! {
+        /// One of the 24 rotation sequences, chosen at run time: a view of
+        /// its [`Spec`](::kinematics::spec::Spec), with the methods of the
+        /// generated type of the same axes and frame.
+        ///
+        /// ```
+        /// use kinematics::{Sequence, nalgebra::Vector3};
+        /// let s: Sequence = "zyx intrinsic".parse().unwrap();
+        /// assert_eq!(s, Sequence::Body321);
+        /// assert_eq!(s.to_string(), "body 3-2-1");
+        /// let r = s.base_to_body(&Vector3::new(0.3, -0.2, 0.1));
+        /// assert_eq!(r, kinematics::sequences::Body321.base_to_body(&Vector3::new(0.3, -0.2, 0.1)));
+        /// ```
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+        pub enum Sequence {
+            #(#[doc = #docs] #names,)*
+        }
+
+        impl Sequence {
+            /// All 24, in the order of [`Spec::ALL`](::kinematics::spec::Spec::ALL):
+            /// the 12 body-fixed patterns, then the 12 space-fixed ones.
+            pub const ALL: [Sequence; 24] = [#(Sequence::#names),*];
+        }
+    }
+}
+
+/// `macro_rules! on_each`, with one arm per variant.
+fn on_each_macro() -> TokenStream {
+    let arms = Spec::all().map(|s| {
+        let t = format_ident!("{}", s.type_name());
+        quote!(Sequence::#t => {
+            use ::kinematics::sequences::#t as $ty;
+            $body
+        })
     });
-    quote!(#(#items)*)
+    quote! {
+        /// `on_each!(self, T => body)`: `body` with `T` the generated type
+        /// of the variant `self` is.
+        macro_rules! on_each {
+            ($self:expr, $ty:ident => $body:expr) => {
+                match $self { #(#arms),* }
+            };
+        }
+    }
 }
 
 /// The type a batch writes per element, and its number of scalars.
@@ -126,13 +205,10 @@ fn declarations(q: Quantity) -> TokenStream {
     }
 }
 
-/// `match self { Sequence::Body123 => Body123.method(args), … }`.
+/// The generated type's `method(args)` for the variant `self` is, through
+/// `on_each!` (which `__runtime!(on_each)` defines before).
 fn on_each(method: &syn::Ident, args: &TokenStream) -> TokenStream {
-    let arms = Spec::all().map(|s| {
-        let t = format_ident!("{}", s.type_name());
-        quote!(Sequence::#t => ::kinematics::RotationSequence::#method(&::kinematics::sequences::#t, #args))
-    });
-    quote!(match self { #(#arms),* })
+    quote!(on_each!(self, S => ::kinematics::RotationSequence::#method(&S, #args)))
 }
 
 fn dispatch(q: Quantity) -> TokenStream {

@@ -376,7 +376,10 @@ fn body(program: &Program, k: &Kinematics, lanes: bool) -> TokenStream {
                 quote! {
                     if #complex::abs(#d) < ::kinematics::singularity_threshold::<T>() {
                         return ::core::result::Result::Err(
-                            ::kinematics::Singularity::new(::kinematics::Sequence::#variant, #d),
+                            ::kinematics::__private::singularity(
+                                ::kinematics::Sequence::#variant.spec(),
+                                #d,
+                            ),
                         );
                     }
                 }

@@ -9,7 +9,7 @@ use crate::emit::text;
 use crate::poly::Var;
 use crate::recipe::{Entry, Term};
 use proc_macro2::TokenStream;
-use quote::quote;
+use quote::{format_ident, quote};
 
 fn nalgebra() -> TokenStream {
     quote!(::kinematics::__private::nalgebra)
@@ -64,6 +64,7 @@ pub fn methods(k: &Kinematics) -> TokenStream {
     let real = quote!(<T as #na::RealField>);
     let bound = bound();
     let recipe = &k.angle_recipe;
+    let variant = format_ident!("{}", k.sequence.type_name());
     let symmetric = k.sequence.singular_factor().is_sine();
     let [y3, x3] = recipe.last.map(entry);
     let middle = entry(recipe.middle);
@@ -154,12 +155,12 @@ pub fn methods(k: &Kinematics) -> TokenStream {
             let theta3 = <T::Simd as #na::SimdValue>::select(
                 zero,
                 locked,
-                ::kinematics::batch::atan2_half_open::<T>(y3, x3),
+                ::kinematics::__private::lanes_atan2_half_open::<T>(y3, x3),
             );
             let theta2 = #theta2_lanes;
             let y1: T::Simd = #y1;
             let x1: T::Simd = #x1;
-            #na::Vector3::new(::kinematics::batch::atan2_half_open::<T>(y1, x1), theta2, theta3)
+            #na::Vector3::new(::kinematics::__private::lanes_atan2_half_open::<T>(y1, x1), theta2, theta3)
         }
 
         /// The angles of a body-to-base rotation `[R]ᵀ` (the robotics texts' ᴬ_B R):
@@ -193,7 +194,7 @@ pub fn methods(k: &Kinematics) -> TokenStream {
         /// of `angles_from_base_to_body`; `q` and `−q` give the same angles.
         #[must_use]
         pub fn angles_from_quaternion<T>(&self, q: &#na::UnitQuaternion<T>) -> #na::Vector3<T> where #bound {
-            ::kinematics::__private::angles_from_quaternion(Self::AXES, Self::FRAME, q)
+            ::kinematics::__private::angles_from_quaternion(::kinematics::Sequence::#variant.spec(), q)
         }
 
         /// Whether the rate maps are singular at these angles: whether the singular

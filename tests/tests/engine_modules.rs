@@ -5,40 +5,11 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
-/// Module path (`emit::text`, `crate` for the root) -> source without
-/// comments and test modules.
+/// The engine's module sources.
 fn modules() -> BTreeMap<String, String> {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
-    let mut out = BTreeMap::new();
-    let mut dirs = vec![src.clone()];
-    while let Some(dir) = dirs.pop() {
-        for entry in std::fs::read_dir(&dir).unwrap() {
-            let path = entry.unwrap().path();
-            if path.is_dir() {
-                dirs.push(path);
-                continue;
-            }
-            let rel = path.strip_prefix(&src).unwrap().with_extension("");
-            let parts: Vec<String> = rel
-                .iter()
-                .map(|p| p.to_string_lossy().into_owned())
-                .filter(|p| p != "mod")
-                .collect();
-            let name = match parts.join("::").as_str() {
-                "lib" => "crate".to_owned(),
-                "main" => continue,
-                other => other.to_owned(),
-            };
-            let text = std::fs::read_to_string(&path).unwrap();
-            let text = text.split("#[cfg(test)]\nmod tests").next().unwrap();
-            let code: Vec<&str> = text
-                .lines()
-                .filter(|l| !l.trim_start().starts_with("//"))
-                .collect();
-            out.insert(name, code.join("\n"));
-        }
-    }
-    out
+    kinematics_tests::modules::sources(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("../kinematics-gen/src"),
+    )
 }
 
 /// The paths following each occurrence of `prefix` (`crate::`, `super::`),

@@ -1,0 +1,205 @@
+//! [`Sequence`] as a value: the 24 sequences as one enum, a view of the
+//! [`Spec`] of each (its variants are [`Spec::ALL`] in order), with the
+//! language that names them. This module sits low in the crate, below the
+//! trait and the generated types, so that the errors, batches and
+//! propagators can name a sequence without reaching up to the methods
+//! (`dynamic.rs` dispatches those to the generated types).
+
+use crate::{Frame, SingularFactor};
+use alloc::string::String;
+use core::fmt;
+use core::str::FromStr;
+use kinematics_spec::{ParseSpecError, Problem, Spec};
+
+kinematics_macros::__runtime!(variants);
+
+/// A `Sequence` is a view of a [`Spec`]: its variants are [`Spec::ALL`] in
+/// order, and every fact of the sequence (axes, frame, symmetry, singular
+/// factor, mirror) is the spec's.
+impl Sequence {
+    /// The spec this sequence is: its axes and frame.
+    ///
+    /// ```
+    /// use kinematics::{Sequence, spec::Spec};
+    /// let s: Spec = "zyx intrinsic".parse().unwrap();
+    /// assert_eq!(Sequence::from(s), Sequence::Body321);
+    /// assert_eq!(Sequence::Body321.spec(), s);
+    /// ```
+    pub const fn spec(self) -> Spec {
+        Spec::ALL[self as usize]
+    }
+
+    /// The sequence in words, e.g. `"body 3-2-1"`.
+    pub const fn name(self) -> &'static str {
+        self.spec().name()
+    }
+
+    /// The axes, 1-based, in order of application.
+    pub const fn axes(self) -> [u8; 3] {
+        self.spec().axes()
+    }
+
+    /// Body-fixed or space-fixed.
+    pub const fn frame(self) -> Frame {
+        self.spec().frame()
+    }
+
+    /// Where the rate maps are singular: `"cos θ2 = 0"` or `"sin θ2 = 0"`.
+    pub const fn singularity(self) -> &'static str {
+        self.singular_factor().condition()
+    }
+
+    /// The factor the rate maps divide by: sin θ2 for symmetric
+    /// sequences, cos θ2 for the others.
+    pub const fn singular_factor(self) -> SingularFactor {
+        self.spec().singular_factor()
+    }
+
+    /// The same rotation as the other kind of sequence: space A-B-C is body
+    /// C-B-A with the angles reversed, and the other way round.
+    pub const fn mirror(self) -> Sequence {
+        Sequence::ALL[self.spec().mirror().index()]
+    }
+}
+
+/// The variant of a spec.
+impl From<Spec> for Sequence {
+    fn from(spec: Spec) -> Sequence {
+        Sequence::ALL[spec.index()]
+    }
+}
+
+/// The spec of a variant.
+impl From<Sequence> for Spec {
+    fn from(s: Sequence) -> Spec {
+        s.spec()
+    }
+}
+
+/// `"body 3-2-1"`, the same as [`RotationSequence::NAME`](crate::RotationSequence::NAME).
+impl fmt::Display for Sequence {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Why a string is not a sequence: the [`spec::Problem`](crate::spec::Problem),
+/// where it is, and the input.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ParseSequenceError {
+    error: ParseSpecError,
+    input: String,
+}
+
+impl ParseSequenceError {
+    /// What is wrong, as `seq!` and the CLI would say it.
+    pub fn problem(&self) -> &Problem {
+        self.error.problem()
+    }
+
+    /// The byte range of the offending word in the input (empty at its end
+    /// when something is missing).
+    pub fn range(&self) -> core::ops::Range<usize> {
+        self.error.range()
+    }
+}
+
+impl fmt::Display for ParseSequenceError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} (in `{}`)", self.error, self.input)
+    }
+}
+
+impl core::error::Error for ParseSequenceError {}
+
+/// Reads the language `seq!` reads ([`crate::spec`]): axes and frame in either
+/// order, the comma optional, letters in any case: `"3-2-1 body"`,
+/// `"zyx intrinsic"`, `"ZYX, extrinsic"`, `"space 1-2-3"`, `"313 Body"`.
+impl FromStr for Sequence {
+    type Err = ParseSequenceError;
+
+    fn from_str(s: &str) -> Result<Sequence, ParseSequenceError> {
+        let spec: Spec = s.parse().map_err(|error| ParseSequenceError {
+            error,
+            input: s.into(),
+        })?;
+        Ok(spec.into())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use alloc::string::ToString;
+    use alloc::vec::Vec;
+
+    /// The variants are listed in the order of `Spec::ALL`: each one's
+    /// spec is that of the generated type it dispatches to.
+    #[test]
+    fn each_variant_is_its_types_spec() {
+        for (i, s) in Sequence::ALL.into_iter().enumerate() {
+            assert_eq!(s as usize, i);
+            assert_eq!(Sequence::from(s.spec()), s);
+            assert!(
+                s.formulas().starts_with(&alloc::format!("{}:", s.spec())),
+                "{s:?}"
+            );
+            assert_eq!(alloc::format!("{s:?}"), s.spec().type_name());
+        }
+    }
+
+    #[test]
+    fn names_round_trip() {
+        for s in Sequence::ALL {
+            assert_eq!(s.to_string().parse::<Sequence>(), Ok(s));
+            assert_eq!(s.mirror().mirror(), s);
+        }
+        let mut names: Vec<_> = Sequence::ALL.iter().map(|s| s.name()).collect();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), 24);
+    }
+
+    #[test]
+    fn accepts_every_spelling() {
+        for (text, s) in [
+            ("3-2-1 body", Sequence::Body321),
+            ("zyx body", Sequence::Body321),
+            ("ZYX intrinsic", Sequence::Body321),
+            ("z-y-x, extrinsic", Sequence::Space321),
+            ("space 1-2-3", Sequence::Space123),
+            ("313 Body", Sequence::Body313),
+        ] {
+            assert_eq!(text.parse::<Sequence>(), Ok(s), "{text}");
+        }
+    }
+
+    #[test]
+    fn refuses_with_a_reason() {
+        let err = |s: &str| s.parse::<Sequence>().unwrap_err().to_string();
+        assert!(err("3-3-1 body").contains("different axes"));
+        assert!(err("3-2-4 body").contains("axis must be 1, 2 or 3"));
+        assert!(err("3-2 body").contains("three axes"));
+        assert!(err("3-2-1 sideways").starts_with("unknown frame `sideways`"));
+        assert!(err("3-2-1 sideways").ends_with("(in `3-2-1 sideways`)"));
+        assert!(err("").starts_with("expected a rotation sequence"));
+        assert!(err("3-2-1 body extra").starts_with("unexpected `extra`"));
+        let e = "3-2-1 sideways".parse::<Sequence>().unwrap_err();
+        assert_eq!(e.range(), 6..14);
+        assert!(matches!(e.problem(), Problem::UnknownFrame { .. }));
+    }
+
+    #[test]
+    fn the_singular_factor_follows_the_axes() {
+        for s in Sequence::ALL {
+            let [a, _, c] = s.axes();
+            let want = if a == c {
+                SingularFactor::SinTheta2
+            } else {
+                SingularFactor::CosTheta2
+            };
+            assert_eq!(s.singular_factor(), want, "{s}");
+            assert_eq!(s.singularity(), want.condition());
+        }
+    }
+}
