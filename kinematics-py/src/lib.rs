@@ -6,15 +6,20 @@
 //! matrices, runs the SIMD kernels with the GIL released (split over
 //! threads for large arrays) and reports the first singular row's index.
 //!
+//! The quantities and their shapes come from the runtime's descriptor table
+//! (`kinematics::spec::Quantity`, exported to Python as `QUANTITIES`): this
+//! module names none of them. Their outputs are written row by row in the
+//! descriptor's order (matrices row-major, as NumPy reads them).
+//!
 //! NumPy's `(n, 3, 3)` arrays are row-major and nalgebra's matrices
-//! column-major, so a buffer read as `Matrix3` is the transpose of the NumPy
-//! matrix: a NumPy `[R]` is read as the `Rotation3` `[R]ᵀ`, and the kernel
-//! for NumPy's `base_to_body` is `body_to_base`, written in place.
+//! column-major, so an input buffer read as `Matrix3` is the transpose of the
+//! NumPy matrix: a NumPy `[R]` is read as the `Rotation3` `[R]ᵀ` by the
+//! extractions.
 
 use bytemuck::Pod;
 use kinematics::batch::Lanes;
 use kinematics::nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion, Vector3};
-use kinematics::{Sequence as Spec, Singularity};
+use kinematics::Sequence as Spec;
 use numpy::{Element, PyReadonlyArray1, PyReadwriteArray1};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -31,46 +36,26 @@ const PARALLEL_ROWS: usize = 16_384;
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 struct Sequence(Spec);
 
-/// What one call computes, with the shape of its inputs and output per row.
+/// What one call computes: a quantity of the descriptor table (read from
+/// `kinematics::spec::Quantity`, not listed here), or one of the three
+/// extractions, which are not quantities of the table.
 #[derive(Clone, Copy, PartialEq, Eq)]
-enum Quantity {
-    BaseToBody,
-    BodyToBase,
-    OmegaMapBody,
-    OmegaMapBase,
-    OmegaBody,
-    OmegaBase,
-    RatesFromOmegaBody,
-    RatesFromOmegaBase,
-    OmegaDotBody,
-    OmegaDotBase,
-    AccelsFromOmegaDotBody,
-    AccelsFromOmegaDotBase,
-    Quaternion,
+enum Kernel {
+    Quantity(kinematics::spec::Quantity),
     AnglesFromBaseToBody,
     AnglesFromBodyToBase,
     AnglesFromQuaternion,
 }
 
-impl Quantity {
-    fn parse(name: &str) -> PyResult<Quantity> {
+impl Kernel {
+    fn parse(name: &str) -> PyResult<Kernel> {
+        if let Some(q) = kinematics::spec::Quantity::from_name(name) {
+            return Ok(Kernel::Quantity(q));
+        }
         Ok(match name {
-            "base_to_body" => Quantity::BaseToBody,
-            "body_to_base" => Quantity::BodyToBase,
-            "omega_map_body" => Quantity::OmegaMapBody,
-            "omega_map_base" => Quantity::OmegaMapBase,
-            "omega_body" => Quantity::OmegaBody,
-            "omega_base" => Quantity::OmegaBase,
-            "rates_from_omega_body" => Quantity::RatesFromOmegaBody,
-            "rates_from_omega_base" => Quantity::RatesFromOmegaBase,
-            "omega_dot_body" => Quantity::OmegaDotBody,
-            "omega_dot_base" => Quantity::OmegaDotBase,
-            "accels_from_omega_dot_body" => Quantity::AccelsFromOmegaDotBody,
-            "accels_from_omega_dot_base" => Quantity::AccelsFromOmegaDotBase,
-            "quaternion" => Quantity::Quaternion,
-            "angles_from_base_to_body" => Quantity::AnglesFromBaseToBody,
-            "angles_from_body_to_base" => Quantity::AnglesFromBodyToBase,
-            "angles_from_quaternion" => Quantity::AnglesFromQuaternion,
+            "angles_from_base_to_body" => Kernel::AnglesFromBaseToBody,
+            "angles_from_body_to_base" => Kernel::AnglesFromBodyToBase,
+            "angles_from_quaternion" => Kernel::AnglesFromQuaternion,
             other => {
                 return Err(PyValueError::new_err(format!(
                     "no quantity named {other:?}"
@@ -80,35 +65,21 @@ impl Quantity {
     }
 
     /// Scalars per row of each input, in order.
-    fn inputs(self) -> &'static [usize] {
+    fn inputs(self) -> Vec<usize> {
         match self {
-            Quantity::BaseToBody
-            | Quantity::BodyToBase
-            | Quantity::OmegaMapBody
-            | Quantity::OmegaMapBase
-            | Quantity::Quaternion => &[3],
-            Quantity::OmegaBody
-            | Quantity::OmegaBase
-            | Quantity::RatesFromOmegaBody
-            | Quantity::RatesFromOmegaBase => &[3, 3],
-            Quantity::OmegaDotBody
-            | Quantity::OmegaDotBase
-            | Quantity::AccelsFromOmegaDotBody
-            | Quantity::AccelsFromOmegaDotBase => &[3, 3, 3],
-            Quantity::AnglesFromBaseToBody | Quantity::AnglesFromBodyToBase => &[9],
-            Quantity::AnglesFromQuaternion => &[4],
+            Kernel::Quantity(q) => vec![3; q.inputs().len()],
+            Kernel::AnglesFromBaseToBody | Kernel::AnglesFromBodyToBase => vec![9],
+            Kernel::AnglesFromQuaternion => vec![4],
         }
     }
 
     /// Scalars per row of the output.
     fn output(self) -> usize {
         match self {
-            Quantity::BaseToBody
-            | Quantity::BodyToBase
-            | Quantity::OmegaMapBody
-            | Quantity::OmegaMapBase => 9,
-            Quantity::Quaternion => 4,
-            _ => 3,
+            Kernel::Quantity(q) => q.shape().size(),
+            Kernel::AnglesFromBaseToBody
+            | Kernel::AnglesFromBodyToBase
+            | Kernel::AnglesFromQuaternion => 3,
         }
     }
 }
@@ -121,121 +92,47 @@ fn vectors_mut<T: Lanes + Pod>(x: &mut [T]) -> &mut [Vector3<T>] {
     bytemuck::cast_slice_mut(x)
 }
 
-/// Transposes each 3×3 block in place: column-major results become the
-/// row-major matrices NumPy reads.
-fn transpose_each<T: Pod>(out: &mut [T]) {
-    for m in out.chunks_exact_mut(9) {
-        m.swap(1, 3);
-        m.swap(2, 6);
-        m.swap(5, 7);
-    }
-}
-
-/// A rate map or second-order inverse over rows: the batch kernel, and
-/// where it reports a singular row, the scalar method row by row, which
-/// decides exactly as a single call does. Returns the first singular row, or
-/// with `nan`, writes NaN rows there and goes on.
-fn checked<T: Lanes + Pod>(
-    out: &mut [Vector3<T>],
-    nan: bool,
-    batch: impl Fn(&mut [Vector3<T>]) -> Result<(), Singularity>,
-    scalar: impl Fn(usize) -> Result<Vector3<T>, Singularity>,
-) -> Option<usize> {
-    if batch(out).is_ok() {
-        return None;
-    }
-    for (i, o) in out.iter_mut().enumerate() {
-        match scalar(i) {
-            Ok(v) => *o = v,
-            Err(_) if nan => *o = Vector3::repeat(T::zero() / T::zero()),
-            Err(_) => return Some(i),
-        }
-    }
-    None
-}
-
-/// Computes `q` for the rows `inputs` into `out`, all flat; the first
-/// singular row, if any.
+/// Computes `k` for the rows `inputs` into `out`, all flat; the first
+/// singular row, if any. A quantity runs the batch kernels through
+/// `Sequence::__rows`, which writes the descriptor's order (matrices
+/// row-major, as NumPy reads them); where a block holds a singular row, the
+/// scalar form row by row decides exactly as a single call does, and with
+/// `nan` writes NaN rows there and goes on.
 fn compute<T: Lanes + Pod>(
     s: Spec,
-    q: Quantity,
+    k: Kernel,
     inputs: &[&[T]],
     out: &mut [T],
     nan: bool,
 ) -> Option<usize> {
-    let v = |k: usize| vectors(inputs[k]);
-    match q {
-        Quantity::BaseToBody => {
-            s.body_to_base_batch(v(0), bytemuck::cast_slice_mut::<T, Rotation3<T>>(out))
-        }
-        Quantity::BodyToBase => {
-            s.base_to_body_batch(v(0), bytemuck::cast_slice_mut::<T, Matrix3<T>>(out))
-        }
-        Quantity::OmegaMapBody => {
-            s.omega_map_body_batch(v(0), bytemuck::cast_slice_mut(out));
-            transpose_each(out);
-        }
-        Quantity::OmegaMapBase => {
-            s.omega_map_base_batch(v(0), bytemuck::cast_slice_mut(out));
-            transpose_each(out);
-        }
-        Quantity::OmegaBody => s.omega_body_batch(v(0), v(1), vectors_mut(out)),
-        Quantity::OmegaBase => s.omega_base_batch(v(0), v(1), vectors_mut(out)),
-        Quantity::OmegaDotBody => s.omega_dot_body_batch(v(0), v(1), v(2), vectors_mut(out)),
-        Quantity::OmegaDotBase => s.omega_dot_base_batch(v(0), v(1), v(2), vectors_mut(out)),
-        Quantity::RatesFromOmegaBody => {
-            let (a, w) = (v(0), v(1));
-            return checked(
-                vectors_mut(out),
-                nan,
-                |o| s.rates_from_omega_body_batch(a, w, o),
-                |i| s.rates_from_omega_body(&a[i], &w[i]),
-            );
-        }
-        Quantity::RatesFromOmegaBase => {
-            let (a, w) = (v(0), v(1));
-            return checked(
-                vectors_mut(out),
-                nan,
-                |o| s.rates_from_omega_base_batch(a, w, o),
-                |i| s.rates_from_omega_base(&a[i], &w[i]),
-            );
-        }
-        Quantity::AccelsFromOmegaDotBody => {
-            let (a, d, w) = (v(0), v(1), v(2));
-            return checked(
-                vectors_mut(out),
-                nan,
-                |o| s.accels_from_omega_dot_body_batch(a, d, w, o),
-                |i| s.accels_from_omega_dot_body(&a[i], &d[i], &w[i]),
-            );
-        }
-        Quantity::AccelsFromOmegaDotBase => {
-            let (a, d, w) = (v(0), v(1), v(2));
-            return checked(
-                vectors_mut(out),
-                nan,
-                |o| s.accels_from_omega_dot_base_batch(a, d, w, o),
-                |i| s.accels_from_omega_dot_base(&a[i], &d[i], &w[i]),
-            );
-        }
-        Quantity::Quaternion => {
-            let mut qs = vec![UnitQuaternion::identity(); out.len() / 4];
-            s.quaternion_batch(v(0), &mut qs);
-            for (o, q) in out.chunks_exact_mut(4).zip(&qs) {
-                o.copy_from_slice(q.coords.as_slice());
+    let v = |i: usize| vectors(inputs[i]);
+    match k {
+        Kernel::Quantity(q) => {
+            let vs: Vec<&[Vector3<T>]> = (0..inputs.len()).map(v).collect();
+            if s.__rows(q, &vs, out).is_ok() {
+                return None;
+            }
+            let width = q.shape().size();
+            for (i, o) in out.chunks_exact_mut(width).enumerate() {
+                let row: Vec<Vector3<T>> = vs.iter().map(|x| x[i]).collect();
+                if s.__row(q, &row, o).is_err() {
+                    if !nan {
+                        return Some(i);
+                    }
+                    o.fill(T::zero() / T::zero());
+                }
             }
         }
         // A NumPy [R] read column-major is [R]ᵀ, and the other way round.
-        Quantity::AnglesFromBaseToBody => s.angles_from_body_to_base_batch(
+        Kernel::AnglesFromBaseToBody => s.angles_from_body_to_base_batch(
             bytemuck::cast_slice::<T, Rotation3<T>>(inputs[0]),
             vectors_mut(out),
         ),
-        Quantity::AnglesFromBodyToBase => s.angles_from_base_to_body_batch(
+        Kernel::AnglesFromBodyToBase => s.angles_from_base_to_body_batch(
             bytemuck::cast_slice::<T, Matrix3<T>>(inputs[0]),
             vectors_mut(out),
         ),
-        Quantity::AnglesFromQuaternion => {
+        Kernel::AnglesFromQuaternion => {
             for (o, q) in vectors_mut(out).iter_mut().zip(inputs[0].chunks_exact(4)) {
                 let q = UnitQuaternion::new_unchecked(Quaternion::new(q[3], q[0], q[1], q[2]));
                 *o = s.angles_from_quaternion(&q);
@@ -248,7 +145,7 @@ fn compute<T: Lanes + Pod>(
 /// [`compute`] over row ranges on scoped threads when there are enough rows.
 fn compute_rows<T: Lanes + Pod + Send + Sync>(
     s: Spec,
-    q: Quantity,
+    q: Kernel,
     inputs: &[&[T]],
     out: &mut [T],
     nan: bool,
@@ -284,7 +181,7 @@ fn compute_rows<T: Lanes + Pod + Send + Sync>(
                 let last = first + chunk.len() / width;
                 let part: Vec<&[T]> = inputs
                     .iter()
-                    .zip(sizes)
+                    .zip(&sizes)
                     .map(|(x, k)| &x[first * k..last * k])
                     .collect();
                 scope.spawn(move || compute(s, q, &part, chunk, nan).map(|i| first + i))
@@ -302,7 +199,7 @@ fn compute_rows<T: Lanes + Pod + Send + Sync>(
 fn run<T: Lanes + Pod + Element + Send + Sync>(
     py: Python<'_>,
     s: Spec,
-    q: Quantity,
+    q: Kernel,
     inputs: &[Bound<'_, PyAny>],
     out: &Bound<'_, PyAny>,
     nan: bool,
@@ -410,7 +307,7 @@ impl Sequence {
         out: Bound<'_, PyAny>,
         nan: bool,
     ) -> PyResult<Option<usize>> {
-        let q = Quantity::parse(quantity)?;
+        let q = Kernel::parse(quantity)?;
         if inputs.len() != q.inputs().len() {
             return Err(PyValueError::new_err(format!(
                 "{quantity} takes {} inputs",
@@ -463,5 +360,21 @@ fn _kinematics(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let all: Vec<Sequence> = Spec::ALL.into_iter().map(Sequence).collect();
     m.add("SEQUENCES", PyTuple::new(m.py(), all)?)?;
     m.add("PARALLEL_ROWS", PARALLEL_ROWS)?;
+    // The descriptor table, from which the package builds its methods:
+    // (name, input names, output shape, can fail, meaning).
+    let quantities = kinematics::spec::Quantity::ALL
+        .into_iter()
+        .map(|q| {
+            let inputs: Vec<&str> = q.inputs().iter().map(|i| i.name()).collect();
+            Ok((
+                q.name(),
+                PyTuple::new(m.py(), inputs)?,
+                PyTuple::new(m.py(), q.shape().dims())?,
+                q.is_fallible(),
+                q.meaning(),
+            ))
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    m.add("QUANTITIES", PyTuple::new(m.py(), quantities)?)?;
     Ok(())
 }

@@ -49,13 +49,11 @@ def generated():
             if os.environ.get("KINEMATICS_REQUIRE_TOOLS"):
                 pytest.fail("cargo is needed to print the engine's Python module")
             pytest.skip("no cargo, so the comparison with the engine's Python module was not run")
-        out = subprocess.run(
-            ["cargo", "run", "-q", "-p", "kinematics-gen", "--", "--all", "--format", "python"],
-            cwd=REPO,
-            check=True,
-            capture_output=True,
-            text=True,
-        ).stdout
+        command = ["cargo", "run", "-q", "-p", "kinematics-gen", "--", "--all", "--format", "python"]
+        out = "".join(
+            subprocess.run(command + extra, cwd=REPO, check=True, capture_output=True, text=True).stdout
+            for extra in ([], ["--quantity", "supplementary"])
+        )
         path = REPO / "target" / "kinematics_generated.py"
         path.write_text(out)
     spec = importlib.util.spec_from_file_location("kinematics_generated", path)
@@ -73,23 +71,59 @@ def test_every_kernel_matches_the_engines_python(s, generated):
     n = 40
     a = regular_angles(s, n)
     d, dd, w = (RNG.uniform(-2, 2, (n, 3)) for _ in range(3))
-    calls = {
-        "base_to_body": ((a,), (a,)),
-        "body_to_base": ((a,), (a,)),
-        "omega_map_body": ((a,), (a,)),
-        "omega_map_base": ((a,), (a,)),
-        "omega_body": ((a, d), (a, d)),
-        "omega_base": ((a, d), (a, d)),
-        "rates_from_omega_body": ((a, w), (a, w)),
-        "rates_from_omega_base": ((a, w), (a, w)),
-        "omega_dot_body": ((a, d, dd), (a, d, dd)),
-        "omega_dot_base": ((a, d, dd), (a, d, dd)),
-    }
-    for name, (ours_args, theirs_args) in calls.items():
-        ours = getattr(s, name)(*ours_args)
+    arrays = {"angles": a, "rates": d, "accels": dd, "omega": w, "omega_dot": w}
+    compared = 0
+    for name, inputs, _, _, _ in kinematics._kinematics.QUANTITIES:
+        args = tuple(arrays[i] for i in inputs)
+        extra = {"scalar_first": True} if name == "quaternion" else {}
+        ours = getattr(s, name)(*args, **extra)
         reference = getattr(generated, f"{prefix(s)}_{name}")
-        theirs = np.array([reference(*(list(x[i]) for x in theirs_args)) for i in range(n)])
+        theirs = np.array([reference(*(list(x[i]) for x in args)) for i in range(n)])
         np.testing.assert_allclose(ours, theirs.reshape(ours.shape), rtol=1e-13, atol=1e-13, err_msg=f"{s} {name}")
+        compared += 1
+    assert compared == 15
+
+
+def test_the_package_reads_the_descriptor():
+    """Every quantity of the Rust descriptor table is a method with the
+    table's parameters, in the kernel tables, and in the stubs."""
+    import ast
+    import inspect
+
+    table = kinematics._kinematics.QUANTITIES
+    assert len({name for name, *_ in table}) == len(table) == 15
+    stubs = ast.parse((pathlib.Path(kinematics.__file__).parent / "__init__.pyi").read_text())
+    (cls,) = [c for c in stubs.body if isinstance(c, ast.ClassDef) and c.name == "Sequence"]
+    stubbed = {f.name: f for f in cls.body if isinstance(f, ast.FunctionDef)}
+    for name, inputs, dims, fallible, meaning in table:
+        method = getattr(Sequence, name)
+        params = list(inspect.signature(method).parameters)
+        assert params[: len(inputs) + 1] == ["self", *inputs], name
+        assert ("singular" in params) == fallible, name
+        assert kinematics._SHAPES[name] == (((3,),) * len(inputs), tuple(dims)), name
+        assert kinematics._NAMES[name] == tuple(inputs), name
+        assert meaning in method.__doc__, name
+        stub = stubbed[name]
+        assert [a.arg for a in stub.args.args] == ["self", *inputs], name
+        assert ("singular" in [a.arg for a in stub.args.kwonlyargs]) == fallible, name
+    out = Sequence("3-2-1 body").body_to_base_partials(np.zeros(3))
+    assert out.shape == (3, 3, 3)
+
+
+@pytest.mark.parametrize("s", SEQUENCES[::5], ids=str)
+def test_the_matrix_rate_and_jacobians_match_finite_differences(s):
+    a = regular_angles(s, 6)
+    d = RNG.uniform(-1, 1, (6, 3))
+    h = 1e-6
+    numeric = (s.body_to_base(a + h * d) - s.body_to_base(a - h * d)) / (2 * h)
+    np.testing.assert_allclose(s.body_to_base_dot(a, d), numeric, atol=1e-8)
+    partials = s.body_to_base_partials(a)
+    for k in range(3):
+        e = np.zeros(3)
+        e[k] = h
+        numeric = (s.body_to_base(a + e) - s.body_to_base(a - e)) / (2 * h)
+        np.testing.assert_allclose(partials[:, k], numeric, atol=1e-8)
+    np.testing.assert_allclose(np.einsum("nkij,nk->nij", partials, d), s.body_to_base_dot(a, d), atol=1e-14)
 
 
 @pytest.mark.parametrize("s", SEQUENCES, ids=str)

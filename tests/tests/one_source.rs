@@ -1,31 +1,37 @@
 //! The quantities are declared once: in the descriptor table of
 //! `kinematics-spec` and in the engine's derivation, which says how each is
-//! derived. Every other Rust source file of the crates reads the table, so
-//! none of them names (nearly) all the quantities; a file that did would be
-//! a hand-copied list that a new quantity could miss. (The Python binding's
-//! tables are not yet read from the descriptor: see the "one source" issue.)
+//! derived. Every other source file of the crates and of the Python package
+//! reads the table (the runtime trait and the run-time `Sequence` dispatch
+//! are expanded from it, the binding and the package build their tables and
+//! methods from it), so none of them names 12 or more of the 15 quantities;
+//! a file that did would be a hand-copied list that a new quantity could
+//! miss. The package's `.pyi` stubs do list them, and its test suite checks
+//! them against the table.
 
 use kinematics::spec::Quantity;
 use std::path::{Path, PathBuf};
 
-/// The Rust sources of the published crates, without their test modules.
+/// The Rust sources of the published crates and the Python package's
+/// sources (Rust and Python), without their test modules.
 fn sources(root: &Path) -> Vec<PathBuf> {
     let mut out = Vec::new();
     let mut dirs: Vec<PathBuf> = [
-        "kinematics-spec",
-        "kinematics-gen",
-        "kinematics-macros",
-        "kinematics",
+        "kinematics-spec/src",
+        "kinematics-gen/src",
+        "kinematics-macros/src",
+        "kinematics/src",
+        "kinematics-py/src",
+        "kinematics-py/python",
     ]
     .iter()
-    .map(|c| root.join(c).join("src"))
+    .map(|c| root.join(c))
     .collect();
     while let Some(dir) = dirs.pop() {
         for entry in std::fs::read_dir(&dir).unwrap() {
             let path = entry.unwrap().path();
             if path.is_dir() {
                 dirs.push(path);
-            } else if path.extension().is_some_and(|e| e == "rs") {
+            } else if path.extension().is_some_and(|e| e == "rs" || e == "py") {
                 out.push(path);
             }
         }

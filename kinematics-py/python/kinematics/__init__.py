@@ -62,45 +62,23 @@ def _float(x, what):
     raise TypeError(f"{what} must be real numbers; got an array of dtype {a.dtype}")
 
 
-# Per quantity: the core shape of each input and of the output.
+# Per kernel: the core shape of each input and of the output, and the
+# inputs' names. The quantities come from the Rust descriptor table
+# (``_kinematics.QUANTITIES``: name, input names, output shape, can fail,
+# meaning); the three extractions are not quantities of the table.
 _VECTOR, _MATRIX, _QUATERNION = (3,), (3, 3), (4,)
-_SHAPES = {
-    "base_to_body": ((_VECTOR,), _MATRIX),
-    "body_to_base": ((_VECTOR,), _MATRIX),
-    "omega_map_body": ((_VECTOR,), _MATRIX),
-    "omega_map_base": ((_VECTOR,), _MATRIX),
-    "omega_body": ((_VECTOR, _VECTOR), _VECTOR),
-    "omega_base": ((_VECTOR, _VECTOR), _VECTOR),
-    "rates_from_omega_body": ((_VECTOR, _VECTOR), _VECTOR),
-    "rates_from_omega_base": ((_VECTOR, _VECTOR), _VECTOR),
-    "omega_dot_body": ((_VECTOR, _VECTOR, _VECTOR), _VECTOR),
-    "omega_dot_base": ((_VECTOR, _VECTOR, _VECTOR), _VECTOR),
-    "accels_from_omega_dot_body": ((_VECTOR, _VECTOR, _VECTOR), _VECTOR),
-    "accels_from_omega_dot_base": ((_VECTOR, _VECTOR, _VECTOR), _VECTOR),
-    "quaternion": ((_VECTOR,), _QUATERNION),
-    "angles_from_base_to_body": ((_MATRIX,), _VECTOR),
-    "angles_from_body_to_base": ((_MATRIX,), _VECTOR),
-    "angles_from_quaternion": ((_QUATERNION,), _VECTOR),
-}
-
-_NAMES = {
-    "base_to_body": ("angles",),
-    "body_to_base": ("angles",),
-    "omega_map_body": ("angles",),
-    "omega_map_base": ("angles",),
-    "omega_body": ("angles", "rates"),
-    "omega_base": ("angles", "rates"),
-    "rates_from_omega_body": ("angles", "omega"),
-    "rates_from_omega_base": ("angles", "omega"),
-    "omega_dot_body": ("angles", "rates", "accels"),
-    "omega_dot_base": ("angles", "rates", "accels"),
-    "accels_from_omega_dot_body": ("angles", "rates", "omega_dot"),
-    "accels_from_omega_dot_base": ("angles", "rates", "omega_dot"),
-    "quaternion": ("angles",),
-    "angles_from_base_to_body": ("matrix",),
-    "angles_from_body_to_base": ("matrix",),
-    "angles_from_quaternion": ("quaternion",),
-}
+_SHAPES = {name: (tuple(_VECTOR for _ in inputs), tuple(dims)) for name, inputs, dims, _, _ in _kinematics.QUANTITIES}
+_NAMES = {name: tuple(inputs) for name, inputs, _, _, _ in _kinematics.QUANTITIES}
+_SHAPES.update(
+    angles_from_base_to_body=((_MATRIX,), _VECTOR),
+    angles_from_body_to_base=((_MATRIX,), _VECTOR),
+    angles_from_quaternion=((_QUATERNION,), _VECTOR),
+)
+_NAMES.update(
+    angles_from_base_to_body=("matrix",),
+    angles_from_body_to_base=("matrix",),
+    angles_from_quaternion=("quaternion",),
+)
 
 
 class Sequence:
@@ -203,76 +181,6 @@ class Sequence:
             _np.rad2deg(out, out=out)
         return out
 
-    def base_to_body(self, angles, *, degrees=False, out=None):
-        """Kamman's ``[R]``: body components = ``[R] @`` base components; shape (..., 3, 3)."""
-        return self._apply("base_to_body", (angles,), degrees=degrees, out=out)
-
-    def body_to_base(self, angles, *, degrees=False, out=None):
-        """``[R]ᵀ``, the active body-to-base matrix (SciPy's ``as_matrix()``); shape (..., 3, 3)."""
-        return self._apply("body_to_base", (angles,), degrees=degrees, out=out)
-
-    def omega_map_body(self, angles, *, degrees=False, out=None):
-        """``W_body``, with ω along body axes = ``W_body @ θ̇``; shape (..., 3, 3)."""
-        return self._apply("omega_map_body", (angles,), degrees=degrees, out=out)
-
-    def omega_map_base(self, angles, *, degrees=False, out=None):
-        """``W_base``, with ω along base axes = ``W_base @ θ̇``; shape (..., 3, 3)."""
-        return self._apply("omega_map_base", (angles,), degrees=degrees, out=out)
-
-    def omega_body(self, angles, rates, *, degrees=False, out=None):
-        """ω along body axes from the angles and their rates (rad per unit time)."""
-        return self._apply("omega_body", (angles, rates), degrees=degrees, out=out)
-
-    def omega_base(self, angles, rates, *, degrees=False, out=None):
-        """ω along base axes from the angles and their rates (rad per unit time)."""
-        return self._apply("omega_base", (angles, rates), degrees=degrees, out=out)
-
-    def rates_from_omega_body(self, angles, omega, *, degrees=False, out=None, singular="raise"):
-        """The angle rates θ̇ from ω along body axes.
-
-        Raises :class:`Singularity` at the first row where the sequence is
-        singular (``SINGULARITY``), or with ``singular="nan"`` gives NaN rows there.
-        """
-        return self._apply("rates_from_omega_body", (angles, omega), degrees=degrees, out=out, singular=singular)
-
-    def rates_from_omega_base(self, angles, omega, *, degrees=False, out=None, singular="raise"):
-        """The angle rates θ̇ from ω along base axes; singular rows as in ``rates_from_omega_body``."""
-        return self._apply("rates_from_omega_base", (angles, omega), degrees=degrees, out=out, singular=singular)
-
-    def omega_dot_body(self, angles, rates, accels, *, degrees=False, out=None):
-        """The angular acceleration ω̇ along body axes from θ, θ̇ and θ̈."""
-        return self._apply("omega_dot_body", (angles, rates, accels), degrees=degrees, out=out)
-
-    def omega_dot_base(self, angles, rates, accels, *, degrees=False, out=None):
-        """The angular acceleration ω̇ along base axes from θ, θ̇ and θ̈."""
-        return self._apply("omega_dot_base", (angles, rates, accels), degrees=degrees, out=out)
-
-    def accels_from_omega_dot_body(self, angles, rates, omega_dot, *, degrees=False, out=None, singular="raise"):
-        """θ̈ from θ, θ̇ and ω̇ along body axes; singular rows as in ``rates_from_omega_body``."""
-        return self._apply(
-            "accels_from_omega_dot_body", (angles, rates, omega_dot), degrees=degrees, out=out, singular=singular
-        )
-
-    def accels_from_omega_dot_base(self, angles, rates, omega_dot, *, degrees=False, out=None, singular="raise"):
-        """θ̈ from θ, θ̇ and ω̇ along base axes; singular rows as in ``rates_from_omega_body``."""
-        return self._apply(
-            "accels_from_omega_dot_base", (angles, rates, omega_dot), degrees=degrees, out=out, singular=singular
-        )
-
-    def quaternion(self, angles, *, degrees=False, scalar_first=False, out=None):
-        """The unit quaternion of ``body_to_base``, the product of the simple
-        rotations' half-angle quaternions (the sign that product gives):
-        ``(x, y, z, w)``, or ``(w, x, y, z)`` with ``scalar_first=True``."""
-        q = self._apply("quaternion", (angles,), degrees=degrees, out=None)
-        if scalar_first:
-            q = _np.roll(q, 1, axis=-1)
-        if out is None:
-            return q
-        if not isinstance(out, _np.ndarray) or out.shape != q.shape or out.dtype != q.dtype:
-            raise ValueError(f"out must be an array of shape {q.shape} and dtype {q.dtype}")
-        out[...] = q
-        return out
-
     def angles_from_base_to_body(self, matrix, *, degrees=False, out=None):
         """The angles of ``[R]`` by ``atan2`` only: θ2 in [−π/2, π/2] (three
         different axes) or [0, π] (first axis = last), θ1 and θ3 in (−π, π];
@@ -311,6 +219,64 @@ class Sequence:
             self._core._is_singular(flat, out.reshape(-1))
         return out
 
+
+
+def _quantity_method(name, inputs, dims, fallible, meaning):
+    """The method of one quantity of the descriptor table, with its real
+    signature: written from a template, as ``dataclasses`` writes its
+    methods, from names that are the table's own identifiers."""
+    if not all(n.isidentifier() for n in (name, *inputs)):
+        raise ValueError(f"the descriptor names {name}({', '.join(inputs)}) are not identifiers")
+    params = ", ".join(inputs)
+    shape = ", ".join(str(d) for d in dims)
+    args = f"({params},)"
+    if tuple(dims) == _QUATERNION:
+        source = (
+            f"def {name}(self, {params}, *, degrees=False, scalar_first=False, out=None):\n"
+            f"    q = self._apply({name!r}, {args}, degrees=degrees)\n"
+            "    return _scalar_order(q, scalar_first, out)\n"
+        )
+        extra = "; ``(x, y, z, w)``, or ``(w, x, y, z)`` with ``scalar_first=True``"
+    elif fallible:
+        source = (
+            f"def {name}(self, {params}, *, degrees=False, out=None, singular='raise'):\n"
+            f"    return self._apply({name!r}, {args}, degrees=degrees, out=out, singular=singular)\n"
+        )
+        extra = (
+            ". Raises :class:`Singularity` at the first row where the sequence is singular "
+            '(``SINGULARITY``), or with ``singular="nan"`` gives NaN rows there'
+        )
+    else:
+        source = (
+            f"def {name}(self, {params}, *, degrees=False, out=None):\n"
+            f"    return self._apply({name!r}, {args}, degrees=degrees, out=out)\n"
+        )
+        extra = ""
+    scope = {"_scalar_order": _scalar_order}
+    exec(source, scope)
+    method = scope[name]
+    method.__qualname__ = f"Sequence.{name}"
+    method.__module__ = __name__
+    method.__doc__ = f"{meaning}; shape (..., {shape}){extra}."
+    return method
+
+
+def _scalar_order(q, scalar_first, out):
+    """The kernel's scalar-first Euler parameters in the order asked, into
+    ``out`` if given."""
+    if not scalar_first:
+        q = _np.roll(q, -1, axis=-1)
+    if out is None:
+        return q
+    if not isinstance(out, _np.ndarray) or out.shape != q.shape or out.dtype != q.dtype:
+        raise ValueError(f"out must be an array of shape {q.shape} and dtype {q.dtype}")
+    out[...] = q
+    return out
+
+
+for _name, _inputs, _dims, _fallible, _meaning in _kinematics.QUANTITIES:
+    setattr(Sequence, _name, _quantity_method(_name, _inputs, _dims, _fallible, _meaning))
+del _name, _inputs, _dims, _fallible, _meaning
 
 SEQUENCES = tuple(Sequence(s) for s in _kinematics.SEQUENCES)
 """All 24 sequences: body 1-2-3 … then space … 3-2-3."""

@@ -49,7 +49,11 @@ pub(crate) fn parse(tokens: TokenStream) -> syn::Result<Api> {
 pub(crate) fn expand(api: &Api) -> TokenStream {
     match api {
         Api::Declarations => Quantity::ALL.into_iter().map(declarations).collect(),
-        Api::Dispatch => Quantity::ALL.into_iter().map(dispatch).collect(),
+        Api::Dispatch => {
+            let methods: TokenStream = Quantity::ALL.into_iter().map(dispatch).collect();
+            let rows = rows();
+            quote!(#methods #rows)
+        }
         Api::Types => Spec::all().map(prebuilt).collect(),
         Api::Variants => variants(),
         Api::OnEach => on_each_macro(),
@@ -265,6 +269,145 @@ fn dispatch(q: Quantity) -> TokenStream {
         #[doc = "\n# Panics\nIf the columns, in and out, differ in length."]
         pub fn #columns<T: ::kinematics::batch::Lanes>(self, #cols out: #columns_out) #columns_ret {
             #columns_body
+        }
+    }
+}
+
+/// Writes element `v` of quantity `q` into the flat row `o`, in the
+/// descriptor's order: matrices row-major, the Euler parameters scalar
+/// first, the Jacobians one matrix after the other.
+fn write_row(q: Quantity) -> TokenStream {
+    let matrix = |m: TokenStream, at: TokenStream| {
+        quote! {
+            for i in 0..3 {
+                for j in 0..3 {
+                    o[#at + 3 * i + j] = #m[(i, j)];
+                }
+            }
+        }
+    };
+    match q.shape() {
+        Shape::Vector(_) => quote!(o.copy_from_slice(v.as_slice());),
+        Shape::Matrix(kinematics_spec::Matrix::BodyToBase) => matrix(quote!(v.matrix()), quote!(0)),
+        Shape::Matrix(_) => matrix(quote!(v), quote!(0)),
+        Shape::Quaternion => quote! {
+            let c = &v.coords;
+            o[0] = c[3];
+            o[1] = c[0];
+            o[2] = c[1];
+            o[3] = c[2];
+        },
+        Shape::Partials(_) => {
+            let each = matrix(quote!(v[k]), quote!(9 * k));
+            quote!(for k in 0..3 { #each })
+        }
+    }
+}
+
+/// The value an output buffer starts from.
+fn initial(q: Quantity) -> TokenStream {
+    let na = nalgebra();
+    match q.shape() {
+        Shape::Vector(_) => quote!(#na::Vector3::<T>::zeros()),
+        Shape::Matrix(kinematics_spec::Matrix::BodyToBase) => {
+            quote!(#na::Rotation3::<T>::identity())
+        }
+        Shape::Matrix(_) => quote!(#na::Matrix3::<T>::zeros()),
+        Shape::Quaternion => quote!(#na::UnitQuaternion::<T>::identity()),
+        Shape::Partials(_) => quote!([#na::Matrix3::<T>::zeros(); 3]),
+    }
+}
+
+/// `Sequence::__rows` and `__row`: any quantity, chosen by its descriptor
+/// entry, over flat rows in the descriptor's output order. Bindings (the
+/// Python package) call these instead of naming each quantity.
+fn rows() -> TokenStream {
+    let na = nalgebra();
+    let arms = Quantity::ALL.into_iter().map(|q| {
+        let variant = format_ident!("{}", format!("{q:?}"));
+        let batch = format_ident!("{}_batch", q.name());
+        let n = q.shape().size();
+        let init = initial(q);
+        let write = write_row(q);
+        let args = (0..q.inputs().len()).map(|k| quote!(&inputs[#k][lo..lo + n]));
+        let call = if q.is_fallible() {
+            quote!(self.#batch(#(#args,)* &mut buf[..n])?;)
+        } else {
+            quote!(self.#batch(#(#args,)* &mut buf[..n]);)
+        };
+        quote! {
+            ::kinematics::spec::Quantity::#variant => {
+                let mut buf = [#init; BLOCK];
+                for (b, rows) in out.chunks_mut(BLOCK * #n).enumerate() {
+                    let (n, lo) = (rows.len() / #n, b * BLOCK);
+                    #call
+                    for (o, v) in rows.chunks_exact_mut(#n).zip(&buf[..n]) {
+                        #write
+                    }
+                }
+            }
+        }
+    });
+    let row_arms = Quantity::ALL.into_iter().map(|q| {
+        let variant = format_ident!("{}", format!("{q:?}"));
+        let name = format_ident!("{}", q.name());
+        let write = write_row(q);
+        let args = (0..q.inputs().len()).map(|k| quote!(&inputs[#k]));
+        let value = if q.is_fallible() {
+            quote!(self.#name(#(#args),*)?)
+        } else {
+            quote!(self.#name(#(#args),*))
+        };
+        quote! {
+            ::kinematics::spec::Quantity::#variant => {
+                let v = &#value;
+                #write
+            }
+        }
+    });
+    quote! {
+        /// For bindings: quantity `q` of every row, its inputs as slices of
+        /// vectors (in the descriptor's order) and `out` flat, row by row in
+        /// the descriptor's output order (matrices row-major, the Euler
+        /// parameters scalar first). Stops at the first block holding a
+        /// singular row; [`__row`](Self::__row) then tells which.
+        ///
+        /// # Panics
+        /// If an input is shorter than `out` has rows.
+        #[doc(hidden)]
+        pub fn __rows<T: ::kinematics::batch::Lanes>(
+            self,
+            q: ::kinematics::spec::Quantity,
+            inputs: &[&[#na::Vector3<T>]],
+            out: &mut [T],
+        ) -> ::core::result::Result<(), ::kinematics::Singularity> {
+            const BLOCK: usize = 64;
+            match q {
+                #(#arms)*
+                // The arms above are generated from the same table as the
+                // enum, so every quantity has one.
+                _ => ::core::unreachable!("a quantity without an arm"),
+            }
+            ::core::result::Result::Ok(())
+        }
+
+        /// For bindings: quantity `q` of one row, into the flat `out` in the
+        /// descriptor's output order.
+        ///
+        /// # Errors
+        /// [`Singularity`](::kinematics::Singularity) where the quantity is singular.
+        #[doc(hidden)]
+        pub fn __row<T: #na::RealField + ::core::marker::Copy>(
+            self,
+            q: ::kinematics::spec::Quantity,
+            inputs: &[#na::Vector3<T>],
+            o: &mut [T],
+        ) -> ::core::result::Result<(), ::kinematics::Singularity> {
+            match q {
+                #(#row_arms)*
+                _ => ::core::unreachable!("a quantity without an arm"),
+            }
+            ::core::result::Result::Ok(())
         }
     }
 }
