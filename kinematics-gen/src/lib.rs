@@ -183,4 +183,61 @@ mod tests {
                 .contains("compile_error")
         );
     }
+
+    /// The runtime's lists, each from the one table it comes from: 24 types
+    /// and 24 variants from `Spec::ALL`, one trait declaration and one
+    /// dispatch of each quantity, and the `on_each!` arms.
+    #[test]
+    fn the_runtime_lists_come_from_the_tables() {
+        let file = |word| -> syn::File { syn::parse2(runtime(word)).unwrap() };
+        let structs = file(quote!(types))
+            .items
+            .iter()
+            .filter(|i| matches!(i, syn::Item::Struct(_)))
+            .count();
+        assert_eq!(structs, 24);
+        let variants = file(quote!(variants));
+        let syn::Item::Enum(e) = &variants.items[0] else {
+            panic!("the variants are an enum")
+        };
+        assert_eq!(e.variants.len(), 24);
+        assert_eq!(e.variants[5].ident, "Body321");
+        assert_eq!(e.variants[23].ident, "Space323");
+        let declarations = runtime(quote!(declarations));
+        let trait_items: syn::ItemTrait = syn::parse2(quote!(trait T { #declarations })).unwrap();
+        let declared = trait_items
+            .items
+            .iter()
+            .filter(|i| matches!(i, syn::TraitItem::Fn(_)))
+            .count();
+        // Each quantity, and the lanes form of the four fallible ones.
+        assert_eq!(declared, 15 + 4);
+        let dispatch = runtime(quote!(dispatch));
+        let dispatch: syn::ItemImpl = syn::parse2(quote!(impl T { #dispatch })).unwrap();
+        let methods: Vec<String> = dispatch
+            .items
+            .iter()
+            .filter_map(|i| match i {
+                syn::ImplItem::Fn(f) => Some(f.sig.ident.to_string()),
+                _ => None,
+            })
+            .collect();
+        for q in Quantity::ALL {
+            for form in ["", "_batch", "_columns"] {
+                assert!(
+                    methods.contains(&format!("{}{form}", q.name())),
+                    "{q:?}{form}"
+                );
+            }
+        }
+        assert_eq!(methods.len(), 3 * 15 + 2, "{methods:?}");
+        let each = runtime(quote!(on_each)).to_string();
+        assert_eq!(each.matches("Sequence :: ").count(), 24);
+        let error = runtime(quote!(everything)).to_string();
+        assert!(error.contains("compile_error"), "{error}");
+        assert!(
+            error.contains("expected `declarations`, `dispatch`"),
+            "{error}"
+        );
+    }
 }

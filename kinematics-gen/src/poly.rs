@@ -691,4 +691,28 @@ mod tests {
         });
         assert_eq!(v, 8.0);
     }
+
+    #[test]
+    fn halving_turns_angles_into_half_angles_only() {
+        let p: Poly = "2S1C3^2θ̇2 - C2/S1".parse().unwrap();
+        let h = p.halved();
+        let k = Index::new;
+        let term = Mono::var(Var::HalfSin(k(0)))
+            .times(&Mono::var(Var::HalfCos(k(2))).shift(Var::HalfCos(k(2)), 1))
+            .times(&Mono::var(Var::Rate(k(1))));
+        assert_eq!(h.coef(&term), 2);
+        assert_eq!(h.len(), 2);
+        assert!(h.has_half_angles() && !p.has_half_angles());
+        assert!(
+            h.vars()
+                .iter()
+                .all(|v| !matches!(v, Var::Sin(_) | Var::Cos(_)))
+        );
+        assert_eq!(
+            h.to_string(),
+            p.to_string(),
+            "printed alike, under a heading"
+        );
+        assert_eq!(h.halved(), h);
+    }
 }

@@ -200,6 +200,16 @@ mod tests {
             p("S1^4S2^4")
         );
         assert_eq!(simplify(&p("S3^4 - 2S3^2 + 1")), p("C3^4"));
+        // Mixed choices, the sine kept for one angle and the cosine for the
+        // other, in both orders.
+        assert_eq!(
+            simplify(&p("(S1^4 - 2S1^2 + 1)(C2^4 - 2C2^2 + 1)")),
+            p("C1^4S2^4")
+        );
+        assert_eq!(
+            simplify(&p("(C1^4 - 2C1^2 + 1)(S3^4 - 2S3^2 + 1)")),
+            p("S1^4C3^4")
+        );
         assert_eq!(simplify(&p("C1^4 - 2C1^2 + 1")), p("S1^4"));
     }
 
@@ -253,5 +263,28 @@ mod tests {
         });
         assert_eq!(q, p("S2 - S2C2^2"));
         assert!(equivalent(&q, &p("S2^3")));
+    }
+
+    /// The half angles of the Euler parameters obey the same identities,
+    /// each rule and each choice of square, and never mix with the full
+    /// angles (sin²(θ/2) + cos²θ is not 1).
+    #[test]
+    fn half_angles_obey_the_same_rules() {
+        let h = |s: &str| p(s).halved();
+        assert_eq!(
+            Rule::Pythagorean.apply(&h("S1^2C3 + C1^2C3")),
+            Some(h("C3"))
+        );
+        assert_eq!(Rule::OneMinusSinSq.apply(&h("1 - S2^2")), Some(h("C2^2")));
+        assert_eq!(
+            Rule::OneMinusCosSq.apply(&h("S1 - S1C3^2")),
+            Some(h("S1S3^2"))
+        );
+        let mixed = &p("S1^2") + &h("C1^2");
+        assert_eq!(Rule::Pythagorean.apply(&mixed), None);
+        assert_eq!(reduce(&h("S2^3"), |_| Keep::Cos), h("S2 - S2C2^2"));
+        assert_eq!(reduce(&h("C2^2"), |_| Keep::Sin), h("1 - S2^2"));
+        assert_eq!(simplify(&h("C1^4 - 2C1^2 + 1")), h("S1^4"));
+        assert!(equivalent(&h("S1^2 + C1^2"), &Poly::constant(1)));
     }
 }

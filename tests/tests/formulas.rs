@@ -3,7 +3,7 @@
 //! before it was committed; `textbook.rs` pins the printed tables
 //! independently, and `numeric.rs` checks every formula numerically.
 
-use kinematics_gen::{Frame, Poly, Spec, emit::text};
+use kinematics_gen::{Frame, Poly, Quantity, Spec, emit::text};
 
 fn suffix(s: &Spec) -> String {
     let [a, b, c] = s.axes();
@@ -78,6 +78,45 @@ fn printed_tables_read_back_as_the_derived_formulas() {
                 printed.push(rhs.parse().unwrap_or_else(|e| panic!("{s}: `{rhs}`: {e}")));
             }
         }
+        assert_eq!(printed, expected, "{s}");
+    }
+}
+
+/// The supplementary tables read back the same way: the Euler parameters
+/// (whose heading says Sk, Ck are of half angles, so they read back through
+/// `Poly::halved`), the matrix rate, the Jacobians and the second-order
+/// inverses, every entry exactly the derived polynomial.
+#[test]
+fn supplementary_tables_read_back_as_the_derived_formulas() {
+    for s in Spec::all() {
+        let k = kinematics_gen::derive(&s);
+        let table = text::supplementary(&k);
+        let mut expected: Vec<Poly> = Vec::new();
+        for &q in Quantity::SUPPLEMENTARY {
+            expected.extend(k.outputs(q));
+        }
+        let mut printed: Vec<Poly> = Vec::new();
+        for line in table.lines() {
+            let line = line.trim();
+            let parse = |text: &str| -> Poly {
+                text.parse()
+                    .unwrap_or_else(|e| panic!("{s}: `{text}`: {e}"))
+            };
+            if let Some(row) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
+                printed.extend(
+                    row.split("   ")
+                        .filter(|c| !c.trim().is_empty())
+                        .map(|c| parse(c.trim())),
+                );
+            } else if let Some((lhs, rhs)) = line.split_once(" = ") {
+                if ["q0", "q1", "q2", "q3"].contains(&lhs) {
+                    printed.push(parse(rhs).halved());
+                } else if lhs.starts_with("θ\u{308}") {
+                    printed.push(parse(rhs));
+                }
+            }
+        }
+        assert_eq!(printed.len(), 4 + 9 + 27 + 6, "{s}");
         assert_eq!(printed, expected, "{s}");
     }
 }

@@ -297,4 +297,22 @@ mod tests {
             1
         );
     }
+
+    /// Every symbol the shared DAG of a quantity holds is read by a live
+    /// operation: a program binds no symbol it does not use (a C compiler
+    /// warns of one), for every quantity of the 24 sequences.
+    #[test]
+    fn every_symbol_of_a_program_is_live() {
+        for spec in Spec::all() {
+            let k = crate::derivation::derive(&spec);
+            for q in Quantity::ALL {
+                let p = Program::new(q, &k);
+                for (i, n) in p.dag.nodes().iter().enumerate() {
+                    if let Node::Var(v) = n {
+                        assert!(p.live[i], "{spec} {}: {v:?} is dead", q.name());
+                    }
+                }
+            }
+        }
+    }
 }

@@ -369,4 +369,30 @@ mod tests {
             assert_eq!(poly(&p).parse::<Poly>().unwrap(), p, "{s}");
         }
     }
+
+    /// The Euler parameters of body 3-2-1 in the references' term order
+    /// (reference 002, 7.57, with θ1 the yaw): the half-angle symbols take
+    /// the places of the full-angle ones.
+    #[test]
+    fn the_euler_parameters_print_in_the_references_order() {
+        let k = crate::derivation::derive(&Spec::new([3, 2, 1], Frame::Body).unwrap());
+        let q = section(Quantity::Quaternion, &k);
+        assert!(
+            q.ends_with(
+                "  q0 = S1S2S3 + C1C2C3\n  q1 = -S1S2C3 + C1C2S3\n  \
+                 q2 = S1C2S3 + C1S2C3\n  q3 = S1C2C3 - C1S2S3\n"
+            ),
+            "{q}"
+        );
+    }
+
+    /// Half angles are laid out as their angles are: powers of one angle's
+    /// cosine in the same order.
+    #[test]
+    fn half_angles_are_laid_out_as_angles() {
+        for s in ["C1^2 + C1", "S2 - S2^3", "C1C3^2 - C1^2C3"] {
+            let p: Poly = s.parse().unwrap();
+            assert_eq!(poly(&p.halved()), poly(&p), "{s}");
+        }
+    }
 }
