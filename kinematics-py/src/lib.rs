@@ -17,9 +17,9 @@
 //! extractions.
 
 use bytemuck::Pod;
+use kinematics::Sequence as Spec;
 use kinematics::batch::Lanes;
 use kinematics::nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion, Vector3};
-use kinematics::Sequence as Spec;
 use numpy::{Element, PyReadonlyArray1, PyReadwriteArray1};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
