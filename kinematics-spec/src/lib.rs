@@ -1,4 +1,8 @@
-//! The written language of rotation sequences, defined once.
+//! The written language of rotation sequences, defined once, and the facts
+//! every layer shares without depending on the engine: the one list of the
+//! 24 sequences ([`Spec::ALL`]), body or base components ([`Along`]), and
+//! the descriptor table of the quantities a sequence provides
+//! ([`Quantity`], [`Descriptor`]).
 //!
 //! Three programs read a spec: the `seq!` macro (from Rust tokens), the
 //! `kinematics-gen` command-line tool and `kinematics::Sequence::from_str`
