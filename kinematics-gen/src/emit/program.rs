@@ -118,14 +118,6 @@ impl Program {
             .collect()
     }
 
-    /// The rates, accelerations, ω and ω̇ components read, in symbol order.
-    pub fn inputs(&self) -> Vec<Var> {
-        self.symbols()
-            .into_iter()
-            .filter(|v| !v.is_trigonometric())
-            .collect()
-    }
-
     /// The set-up statements: every sine and cosine used, angle by angle;
     /// the inputs read; then the guard, if the quantity has one.
     pub fn setup(&self) -> Vec<Setup> {
@@ -155,7 +147,7 @@ impl Program {
             v,
             factor: self.factor,
         });
-        trig.chain(self.inputs().into_iter().map(Setup::Input))
+        trig.chain(inputs(&symbols).into_iter().map(Setup::Input))
             .chain(guard)
             .collect()
     }
@@ -171,6 +163,17 @@ impl Program {
             .map(|(i, n)| (Id(i), *n))
             .collect()
     }
+}
+
+/// The symbols of `symbols` that are read from an input array (the rates,
+/// accelerations, ω and ω̇ components), in symbol order: all but the sines
+/// and cosines.
+fn inputs(symbols: &std::collections::BTreeSet<Var>) -> Vec<Var> {
+    symbols
+        .iter()
+        .copied()
+        .filter(|v| !v.is_trigonometric())
+        .collect()
 }
 
 impl Program {
@@ -245,7 +248,7 @@ mod tests {
         assert!(!used.contains(&Var::sin(0)) && !used.contains(&Var::cos(0)));
         assert!(used.contains(&Var::sin(1)) && used.contains(&Var::cos(2)));
         let k3 = [0, 1, 2].map(Index::new);
-        assert_eq!(p.inputs(), k3.map(Var::Rate));
+        assert_eq!(inputs(&p.symbols()), k3.map(Var::Rate));
         assert_eq!(p.guard, None);
         let r = Program::new(Quantity::RatesFromOmegaBody, &k);
         assert_eq!(r.guard, Some(Var::cos(1)));
@@ -275,7 +278,7 @@ mod tests {
         );
         let q = Program::new(Quantity::RatesFromOmegaBase, &k);
         assert!(
-            q.inputs()
+            inputs(&q.symbols())
                 .iter()
                 .all(|v| matches!(v, Var::Omega(Along::Base, _)))
         );

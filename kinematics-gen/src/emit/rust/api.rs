@@ -8,7 +8,7 @@
 //! `kinematics_spec::Quantity` appears in each without an edit here.
 
 use crate::derivation::derive;
-use crate::emit::rust::{arguments, bound, item, nalgebra, signature};
+use crate::emit::rust::{arguments, bound, item, nalgebra, signature, value};
 use crate::input::ItemHead;
 use kinematics_spec::{Quantity, Shape, Spec};
 use proc_macro2::TokenStream;
@@ -124,19 +124,6 @@ fn on_each_macro() -> TokenStream {
     }
 }
 
-/// The type a batch writes per element, and its number of scalars.
-fn element(q: Quantity) -> (TokenStream, usize) {
-    let na = nalgebra();
-    let value = match q.shape() {
-        Shape::Vector(_) => quote!(#na::Vector3<T>),
-        Shape::Matrix(kinematics_spec::Matrix::BodyToBase) => quote!(#na::Rotation3<T>),
-        Shape::Matrix(_) => quote!(#na::Matrix3<T>),
-        Shape::Quaternion => quote!(#na::UnitQuaternion<T>),
-        Shape::Partials(_) => quote!([#na::Matrix3<T>; 3]),
-    };
-    (value, q.shape().size())
-}
-
 /// The trait method's documentation: the descriptor's summary, its example
 /// and, where it can fail, the error.
 fn doc(q: Quantity) -> String {
@@ -161,7 +148,7 @@ fn declarations(q: Quantity) -> TokenStream {
     let bound = bound(q);
     let args = arguments(q);
     let doc = doc(q);
-    let (out, n) = element(q);
+    let (out, n) = (value(q), q.shape().size());
     let batch = format_ident!("{}_batch", q.name());
     let columns = format_ident!("{}_columns", q.name());
     let batch_doc = format!(
@@ -222,7 +209,7 @@ fn dispatch(q: Quantity) -> TokenStream {
     let args = arguments(q);
     let summary = q.describe().summary;
     let scalar = on_each(&name, &args);
-    let (out, n) = element(q);
+    let (out, n) = (value(q), q.shape().size());
     let batch = format_ident!("{}_batch", q.name());
     let columns = format_ident!("{}_columns", q.name());
     let names: Vec<_> = q

@@ -145,7 +145,20 @@ fn signature(q: Quantity) -> (TokenStream, TokenStream) {
     let na = nalgebra();
     let names = q.inputs().iter().map(|i| format_ident!("{}", i.name()));
     let params = quote!(#(#names: &#na::Vector3<T>),*);
-    let value = match q.shape() {
+    let value = value(q);
+    let ret = if q.is_fallible() {
+        quote!(::core::result::Result<#value, ::kinematics::Singularity>)
+    } else {
+        value
+    };
+    (params, ret)
+}
+
+/// The type of one value of `q` (a batch's element type; inside the
+/// `Result` for a fallible quantity).
+pub(crate) fn value(q: Quantity) -> TokenStream {
+    let na = nalgebra();
+    match q.shape() {
         Shape::Vector(_) => quote!(#na::Vector3<T>),
         Shape::Matrix(Matrix::BodyToBase) => quote!(#na::Rotation3<T>),
         Shape::Matrix(Matrix::BaseToBody | Matrix::OmegaMap(_) | Matrix::BodyToBaseDot) => {
@@ -153,13 +166,7 @@ fn signature(q: Quantity) -> (TokenStream, TokenStream) {
         }
         Shape::Quaternion => quote!(#na::UnitQuaternion<T>),
         Shape::Partials(_) => quote!([#na::Matrix3<T>; 3]),
-    };
-    let ret = if q.is_fallible() {
-        quote!(::core::result::Result<#value, ::kinematics::Singularity>)
-    } else {
-        value
-    };
-    (params, ret)
+    }
 }
 
 fn arguments(q: Quantity) -> TokenStream {
