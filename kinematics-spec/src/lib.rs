@@ -51,8 +51,11 @@
 
 #![no_std]
 extern crate alloc;
+#[cfg(test)]
+extern crate std;
 
 mod along;
+pub mod chain;
 mod factor;
 mod frame;
 mod grammar;
