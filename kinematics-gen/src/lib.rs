@@ -45,6 +45,7 @@
 //! assert_eq!(k.rates_from_omega_body[0].to_string(), "(S3ω2 + C3ω3)/C2");
 //! ```
 
+pub mod chain;
 #[cfg(feature = "cli")]
 pub mod cli;
 mod cse;
@@ -96,6 +97,14 @@ pub fn seq(tokens: TokenStream) -> TokenStream {
     syn::parse2::<input::SeqInput>(tokens)
         .map(|input| expand(&input))
         .unwrap_or_else(|e| fallback::expand(&form, e))
+}
+
+/// The whole `chain!` macro on tokens: parse the item head and the chain,
+/// derive, expand; a malformed chain is a compile error on its token.
+pub fn chain_macro(tokens: TokenStream) -> TokenStream {
+    syn::parse2::<chain::input::ChainInput>(tokens)
+        .map(|input| emit::rust::chain::item(&input, &chain::derive::derive(&input.chain)))
+        .unwrap_or_else(syn::Error::into_compile_error)
 }
 
 /// The runtime crate's lists, from the quantity descriptor and `Spec::ALL`:

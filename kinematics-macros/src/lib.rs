@@ -9,6 +9,13 @@ pub fn seq(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
     kinematics_gen::seq(input.into()).into()
 }
 
+/// Generates closed-form kinematics for a serial chain; see
+/// `kinematics::chain!` for the grammar and what it expands to.
+#[proc_macro]
+pub fn chain(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
+    kinematics_gen::chain_macro(input.into()).into()
+}
+
 /// Plumbing of the `kinematics` crate: its lists (the trait's and the
 /// run-time `Sequence`'s quantity methods, the prebuilt types, the variants),
 /// expanded from the quantity descriptor and the one list of sequences.

@@ -8,6 +8,7 @@ extern crate self as kinematics;
 extern crate std;
 
 pub mod batch;
+pub mod chain;
 pub mod continuous;
 mod dynamic;
 mod error;
@@ -26,6 +27,7 @@ pub mod sin_cos;
 #[doc = include_str!("../REFERENCES.md")]
 pub mod references {}
 
+pub use chain::{Joint, Twist};
 pub use error::{
     NotARotation, Singularity, gimbal_lock_threshold, rotation_tolerance, singularity_threshold,
 };
@@ -108,6 +110,44 @@ pub use sequence::{ParseSequenceError, Sequence};
 /// assert_eq!(Gimbal::SINGULAR_FACTOR, kinematics::SingularFactor::SinTheta2);
 /// ```
 pub use kinematics_macros::seq;
+
+/// Generates closed-form kinematics for a serial chain (a robot arm, a
+/// wrist, a gimbal stack) at compile time.
+///
+/// `kinematics::chain!(pub Arm = …);` declares `pub struct Arm` (with one
+/// `f64` field per named dimension) whose methods compute, in closed form and
+/// straight-line code shared across methods: `tool_to_base` (an
+/// `Isometry3`, the active pose), `tool_to_base_matrix` (4×4), `base_to_tool`,
+/// `link_to_base` (every link's frame), `jacobian_base` and `jacobian_tool`
+/// (6×n, rows (v, ω)), `jacobian_base_dot` (J̇), `tool_velocity` and
+/// `tool_acceleration` ([`Twist`]s). The consts `DOF`, `JOINTS`, `CHAIN` and
+/// `FORMULAS` describe it.
+///
+/// The chain is the language of [`spec::chain`]: elementary transforms
+/// `Rx Ry Rz Tx Ty Tz` from base to tool, each of a joint variable
+/// (`q1` … `qn`, in order, each once, possibly negated and offset), a constant
+/// or a named length, and `DH(...)` / `MDH(...)` rows with named parameters,
+/// each four elementary transforms. As tokens, degrees are written `deg`
+/// (`Rx(-90 deg)`, `Rx(-90deg)`); as one string literal, `°` may stand
+/// (`"Rx(-90°)"`). A malformed chain is a compile error on the offending
+/// token.
+///
+/// ```
+/// use kinematics::nalgebra::{Vector2, Vector3};
+/// // The planar two-link arm: link lengths as named dimensions.
+/// kinematics::chain!(pub TwoLink = Rz(q1) Tx(l1) Rz(q2) Tx(l2));
+/// let arm = TwoLink { l1: 1.0, l2: 0.5 };
+/// let q = Vector2::new(0.3, 0.4);
+/// let p = arm.tool_to_base(&q).translation.vector;
+/// let x = 1.0 * 0.3f64.cos() + 0.5 * 0.7f64.cos();
+/// let y = 1.0 * 0.3f64.sin() + 0.5 * 0.7f64.sin();
+/// assert!((p - Vector3::new(x, y, 0.0)).norm() < 1e-15);
+/// let j = arm.jacobian_base(&q);
+/// assert!((j[(0, 1)] + 0.5 * 0.7f64.sin()).abs() < 1e-15);
+/// assert_eq!(TwoLink::DOF, 2);
+/// assert!(TwoLink::FORMULAS.contains("C12 = cos(q1 + q2)"));
+/// ```
+pub use kinematics_macros::chain;
 
 #[doc(hidden)]
 pub mod __private {

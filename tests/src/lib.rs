@@ -3,6 +3,7 @@
 //! nalgebra's axis-angle rotations. Nothing here uses the engine, so the
 //! tests compare the generated code with something derived another way.
 
+pub mod chains;
 pub mod modules;
 
 use kinematics::{Frame, Sequence};

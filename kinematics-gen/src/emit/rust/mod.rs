@@ -9,6 +9,7 @@
 //! `#![no_implicit_prelude]`.
 
 pub(crate) mod api;
+pub(crate) mod chain;
 mod templates;
 
 use crate::cse::{Dag, Id, Node};

@@ -1,0 +1,413 @@
+//! The term representation of chains: a hash-consed expression graph in the
+//! manner of egg, with constants folded as nodes are built.
+//!
+//! A chain's pose is a product of up to dozens of factors, and its Jacobians
+//! and J̇ are built from the pose's columns. Expanded into polynomials (the
+//! representation of rotation sequences) a 7-joint pose has hundreds of terms
+//! an entry; built as a graph, each product of two factors is a handful of
+//! nodes, equal subexpressions across all methods are one node, and the
+//! folding (`0 · x = 0`, `1 · x = x`, `x + 0 = x`, constants multiplied out)
+//! removes what the exact zeros and ones of the factors (cos 90° = 0) leave.
+//! Negations are pushed outward (`(−x) · y = −(x · y)`), so `x · y` and
+//! `−x · y` share their product.
+
+use crate::poly::Index;
+use std::collections::HashMap;
+use std::fmt;
+
+/// Index of a node in a [`Graph`]; children always have smaller ids.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Id(pub u32);
+
+/// A symbol of a chain's formulas.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Sym {
+    /// sin qk of a revolute joint, written `Sk`.
+    Sin(Index),
+    /// cos qk, written `Ck`.
+    Cos(Index),
+    /// The sine of angle sum k of the chain's table ([`Graph::sums`]), such
+    /// as `S23 = sin(q2 + q3)`.
+    SinSum(u16),
+    /// Its cosine, `C23`.
+    CosSum(u16),
+    /// The variable qk of a prismatic joint, a length.
+    Q(Index),
+    /// The joint rate q̇k.
+    Rate(Index),
+    /// The joint acceleration q̈k.
+    Accel(Index),
+    /// Named dimension k of the chain (a field of the generated type).
+    Dim(u16),
+}
+
+/// One node.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Node {
+    /// A constant, as the bits of an `f64` (never `-0.0`).
+    Const(u64),
+    /// A symbol.
+    Sym(Sym),
+    /// `x + y`, children in id order.
+    Add(Id, Id),
+    /// `x − y`.
+    Sub(Id, Id),
+    /// `x · y`, children in id order.
+    Mul(Id, Id),
+    /// `−x`.
+    Neg(Id),
+}
+
+/// An angle sum: joints (0-based) with whether each is subtracted, in joint
+/// order.
+pub type Sum = Vec<(Index, bool)>;
+
+/// The arena. Building the same node twice returns the same [`Id`].
+#[derive(Default)]
+pub struct Graph {
+    nodes: Vec<Node>,
+    index: HashMap<Node, Id>,
+    sums: Vec<Sum>,
+}
+
+impl Graph {
+    /// The node `id` stands for.
+    pub fn node(&self, id: Id) -> Node {
+        self.nodes[id.0 as usize]
+    }
+
+    /// The number of nodes.
+    pub fn node_count(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// The angle sums, in the order their symbols number them.
+    pub fn sums(&self) -> &[Sum] {
+        &self.sums
+    }
+
+    fn add_node(&mut self, n: Node) -> Id {
+        if let Some(&id) = self.index.get(&n) {
+            return id;
+        }
+        let id = Id(u32::try_from(self.nodes.len()).expect("fewer than 2^32 nodes"));
+        self.nodes.push(n);
+        self.index.insert(n, id);
+        id
+    }
+
+    /// The constant `x`.
+    pub fn constant(&mut self, x: f64) -> Id {
+        let x = if x == 0.0 { 0.0 } else { x };
+        self.add_node(Node::Const(x.to_bits()))
+    }
+
+    /// The symbol `s`.
+    pub fn sym(&mut self, s: Sym) -> Id {
+        self.add_node(Node::Sym(s))
+    }
+
+    /// The value of a constant node.
+    pub fn value(&self, id: Id) -> Option<f64> {
+        match self.node(id) {
+            Node::Const(bits) => Some(f64::from_bits(bits)),
+            _ => None,
+        }
+    }
+
+    fn is(&self, id: Id, x: f64) -> bool {
+        self.value(id) == Some(x)
+    }
+
+    /// `−a`.
+    pub fn neg(&mut self, a: Id) -> Id {
+        match self.node(a) {
+            Node::Const(bits) => self.constant(-f64::from_bits(bits)),
+            Node::Neg(x) => x,
+            Node::Sub(x, y) => self.sub(y, x),
+            _ => self.add_node(Node::Neg(a)),
+        }
+    }
+
+    /// `a + b`.
+    pub fn add(&mut self, a: Id, b: Id) -> Id {
+        match (self.node(a), self.node(b)) {
+            (Node::Const(x), Node::Const(y)) => {
+                self.constant(f64::from_bits(x) + f64::from_bits(y))
+            }
+            _ if self.is(a, 0.0) => b,
+            _ if self.is(b, 0.0) => a,
+            (_, Node::Neg(y)) => self.sub(a, y),
+            (Node::Neg(x), _) => self.sub(b, x),
+            _ => self.add_node(Node::Add(a.min(b), a.max(b))),
+        }
+    }
+
+    /// `a − b`.
+    pub fn sub(&mut self, a: Id, b: Id) -> Id {
+        match (self.node(a), self.node(b)) {
+            (Node::Const(x), Node::Const(y)) => {
+                self.constant(f64::from_bits(x) - f64::from_bits(y))
+            }
+            _ if a == b => self.constant(0.0),
+            _ if self.is(b, 0.0) => a,
+            _ if self.is(a, 0.0) => self.neg(b),
+            (_, Node::Neg(y)) => self.add(a, y),
+            (Node::Neg(x), _) => {
+                let s = self.add(x, b);
+                self.neg(s)
+            }
+            _ => self.add_node(Node::Sub(a, b)),
+        }
+    }
+
+    /// `a · b`.
+    pub fn mul(&mut self, a: Id, b: Id) -> Id {
+        match (self.node(a), self.node(b)) {
+            (Node::Const(x), Node::Const(y)) => {
+                self.constant(f64::from_bits(x) * f64::from_bits(y))
+            }
+            _ if self.is(a, 0.0) || self.is(b, 0.0) => self.constant(0.0),
+            _ if self.is(a, 1.0) => b,
+            _ if self.is(b, 1.0) => a,
+            _ if self.is(a, -1.0) => self.neg(b),
+            _ if self.is(b, -1.0) => self.neg(a),
+            (Node::Neg(x), _) => {
+                let p = self.mul(x, b);
+                self.neg(p)
+            }
+            (_, Node::Neg(y)) => {
+                let p = self.mul(a, y);
+                self.neg(p)
+            }
+            (Node::Const(x), _) if f64::from_bits(x) < 0.0 => {
+                let c = self.constant(-f64::from_bits(x));
+                let p = self.mul(c, b);
+                self.neg(p)
+            }
+            (_, Node::Const(y)) if f64::from_bits(y) < 0.0 => {
+                let c = self.constant(-f64::from_bits(y));
+                let p = self.mul(a, c);
+                self.neg(p)
+            }
+            _ => self.add_node(Node::Mul(a.min(b), a.max(b))),
+        }
+    }
+
+    /// The symbols of angle sum `joints` (two or more joints): its sine and
+    /// cosine, numbered in the sum table on first use.
+    pub fn sum(&mut self, joints: &[(Index, bool)]) -> (Id, Id) {
+        let k = match self.sums.iter().position(|s| s == joints) {
+            Some(k) => k,
+            None => {
+                self.sums.push(joints.to_vec());
+                self.sums.len() - 1
+            }
+        };
+        let k = u16::try_from(k).expect("fewer than 65 536 angle sums");
+        (self.sym(Sym::SinSum(k)), self.sym(Sym::CosSum(k)))
+    }
+
+    /// Every node that `roots` depend on, in id order (children first),
+    /// including the symbols the angle sums among them are built from.
+    pub fn live(&self, roots: &[Id]) -> Vec<bool> {
+        let mut live = vec![false; self.nodes.len()];
+        let mut stack: Vec<Id> = roots.to_vec();
+        while let Some(id) = stack.pop() {
+            if std::mem::replace(&mut live[id.0 as usize], true) {
+                continue;
+            }
+            match self.node(id) {
+                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => {
+                    stack.extend([a, b]);
+                }
+                Node::Neg(a) => stack.push(a),
+                Node::Const(_) | Node::Sym(_) => {}
+            }
+        }
+        live
+    }
+
+    /// Evaluates node `id` with `env` giving each symbol's value.
+    pub fn eval(&self, id: Id, env: &dyn Fn(Sym) -> f64) -> f64 {
+        let mut memo: HashMap<Id, f64> = HashMap::new();
+        self.eval_memo(id, env, &mut memo)
+    }
+
+    fn eval_memo(&self, id: Id, env: &dyn Fn(Sym) -> f64, memo: &mut HashMap<Id, f64>) -> f64 {
+        if let Some(&x) = memo.get(&id) {
+            return x;
+        }
+        let x = match self.node(id) {
+            Node::Const(bits) => f64::from_bits(bits),
+            Node::Sym(s) => env(s),
+            Node::Add(a, b) => self.eval_memo(a, env, memo) + self.eval_memo(b, env, memo),
+            Node::Sub(a, b) => self.eval_memo(a, env, memo) - self.eval_memo(b, env, memo),
+            Node::Mul(a, b) => self.eval_memo(a, env, memo) * self.eval_memo(b, env, memo),
+            Node::Neg(a) => -self.eval_memo(a, env, memo),
+        };
+        memo.insert(id, x);
+        x
+    }
+}
+
+/// The name a symbol is printed with in tables: `S1`, `C23`, `q3`, `q̇2`,
+/// `q̈2`, or the dimension's own name from `dims`.
+pub fn symbol_name(g: &Graph, s: Sym, dims: &[String]) -> String {
+    let sum = |k: u16| -> String {
+        g.sums()[usize::from(k)]
+            .iter()
+            .enumerate()
+            .map(|(i, (j, neg))| match (i, neg) {
+                (0, true) => format!("−{j}"),
+                (_, true) => format!("−{j}"),
+                _ => format!("{j}"),
+            })
+            .collect()
+    };
+    match s {
+        Sym::Sin(k) => format!("S{k}"),
+        Sym::Cos(k) => format!("C{k}"),
+        Sym::SinSum(k) => format!("S{}", sum(k)),
+        Sym::CosSum(k) => format!("C{}", sum(k)),
+        Sym::Q(k) => format!("q{k}"),
+        Sym::Rate(k) => format!("q̇{k}"),
+        Sym::Accel(k) => format!("q̈{k}"),
+        Sym::Dim(k) => dims[usize::from(k)].clone(),
+    }
+}
+
+/// An expression of the graph written out in full, with the operator
+/// precedence of ordinary algebra: what the tables print.
+pub struct Infix<'a> {
+    pub graph: &'a Graph,
+    pub id: Id,
+    pub dims: &'a [String],
+}
+
+impl Infix<'_> {
+    fn write(&self, f: &mut fmt::Formatter<'_>, id: Id, level: u8) -> fmt::Result {
+        // Levels: 0 a sum's operand, 1 a product's operand, 2 a negation's.
+        let g = self.graph;
+        match g.node(id) {
+            Node::Const(bits) => {
+                let x = f64::from_bits(bits);
+                if x < 0.0 && level > 0 {
+                    write!(f, "(−{})", -x)
+                } else if x < 0.0 {
+                    write!(f, "−{}", -x)
+                } else {
+                    write!(f, "{x}")
+                }
+            }
+            Node::Sym(s) => f.write_str(&symbol_name(g, s, self.dims)),
+            Node::Add(a, b) | Node::Sub(a, b) => {
+                let op = if matches!(g.node(id), Node::Add(..)) {
+                    " + "
+                } else {
+                    " − "
+                };
+                if level > 0 {
+                    f.write_str("(")?;
+                }
+                self.write(f, a, 0)?;
+                f.write_str(op)?;
+                // The right operand of a difference keeps its own sums apart.
+                let right = if op == " − " { 1 } else { 0 };
+                if right == 1 && matches!(g.node(b), Node::Add(..) | Node::Sub(..)) {
+                    f.write_str("(")?;
+                    self.write(f, b, 0)?;
+                    f.write_str(")")?;
+                } else {
+                    self.write(f, b, 0)?;
+                }
+                if level > 0 {
+                    f.write_str(")")?;
+                }
+                Ok(())
+            }
+            Node::Mul(a, b) => {
+                if level > 1 {
+                    f.write_str("(")?;
+                }
+                self.write(f, a, 1)?;
+                if matches!(g.node(a), Node::Const(_)) || matches!(g.node(b), Node::Const(_)) {
+                    f.write_str("·")?;
+                }
+                self.write(f, b, 1)?;
+                if level > 1 {
+                    f.write_str(")")?;
+                }
+                Ok(())
+            }
+            Node::Neg(a) => {
+                if level > 0 {
+                    f.write_str("(")?;
+                }
+                f.write_str("−")?;
+                self.write(f, a, 2)?;
+                if level > 0 {
+                    f.write_str(")")?;
+                }
+                Ok(())
+            }
+        }
+    }
+}
+
+impl fmt::Display for Infix<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.write(f, self.id, 0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn folding_and_sharing() {
+        let mut g = Graph::default();
+        let s = g.sym(Sym::Sin(Index::new(0)));
+        let c = g.sym(Sym::Cos(Index::new(0)));
+        let (zero, one, minus) = (g.constant(0.0), g.constant(1.0), g.constant(-1.0));
+        assert_eq!(g.mul(s, zero), zero);
+        assert_eq!(g.mul(s, one), s);
+        let ns = g.neg(s);
+        assert_eq!(g.mul(minus, s), ns);
+        assert_eq!(g.neg(ns), s);
+        assert_eq!(g.add(s, zero), s);
+        assert_eq!(g.sub(zero, s), ns);
+        assert_eq!(g.sub(s, s), zero);
+        assert_eq!(g.constant(-0.0), zero);
+        // Commutative nodes are one node whatever the order.
+        assert_eq!(g.mul(s, c), g.mul(c, s));
+        assert_eq!(g.add(s, c), g.add(c, s));
+        // Negations move outward, so the product is shared.
+        let sc = g.mul(s, c);
+        let nsc = g.mul(ns, c);
+        assert_eq!(g.node(nsc), Node::Neg(sc));
+        let a = g.add(c, ns);
+        assert_eq!(g.node(a), Node::Sub(c, s));
+        let two = g.constant(2.0);
+        let three = g.constant(3.0);
+        let six = g.mul(two, three);
+        assert_eq!(g.value(six), Some(6.0));
+        let m = g.constant(-2.0);
+        let p = g.mul(m, s);
+        let ps = g.mul(two, s);
+        assert_eq!(g.node(p), Node::Neg(ps));
+        let env = |v: Sym| match v {
+            Sym::Sin(_) => 0.6,
+            _ => 0.8,
+        };
+        assert!((g.eval(p, &env) + 1.2).abs() < 1e-15);
+        let id = g.sub(sc, p);
+        let shown = Infix {
+            graph: &g,
+            id,
+            dims: &[],
+        };
+        assert_eq!(shown.to_string(), "S1C1 + 2·S1");
+    }
+}

@@ -1,0 +1,123 @@
+//! The `chain!` grammar on tokens:
+//!
+//! ```text
+//! chain!( #[attr]* VIS NAME = CHAIN )      CHAIN as tokens, or as one string literal
+//! ```
+//!
+//! `CHAIN` is the language of `kinematics_spec::chain`. Written as tokens
+//! (`Rz(q1) Tz(0.333) Rx(-90 deg)`), each token's text is joined with spaces
+//! and read by the string grammar, and an error is spanned on the token that
+//! holds its byte range; written as a string (`"Rx(-90°) …"`, where `°` may
+//! stand), the error is spanned on the string.
+
+use crate::input::ItemHead;
+use kinematics_spec::chain::Chain;
+use proc_macro2::{Delimiter, Span, TokenStream, TokenTree};
+use syn::parse::{Parse, ParseStream};
+use syn::{Attribute, Ident, LitStr, Token, Visibility};
+
+/// A parsed `chain!` invocation.
+pub struct ChainInput {
+    /// The type to declare.
+    pub head: ItemHead,
+    /// The chain.
+    pub chain: Chain,
+}
+
+impl Parse for ChainInput {
+    fn parse(input: ParseStream) -> syn::Result<ChainInput> {
+        let attrs = input.call(Attribute::parse_outer)?;
+        let vis: Visibility = input.parse()?;
+        if !(input.peek(Ident) && input.peek2(Token![=])) {
+            return Err(input.error(
+                "expected a type name and `=`, as in `pub Arm = Rz(q1) Tz(0.333) Rx(-90 deg) Rz(q2)`",
+            ));
+        }
+        let name: Ident = input.parse()?;
+        input.parse::<Token![=]>()?;
+        let chain = if input.peek(LitStr) && {
+            let fork = input.fork();
+            fork.parse::<LitStr>()?;
+            fork.is_empty()
+        } {
+            let lit: LitStr = input.parse()?;
+            lit.value()
+                .parse::<Chain>()
+                .map_err(|e| syn::Error::new(lit.span(), e))?
+        } else {
+            chain(input.parse::<TokenStream>()?)?
+        };
+        Ok(ChainInput {
+            head: ItemHead { attrs, vis, name },
+            chain,
+        })
+    }
+}
+
+/// Reads a chain from tokens; the error is spanned on the offending token
+/// (on the whole invocation when something is missing at the end).
+pub fn chain(tokens: TokenStream) -> syn::Result<Chain> {
+    let mut pieces = Vec::new();
+    flatten(tokens, &mut pieces);
+    let mut text = String::new();
+    let mut ranges = Vec::new();
+    for (piece, span) in &pieces {
+        if !text.is_empty() {
+            text.push(' ');
+        }
+        ranges.push((text.len()..text.len() + piece.len(), *span));
+        text.push_str(piece);
+    }
+    text.parse::<Chain>().map_err(|e| {
+        let at = e.range().start;
+        let span = ranges
+            .iter()
+            .find(|(r, _)| r.contains(&at))
+            .map_or_else(Span::call_site, |(_, s)| *s);
+        syn::Error::new(span, e)
+    })
+}
+
+fn flatten(tokens: TokenStream, out: &mut Vec<(String, Span)>) {
+    for tree in tokens {
+        match tree {
+            TokenTree::Group(g) => {
+                let (open, close) = match g.delimiter() {
+                    Delimiter::Parenthesis => ("(", ")"),
+                    Delimiter::Bracket => ("[", "]"),
+                    Delimiter::Brace => ("{", "}"),
+                    Delimiter::None => ("", ""),
+                };
+                if !open.is_empty() {
+                    out.push((open.into(), g.span_open()));
+                }
+                flatten(g.stream(), out);
+                if !close.is_empty() {
+                    out.push((close.into(), g.span_close()));
+                }
+            }
+            tree => out.push((tree.to_string(), tree.span())),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use quote::quote;
+
+    #[test]
+    fn tokens_and_strings_read_alike() {
+        let tokens: ChainInput =
+            syn::parse2(quote!(pub Arm = Rz(q1) Tz(0.333) Rx(-90 deg) Rz(q2) Tx(a2))).unwrap();
+        let string: ChainInput =
+            syn::parse2(quote!(pub Arm = "Rz(q1) Tz(0.333) Rx(-90°) Rz(q2) Tx(a2)")).unwrap();
+        assert_eq!(tokens.chain, string.chain);
+        let suffixed = chain(quote!(Rx(90deg) Rz(q1))).unwrap();
+        assert_eq!(suffixed.to_string(), "Rx(90°) Rz(q1)");
+        let e = chain(quote!(Rz(q1) Rz(q3))).unwrap_err();
+        assert!(e.to_string().contains("expected q2, found q3"), "{e}");
+        let e = syn::parse2::<ChainInput>(quote!(Rz(q1))).err().unwrap();
+        assert!(e.to_string().contains("expected a type name"), "{e}");
+    }
+}

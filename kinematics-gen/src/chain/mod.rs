@@ -1,0 +1,9 @@
+//! Serial chains: the engine behind `kinematics::chain!`. A chain of the
+//! language of `kinematics_spec::chain` becomes one shared expression graph
+//! ([`expr`]) holding its pose, link poses, Jacobians, J̇ and tool motion
+//! ([`derive`]); the Rust printer (`emit::rust::chain`) and the table printer
+//! (`emit::chain_table`) write it out.
+
+pub mod derive;
+pub mod expr;
+pub(crate) mod input;

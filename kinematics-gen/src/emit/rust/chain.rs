@@ -1,0 +1,540 @@
+//! The Rust printer of chains: the item `chain!(pub Arm = …)` expands to.
+//!
+//! Each method is straight-line code over the nodes of the chain's shared
+//! graph that its outputs need: the sines and cosines of the revolute joints
+//! in `kinematics::sin_cos::packed` calls of up to four angles (one SIMD
+//! register for `f64`), the angle sums (`s23 = s2·c3 + c2·s3`), then one
+//! temporary `tN` per operation. Generic over `T: SimdRealField + Copy` (so
+//! it runs on nalgebra's SIMD lanes) except where nalgebra's pose types need
+//! `RealField`; every path is absolute, through `::kinematics::__private`.
+
+use crate::chain::derive::{ChainKinematics, Pose};
+use crate::chain::expr::{Graph, Id, Node, Sym};
+use crate::chain::input::ChainInput;
+use crate::emit::chain_table;
+use kinematics_spec::chain::Joint;
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+use std::collections::{BTreeSet, HashMap};
+
+fn nalgebra() -> TokenStream {
+    quote!(::kinematics::__private::nalgebra)
+}
+
+/// The identifier a symbol is bound to in generated code.
+fn ident(g: &Graph, s: Sym, dims: &[String]) -> proc_macro2::Ident {
+    let sum = |k: u16| -> String {
+        g.sums()[usize::from(k)]
+            .iter()
+            .map(|(j, neg)| {
+                if *neg {
+                    format!("m{j}")
+                } else {
+                    format!("{j}")
+                }
+            })
+            .collect::<Vec<_>>()
+            .join("_")
+    };
+    match s {
+        Sym::Sin(k) => format_ident!("s{k}"),
+        Sym::Cos(k) => format_ident!("c{k}"),
+        Sym::SinSum(k) => format_ident!("s{}", sum(k)),
+        Sym::CosSum(k) => format_ident!("c{}", sum(k)),
+        Sym::Q(k) => format_ident!("q{k}"),
+        Sym::Rate(k) => format_ident!("qd{k}"),
+        Sym::Accel(k) => format_ident!("qdd{k}"),
+        Sym::Dim(k) => format_ident!("d_{}", dims[usize::from(k)]),
+    }
+}
+
+fn constant(x: f64) -> TokenStream {
+    let na = nalgebra();
+    if x == 0.0 {
+        quote!(#na::zero::<T>())
+    } else if x == 1.0 {
+        quote!(#na::one::<T>())
+    } else {
+        let lit = Literal::f64_suffixed(x);
+        quote!(#na::convert::<f64, T>(#lit))
+    }
+}
+
+/// The straight-line code of some outputs.
+struct Program<'a> {
+    k: &'a ChainKinematics,
+    statements: Vec<TokenStream>,
+    temporaries: HashMap<Id, usize>,
+}
+
+impl<'a> Program<'a> {
+    fn new(k: &'a ChainKinematics, roots: &[Id]) -> Program<'a> {
+        let g = &k.graph;
+        let dims = k.chain.dimensions();
+        let live = g.live(roots);
+        // The symbols needed, through the angle sums' definitions.
+        let mut syms: BTreeSet<Sym> = (0..g.node_count())
+            .filter(|&i| live[i])
+            .filter_map(|i| match g.node(Id(i as u32)) {
+                Node::Sym(s) => Some(s),
+                _ => None,
+            })
+            .collect();
+        loop {
+            let before = syms.len();
+            for (k_sum, (s, c)) in k.sum_definitions.iter().enumerate() {
+                let k_sum = k_sum as u16;
+                if syms.contains(&Sym::SinSum(k_sum)) || syms.contains(&Sym::CosSum(k_sum)) {
+                    let inner = g.live(&[*s, *c]);
+                    for i in (0..g.node_count()).filter(|&i| inner[i]) {
+                        if let Node::Sym(s) = g.node(Id(i as u32)) {
+                            syms.insert(s);
+                        }
+                    }
+                }
+            }
+            if syms.len() == before {
+                break;
+            }
+        }
+        let mut statements = Vec::new();
+        let revolute: Vec<usize> = (0..k.chain.dof())
+            .filter(|&j| {
+                let j = crate::poly::Index::new(j);
+                syms.contains(&Sym::Sin(j)) || syms.contains(&Sym::Cos(j))
+            })
+            .collect();
+        for chunk in revolute.chunks(4) {
+            let pattern = chunk.iter().map(|&j| {
+                let j = crate::poly::Index::new(j);
+                let bind = |s: Sym| {
+                    if syms.contains(&s) {
+                        let i = ident(g, s, dims);
+                        quote!(#i)
+                    } else {
+                        quote!(_)
+                    }
+                };
+                let (s, c) = (bind(Sym::Sin(j)), bind(Sym::Cos(j)));
+                quote!((#s, #c))
+            });
+            let args = chunk.iter().map(|&j| {
+                let j = Literal::usize_unsuffixed(j);
+                quote!(q[#j])
+            });
+            statements
+                .push(quote!(let [#(#pattern),*] = ::kinematics::sin_cos::packed([#(#args),*]);));
+        }
+        for s in &syms {
+            let name = ident(g, *s, dims);
+            let read = |array: &str, j: usize| {
+                let array = format_ident!("{array}");
+                let j = Literal::usize_unsuffixed(j);
+                quote!(let #name: T = #array[#j];)
+            };
+            statements.extend(match *s {
+                Sym::Q(j) => Some(read("q", j.get())),
+                Sym::Rate(j) => Some(read("qd", j.get())),
+                Sym::Accel(j) => Some(read("qdd", j.get())),
+                Sym::Dim(d) => {
+                    let field = format_ident!("{}", dims[usize::from(d)]);
+                    let na = nalgebra();
+                    Some(quote!(let #name: T = #na::convert::<f64, T>(self.#field);))
+                }
+                _ => None,
+            });
+        }
+        // Angle sums, shorter ones first: each is built on its prefix.
+        let mut sums: Vec<u16> = (0..g.sums().len() as u16)
+            .filter(|&k| syms.contains(&Sym::SinSum(k)) || syms.contains(&Sym::CosSum(k)))
+            .collect();
+        sums.sort_by_key(|&k| g.sums()[usize::from(k)].len());
+        for k_sum in sums {
+            let (s, c) = k.sum_definitions[usize::from(k_sum)];
+            for (sym, def) in [(Sym::SinSum(k_sum), s), (Sym::CosSum(k_sum), c)] {
+                let name = ident(g, sym, dims);
+                let value = inline(g, def, dims);
+                statements.push(quote!(let #name: T = #value;));
+            }
+        }
+        let mut program = Program {
+            k,
+            statements,
+            temporaries: HashMap::new(),
+        };
+        for i in (0..g.node_count()).filter(|&i| live[i]) {
+            let id = Id(i as u32);
+            let value = match g.node(id) {
+                Node::Const(_) | Node::Sym(_) => continue,
+                Node::Add(a, b) => {
+                    let (a, b) = (program.operand(a), program.operand(b));
+                    quote!(#a + #b)
+                }
+                Node::Sub(a, b) => {
+                    let (a, b) = (program.operand(a), program.operand(b));
+                    quote!(#a - #b)
+                }
+                Node::Mul(a, b) => {
+                    let (a, b) = (program.operand(a), program.operand(b));
+                    quote!(#a * #b)
+                }
+                Node::Neg(a) => {
+                    let a = program.operand(a);
+                    quote!(-#a)
+                }
+            };
+            let n = program.temporaries.len() + 1;
+            program.temporaries.insert(id, n);
+            let t = format_ident!("t{n}");
+            program.statements.push(quote!(let #t: T = #value;));
+        }
+        program
+    }
+
+    fn operand(&self, id: Id) -> TokenStream {
+        let g = &self.k.graph;
+        match g.node(id) {
+            Node::Const(bits) => constant(f64::from_bits(bits)),
+            Node::Sym(s) => {
+                let i = ident(g, s, self.k.chain.dimensions());
+                quote!(#i)
+            }
+            _ => {
+                let t = format_ident!("t{}", self.temporaries[&id]);
+                quote!(#t)
+            }
+        }
+    }
+
+    fn operands(&self, ids: &[Id]) -> Vec<TokenStream> {
+        ids.iter().map(|&id| self.operand(id)).collect()
+    }
+}
+
+/// A small expression (an angle sum's definition) as one Rust expression.
+fn inline(g: &Graph, id: Id, dims: &[String]) -> TokenStream {
+    match g.node(id) {
+        Node::Const(bits) => constant(f64::from_bits(bits)),
+        Node::Sym(s) => {
+            let i = ident(g, s, dims);
+            quote!(#i)
+        }
+        Node::Add(a, b) => {
+            let (a, b) = (inline(g, a, dims), inline(g, b, dims));
+            quote!((#a + #b))
+        }
+        Node::Sub(a, b) => {
+            let (a, b) = (inline(g, a, dims), inline(g, b, dims));
+            quote!((#a - #b))
+        }
+        Node::Mul(a, b) => {
+            let (a, b) = (inline(g, a, dims), inline(g, b, dims));
+            quote!((#a * #b))
+        }
+        Node::Neg(a) => {
+            let a = inline(g, a, dims);
+            quote!((-#a))
+        }
+    }
+}
+
+fn pose_roots(p: &Pose) -> Vec<Id> {
+    let mut v: Vec<Id> = p.rotation.iter().flatten().copied().collect();
+    v.extend(p.origin);
+    v
+}
+
+/// A `Pose`'s twelve operands as an `Isometry3<T>`.
+fn isometry(outs: &[TokenStream]) -> TokenStream {
+    let na = nalgebra();
+    let (r, p) = (&outs[..9], &outs[9..]);
+    quote! {
+        #na::Isometry3::from_parts(
+            #na::Translation3::new(#(#p),*),
+            #na::UnitQuaternion::from_rotation_matrix(
+                &#na::Rotation3::from_matrix_unchecked(#na::Matrix3::new(#(#r),*)),
+            ),
+        )
+    }
+}
+
+fn columns(cols: &[[Id; 6]]) -> Vec<Id> {
+    cols.iter().flatten().copied().collect()
+}
+
+/// A 6×n matrix from its operands, column by column.
+fn six_by_n(outs: &[TokenStream], n: usize) -> TokenStream {
+    let na = nalgebra();
+    let cols = outs.chunks(6).map(|c| quote!([#(#c),*]));
+    let n = Literal::usize_unsuffixed(n);
+    quote!(#na::SMatrix::<T, 6, #n>::from_data(#na::ArrayStorage([#(#cols),*])))
+}
+
+/// One method: name, doc, inputs (`q`, `qd`, `qdd`), whether it needs
+/// `RealField`, its outputs and how they become the return value.
+struct Method {
+    name: &'static str,
+    doc: String,
+    inputs: usize,
+    real: bool,
+    ret: TokenStream,
+    roots: Vec<Id>,
+    build: fn(&[TokenStream], usize) -> TokenStream,
+}
+
+fn methods(k: &ChainKinematics) -> Vec<Method> {
+    let na = nalgebra();
+    let n = k.chain.dof();
+    let nl = Literal::usize_unsuffixed(n);
+    let matrix = quote!(#na::SMatrix<T, 6, #nl>);
+    let twist = quote!(::kinematics::Twist<T>);
+    let build_twist = |o: &[TokenStream], _: usize| {
+        let na = nalgebra();
+        let (v, w) = (&o[..3], &o[3..]);
+        quote!(::kinematics::Twist {
+            linear: #na::Vector3::new(#(#v),*),
+            angular: #na::Vector3::new(#(#w),*),
+        })
+    };
+    vec![
+        Method {
+            name: "tool_to_base",
+            doc: "The tool's pose: tool components to base components (the active pose, \
+                  rtb's `fkine`, Pinocchio's `oMf`); the rotation is the product of the \
+                  factors' rotations, the translation the tool origin in base components."
+                .into(),
+            inputs: 1,
+            real: true,
+            ret: quote!(#na::Isometry3<T>),
+            roots: pose_roots(&k.tool),
+            build: |o, _| isometry(o),
+        },
+        Method {
+            name: "tool_to_base_matrix",
+            doc: "[`tool_to_base`](Self::tool_to_base) as a 4×4 homogeneous transform \
+                  `[R p; 0 1]`, straight-line (no quaternion), for SIMD lanes and batches."
+                .into(),
+            inputs: 1,
+            real: false,
+            ret: quote!(#na::Matrix4<T>),
+            roots: pose_roots(&k.tool),
+            build: |o, _| {
+                let na = nalgebra();
+                let (r, p) = (&o[..9], &o[9..]);
+                let (r0, r1, r2) = (&r[..3], &r[3..6], &r[6..]);
+                let (p0, p1, p2) = (&p[0], &p[1], &p[2]);
+                quote!(#na::Matrix4::new(
+                    #(#r0,)* #p0, #(#r1,)* #p1, #(#r2,)* #p2,
+                    #na::zero::<T>(), #na::zero::<T>(), #na::zero::<T>(), #na::one::<T>()
+                ))
+            },
+        },
+        Method {
+            name: "jacobian_base",
+            doc: "The geometric Jacobian in base components, 6×n with rows (v, ω): \
+                  column j maps q̇j to the velocity of the tool origin and the angular \
+                  velocity of the tool (rtb's `jacob0`, Pinocchio's `LOCAL_WORLD_ALIGNED`). \
+                  A revolute column is `(z × (p − o), z)`, a prismatic one `(z, 0)`."
+                .into(),
+            inputs: 1,
+            real: false,
+            ret: matrix.clone(),
+            roots: columns(&k.jacobian_base),
+            build: six_by_n,
+        },
+        Method {
+            name: "jacobian_tool",
+            doc: "The geometric Jacobian in tool components, 6×n with rows (v, ω) \
+                  (rtb's `jacobe`, Pinocchio's `LOCAL`): `jacobian_base` with both \
+                  blocks multiplied by Rᵀ."
+                .into(),
+            inputs: 1,
+            real: false,
+            ret: matrix.clone(),
+            roots: columns(&k.jacobian_tool),
+            build: six_by_n,
+        },
+        Method {
+            name: "jacobian_base_dot",
+            doc: "J̇, the time derivative of [`jacobian_base`](Self::jacobian_base) \
+                  (base components, rows (v, ω)) at joint rates `qd`: \
+                  `tool acceleration = J q̈ + J̇ q̇`."
+                .into(),
+            inputs: 2,
+            real: false,
+            ret: matrix,
+            roots: columns(&k.jacobian_base_dot),
+            build: six_by_n,
+        },
+        Method {
+            name: "tool_velocity",
+            doc: "The tool's velocity `J q̇` in base components: `linear` the velocity of \
+                  the tool origin, `angular` the angular velocity of the tool."
+                .into(),
+            inputs: 2,
+            real: false,
+            ret: twist.clone(),
+            roots: k.velocity.to_vec(),
+            build: build_twist,
+        },
+        Method {
+            name: "tool_acceleration",
+            doc: "The tool's acceleration `J q̈ + J̇ q̇` in base components: `linear` the \
+                  acceleration of the tool origin, `angular` the angular acceleration."
+                .into(),
+            inputs: 3,
+            real: false,
+            ret: twist,
+            roots: k.acceleration.to_vec(),
+            build: build_twist,
+        },
+    ]
+}
+
+fn method(k: &ChainKinematics, m: &Method) -> TokenStream {
+    let na = nalgebra();
+    let n = Literal::usize_unsuffixed(k.chain.dof());
+    let name = format_ident!("{}", m.name);
+    let names = ["q", "qd", "qdd"].map(|s| format_ident!("{s}"));
+    let names = &names[..m.inputs];
+    let program = Program::new(k, &m.roots);
+    let stmts = &program.statements;
+    let outs = program.operands(&m.roots);
+    let value = (m.build)(&outs, k.chain.dof());
+    let bound = if m.real {
+        quote!(T: #na::RealField + ::core::marker::Copy)
+    } else {
+        quote!(T: #na::SimdRealField + ::core::marker::Copy)
+    };
+    let ret = &m.ret;
+    let doc = format!(
+        "{}\n\nJoint variables `q` (radians for revolute joints, the chain's length unit \
+         for prismatic ones), `q1` first; `qd` their rates, `qdd` their accelerations.",
+        m.doc
+    );
+    quote! {
+        #[doc = #doc]
+        #[inline]
+        #[must_use]
+        #[allow(clippy::too_many_lines, clippy::unreadable_literal, clippy::approx_constant)]
+        pub fn #name<T>(&self, #(#names: &#na::SVector<T, #n>),*) -> #ret where #bound {
+            #(#stmts)*
+            #value
+        }
+    }
+}
+
+/// The item form: the struct (its fields the named dimensions), its consts
+/// and its methods.
+pub(crate) fn item(input: &ChainInput, k: &ChainKinematics) -> TokenStream {
+    let na = nalgebra();
+    let crate::input::ItemHead { attrs, vis, name } = &input.head;
+    let n = k.chain.dof();
+    let nl = Literal::usize_unsuffixed(n);
+    let spec = k.chain.to_string();
+    let table = chain_table::table(k);
+    let joints = k.chain.joints().iter().map(|j| match j {
+        Joint::Revolute => quote!(::kinematics::Joint::Revolute),
+        Joint::Prismatic => quote!(::kinematics::Joint::Prismatic),
+    });
+    let dims: Vec<proc_macro2::Ident> = k
+        .chain
+        .dimensions()
+        .iter()
+        .map(|d| format_ident!("{d}"))
+        .collect();
+    let struct_doc = format!(
+        "The serial chain `{spec}`: {n} joints, generated by `kinematics::chain!`. \
+         Poses are active (link or tool components to base components), Jacobians have \
+         rows (v, ω). The formulas are [`FORMULAS`](Self::FORMULAS)."
+    );
+    let declaration = if dims.is_empty() {
+        quote! {
+            #[derive(
+                ::core::clone::Clone, ::core::marker::Copy, ::core::fmt::Debug,
+                ::core::default::Default, ::core::cmp::PartialEq, ::core::cmp::Eq,
+                ::core::hash::Hash
+            )]
+            #vis struct #name;
+        }
+    } else {
+        let field_docs = dims
+            .iter()
+            .map(|d| format!("The named dimension `{d}` of the chain, a length."));
+        quote! {
+            #[derive(
+                ::core::clone::Clone, ::core::marker::Copy, ::core::fmt::Debug,
+                ::core::default::Default, ::core::cmp::PartialEq
+            )]
+            #vis struct #name {
+                #(#[doc = #field_docs] pub #dims: f64,)*
+            }
+        }
+    };
+    let links_at = k
+        .chain
+        .links()
+        .iter()
+        .map(|&l| Literal::usize_unsuffixed(l));
+    let methods = methods(k);
+    let bodies = methods.iter().map(|m| method(k, m));
+    let links = link_method(k);
+    quote! {
+        #(#attrs)*
+        #[doc = #struct_doc]
+        #declaration
+
+        impl #name {
+            /// The number of joints.
+            pub const DOF: usize = #nl;
+            /// Each joint's kind, `q1` first.
+            pub const JOINTS: [::kinematics::Joint; #nl] = [#(#joints),*];
+            /// For each link, the number of factors of [`CHAIN`](Self::CHAIN) before
+            /// its frame (see [`link_to_base`](Self::link_to_base)).
+            pub const LINKS: [usize; #nl] = [#(#links_at),*];
+            /// The chain in elementary transforms, base to tool (DH rows written out).
+            pub const CHAIN: &'static str = #spec;
+            /// Every formula, as a table in plain text: what `kinematics-gen --chain`
+            /// prints for this chain.
+            pub const FORMULAS: &'static str = {
+                const TABLE: &str = #table;
+                TABLE
+            };
+            #(#bodies)*
+            #links
+
+            /// The inverse of [`tool_to_base`](Self::tool_to_base): base components to
+            /// tool components.
+            #[inline]
+            #[must_use]
+            pub fn base_to_tool<T>(&self, q: &#na::SVector<T, #nl>) -> #na::Isometry3<T>
+            where T: #na::RealField + ::core::marker::Copy {
+                self.tool_to_base(q).inverse()
+            }
+        }
+    }
+}
+
+/// `link_to_base`: the pose of every link's frame.
+fn link_method(k: &ChainKinematics) -> TokenStream {
+    let na = nalgebra();
+    let n = Literal::usize_unsuffixed(k.chain.dof());
+    let roots: Vec<Id> = k.links.iter().flat_map(pose_roots).collect();
+    let program = Program::new(k, &roots);
+    let stmts = &program.statements;
+    let outs = program.operands(&roots);
+    let poses = outs.chunks(12).map(isometry);
+    quote! {
+        /// The pose of each link's frame, link components to base components: the
+        /// frame after each joint's DH row (DH frame i; Craig's frame {i} for
+        /// modified DH), or right after the joint's own factor in elementary form.
+        #[inline]
+        #[must_use]
+        #[allow(clippy::too_many_lines, clippy::unreadable_literal, clippy::approx_constant)]
+        pub fn link_to_base<T>(&self, q: &#na::SVector<T, #n>) -> [#na::Isometry3<T>; #n]
+        where T: #na::RealField + ::core::marker::Copy {
+            #(#stmts)*
+            [#(#poses),*]
+        }
+    }
+}
