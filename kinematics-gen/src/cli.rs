@@ -47,6 +47,14 @@ struct Args {
     /// All 24 sequences
     #[arg(long, conflicts_with = "spec")]
     all: bool,
+    /// A serial chain instead of a sequence, in the language of `chain!`:
+    /// "Rz(q1) Tz(0.333) Rx(-90°) Rz(q2)" or DH rows "DH(theta=q1, d=0.1, alpha=90°)"
+    #[arg(
+        long,
+        value_name = "CHAIN",
+        conflicts_with_all = ["spec", "all", "list", "figure", "quantity", "matrix", "stats"]
+    )]
+    chain: Option<String>,
     /// List the 24 sequences and exit
     #[arg(long)]
     list: bool,
@@ -317,6 +325,9 @@ fn io(e: std::io::Error) -> Failure {
 }
 
 fn execute(args: &Args, out: &mut dyn Write) -> Result<(), Failure> {
+    if let Some(chain) = &args.chain {
+        return write!(out, "{}", chain_output(chain, args.format())?).map_err(io);
+    }
     if args.list {
         for s in Spec::all() {
             writeln!(out, "{s}").map_err(io)?;
@@ -385,6 +396,34 @@ fn execute(args: &Args, out: &mut dyn Write) -> Result<(), Failure> {
         Format::Json => json::document(&ks, &qs) + "\n",
     };
     write!(out, "{text}").map_err(io)
+}
+
+/// A chain's table (text) or its generated type (rust).
+fn chain_output(spec: &str, format: Format) -> Result<String, Failure> {
+    let chain: kinematics_spec::chain::Chain =
+        spec.parse()
+            .map_err(|e: kinematics_spec::chain::ParseChainError| {
+                let r = e.range();
+                let width = spec[r.clone()].chars().count().max(1);
+                let column = spec[..r.start].chars().count();
+                Failure::Usage(format!(
+                    "error: {e}\n  {spec}\n  {}{}\n",
+                    " ".repeat(column),
+                    "^".repeat(width)
+                ))
+            })?;
+    let k = crate::chain::derive::derive(&chain);
+    match format {
+        Format::Text => Ok(crate::emit::chain_table::table(&k)),
+        Format::Rust => Ok(rust::chain::pretty(&k)),
+        other => Err(Failure::Usage(format!(
+            "error: a chain prints as --format text or rust; --format {} is for sequences\n",
+            other
+                .to_possible_value()
+                .expect("every format has a name")
+                .get_name()
+        ))),
+    }
 }
 
 /// Every frame word of the spec language, as a list: "body, intrinsic, space

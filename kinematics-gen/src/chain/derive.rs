@@ -71,7 +71,10 @@ struct Axis {
     joint: Joint,
     negated: bool,
     z: Vec3,
-    o: Vec3,
+    /// The number of translations before the joint: its point `o` is the sum
+    /// of those, and `p − o` the sum of the rest, so the two never cancel
+    /// as `x − (x + y)`.
+    at: usize,
 }
 
 fn identity(g: &mut Graph) -> Mat {
@@ -225,6 +228,8 @@ pub fn derive(chain: &Chain) -> ChainKinematics {
     let mut g = Graph::default();
     let mut m = identity(&mut g);
     let mut p = zero3(&mut g);
+    let mut steps: Vec<Vec3> = Vec::new();
+    let mut directions: Vec<Vec3> = Vec::new();
     let mut pending: Option<Pending> = None;
     let mut axes: Vec<Axis> = Vec::new();
     let mut links = Vec::new();
@@ -252,7 +257,7 @@ pub fn derive(chain: &Chain) -> ChainKinematics {
                         joint: Joint::Revolute,
                         negated: j.negated,
                         z: [0, 1, 2].map(|r| m[r][f.axis]),
-                        o: p,
+                        at: steps.len(),
                     });
                     pend.joints.push((Index::new(j.index), j.negated));
                 }
@@ -269,10 +274,12 @@ pub fn derive(chain: &Chain) -> ChainKinematics {
                         joint: Joint::Prismatic,
                         negated: j.negated,
                         z,
-                        o: p,
+                        at: steps.len(),
                     });
                 }
                 p = add3(&mut g, &p, &step);
+                steps.push(step);
+                directions.push(z);
             }
         }
         if chain.links().contains(&(i + 1)) {
@@ -288,12 +295,23 @@ pub fn derive(chain: &Chain) -> ChainKinematics {
         origin: p,
     };
     let zero = g.constant(0.0);
+    // From each translation to the tool: `p − o` of a joint after `at` of them.
+    let mut to_tool = vec![[zero; 3]; steps.len() + 1];
+    for i in (0..steps.len()).rev() {
+        to_tool[i] = add3(&mut g, &steps[i], &to_tool[i + 1]);
+    }
     let jacobian_base: Vec<[Id; 6]> = axes
         .iter()
         .map(|a| {
             let (v, w) = match a.joint {
                 Joint::Revolute => {
-                    let r = sub3(&mut g, &tool.origin, &a.o);
+                    // Translations along the joint's own axis right after it
+                    // (a DH row's `d`) add nothing to `z × (p − o)`.
+                    let mut from = a.at;
+                    while from < steps.len() && directions[from] == a.z {
+                        from += 1;
+                    }
+                    let r = to_tool[from];
                     (cross(&mut g, &a.z, &r), a.z)
                 }
                 Joint::Prismatic => (a.z, [zero; 3]),
@@ -325,14 +343,17 @@ pub fn derive(chain: &Chain) -> ChainKinematics {
     for (j, a) in axes.iter().enumerate() {
         if j > 0 {
             let prev = &axes[j - 1];
-            let lever = sub3(&mut g, &a.o, &prev.o);
+            let mut lever = zero3(&mut g);
+            for step in &steps[prev.at..a.at] {
+                lever = add3(&mut g, &lever, step);
+            }
             let carried = cross(&mut g, &omega, &lever);
             point_velocity = add3(&mut g, &point_velocity, &carried);
         }
         let z_dot = cross(&mut g, &omega, &a.z);
         let column = match a.joint {
             Joint::Revolute => {
-                let r = sub3(&mut g, &tool.origin, &a.o);
+                let r = to_tool[a.at];
                 let x = cross(&mut g, &z_dot, &r);
                 let rel = sub3(&mut g, &tool_v, &point_velocity);
                 let y = cross(&mut g, &a.z, &rel);

@@ -327,6 +327,14 @@ impl Infix<'_> {
                 Ok(())
             }
             Node::Mul(a, b) => {
+                // Constants, then lengths, then the rest: `2·a2C2`, as printed.
+                let rank = |id: Id| match g.node(id) {
+                    Node::Const(_) => 0,
+                    Node::Sym(Sym::Dim(_) | Sym::Q(_)) => 1,
+                    Node::Sym(_) => 2,
+                    _ => 3,
+                };
+                let (a, b) = if rank(b) < rank(a) { (b, a) } else { (a, b) };
                 if level > 1 {
                     f.write_str("(")?;
                 }

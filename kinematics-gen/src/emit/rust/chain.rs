@@ -426,7 +426,7 @@ fn method(k: &ChainKinematics, m: &Method) -> TokenStream {
 
 /// The item form: the struct (its fields the named dimensions), its consts
 /// and its methods.
-pub(crate) fn item(input: &ChainInput, k: &ChainKinematics) -> TokenStream {
+pub fn item(input: &ChainInput, k: &ChainKinematics) -> TokenStream {
     let na = nalgebra();
     let crate::input::ItemHead { attrs, vis, name } = &input.head;
     let n = k.chain.dof();
@@ -513,6 +513,21 @@ pub(crate) fn item(input: &ChainInput, k: &ChainKinematics) -> TokenStream {
             }
         }
     }
+}
+
+/// The item `chain!(pub Chain = …)` expands to, formatted by prettyplease.
+#[cfg(feature = "cli")]
+pub fn pretty(k: &ChainKinematics) -> String {
+    let input = ChainInput {
+        head: crate::input::ItemHead {
+            attrs: Vec::new(),
+            vis: syn::parse_quote!(pub),
+            name: format_ident!("Chain"),
+        },
+        chain: k.chain.clone(),
+    };
+    let file: syn::File = syn::parse2(item(&input, k)).expect("the expansion is valid Rust");
+    prettyplease::unparse(&file)
 }
 
 /// `link_to_base`: the pose of every link's frame.

@@ -9,7 +9,7 @@
 //! `#![no_implicit_prelude]`.
 
 pub(crate) mod api;
-pub(crate) mod chain;
+pub mod chain;
 mod templates;
 
 use crate::cse::{Dag, Id, Node};
