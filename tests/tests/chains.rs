@@ -189,3 +189,243 @@ fn gimbal() {
 fn ten_joints() {
     check!(Ten, Ten, [0.0; 0], 10, 0x7e4);
 }
+
+/// Trigonometric shorthands of the textbooks: `s[k]`, `c[k]` for joint k
+/// (1-based, index 0 unused).
+fn sc(q: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let mut s = vec![0.0];
+    let mut c = vec![1.0];
+    for x in q {
+        s.push(x.sin());
+        c.push(x.cos());
+    }
+    (s, c)
+}
+
+fn assert_pose(ours: &kinematics::nalgebra::Matrix4<f64>, book: [[f64; 4]; 3], what: &str) {
+    for i in 0..3 {
+        for j in 0..4 {
+            assert!(
+                (ours[(i, j)] - book[i][j]).abs() < 1e-12,
+                "{what}: entry ({i}, {j}): {} against the book's {}",
+                ours[(i, j)],
+                book[i][j]
+            );
+        }
+    }
+}
+
+/// Craig, *Introduction to Robotics*, 3rd ed., §3.7, equations (3.14): ⁰T₆
+/// of the PUMA 560, as printed, with c23 = cos(θ2 + θ3).
+#[test]
+fn puma_560_as_craig_prints_it() {
+    let mut rng = Rng(31);
+    let Puma560 { a2, d3, a3, d4 } = PUMA;
+    for _ in 0..100 {
+        let q: [f64; 6] = std::array::from_fn(|_| rng.uniform(-3.1, 3.1));
+        let (s, c) = sc(&q);
+        let (s23, c23) = ((q[1] + q[2]).sin(), (q[1] + q[2]).cos());
+        let r11 = c[1] * (c23 * (c[4] * c[5] * c[6] - s[4] * s[6]) - s23 * s[5] * c[6])
+            + s[1] * (s[4] * c[5] * c[6] + c[4] * s[6]);
+        let r21 = s[1] * (c23 * (c[4] * c[5] * c[6] - s[4] * s[6]) - s23 * s[5] * c[6])
+            - c[1] * (s[4] * c[5] * c[6] + c[4] * s[6]);
+        let r31 = -s23 * (c[4] * c[5] * c[6] - s[4] * s[6]) - c23 * s[5] * c[6];
+        let r12 = c[1] * (c23 * (-c[4] * c[5] * s[6] - s[4] * c[6]) + s23 * s[5] * s[6])
+            + s[1] * (c[4] * c[6] - s[4] * c[5] * s[6]);
+        let r22 = s[1] * (c23 * (-c[4] * c[5] * s[6] - s[4] * c[6]) + s23 * s[5] * s[6])
+            - c[1] * (c[4] * c[6] - s[4] * c[5] * s[6]);
+        let r32 = -s23 * (-c[4] * c[5] * s[6] - s[4] * c[6]) + c23 * s[5] * s[6];
+        let r13 = -c[1] * (c23 * c[4] * s[5] + s23 * c[5]) - s[1] * s[4] * s[5];
+        let r23 = -s[1] * (c23 * c[4] * s[5] + s23 * c[5]) + c[1] * s[4] * s[5];
+        let r33 = s23 * c[4] * s[5] - c23 * c[5];
+        let px = c[1] * (a2 * c[2] + a3 * c23 - d4 * s23) - d3 * s[1];
+        let py = s[1] * (a2 * c[2] + a3 * c23 - d4 * s23) + d3 * c[1];
+        let pz = -a3 * s23 - a2 * s[2] - d4 * c23;
+        let book = [
+            [r11, r12, r13, px],
+            [r21, r22, r23, py],
+            [r31, r32, r33, pz],
+        ];
+        assert_pose(
+            &PUMA.tool_to_base_matrix(&SVector::from(q)),
+            book,
+            "PUMA 560",
+        );
+    }
+    // The table writes the sums as the book does.
+    assert!(Puma560::FORMULAS.contains("S23 = sin(q2 + q3), C23 = cos(q2 + q3)"));
+    assert!(Puma560::FORMULAS.contains("pz = −(a2S2 + a3S23 + d4C23)"));
+}
+
+/// Spong, Hutchinson & Vidyasagar, *Robot Modeling and Control* (2006),
+/// §3.3.5: T⁰₆ of the Stanford arm, joint 3 prismatic (d3 = q3).
+#[test]
+fn stanford_arm_as_spong_prints_it() {
+    let mut rng = Rng(32);
+    let Stanford { d2, d6 } = STANFORD;
+    for _ in 0..100 {
+        let mut q: [f64; 6] = std::array::from_fn(|_| rng.uniform(-3.1, 3.1));
+        q[2] = rng.uniform(0.1, 0.8);
+        let (s, c) = sc(&q);
+        let d3 = q[2];
+        let r11 = c[1] * (c[2] * (c[4] * c[5] * c[6] - s[4] * s[6]) - s[2] * s[5] * c[6])
+            - s[1] * (s[4] * c[5] * c[6] + c[4] * s[6]);
+        let r21 = s[1] * (c[2] * (c[4] * c[5] * c[6] - s[4] * s[6]) - s[2] * s[5] * c[6])
+            + c[1] * (s[4] * c[5] * c[6] + c[4] * s[6]);
+        let r31 = -s[2] * (c[4] * c[5] * c[6] - s[4] * s[6]) - c[2] * s[5] * c[6];
+        let r12 = c[1] * (-c[2] * (c[4] * c[5] * s[6] + s[4] * c[6]) + s[2] * s[5] * s[6])
+            - s[1] * (-s[4] * c[5] * s[6] + c[4] * c[6]);
+        let r22 = s[1] * (-c[2] * (c[4] * c[5] * s[6] + s[4] * c[6]) + s[2] * s[5] * s[6])
+            + c[1] * (-s[4] * c[5] * s[6] + c[4] * c[6]);
+        let r32 = s[2] * (c[4] * c[5] * s[6] + s[4] * c[6]) + c[2] * s[5] * s[6];
+        let r13 = c[1] * (c[2] * c[4] * s[5] + s[2] * c[5]) - s[1] * s[4] * s[5];
+        let r23 = s[1] * (c[2] * c[4] * s[5] + s[2] * c[5]) + c[1] * s[4] * s[5];
+        let r33 = -s[2] * c[4] * s[5] + c[2] * c[5];
+        let dx = c[1] * s[2] * d3 - s[1] * d2
+            + d6 * (c[1] * c[2] * c[4] * s[5] + c[1] * c[5] * s[2] - s[1] * s[4] * s[5]);
+        let dy = s[1] * s[2] * d3
+            + c[1] * d2
+            + d6 * (c[1] * s[4] * s[5] + c[2] * c[4] * s[1] * s[5] + c[5] * s[1] * s[2]);
+        let dz = c[2] * d3 + d6 * (c[2] * c[5] - c[4] * s[2] * s[5]);
+        let book = [
+            [r11, r12, r13, dx],
+            [r21, r22, r23, dy],
+            [r31, r32, r33, dz],
+        ];
+        assert_pose(
+            &STANFORD.tool_to_base_matrix(&SVector::from(q)),
+            book,
+            "Stanford arm",
+        );
+    }
+}
+
+/// Spong et al. §3.3.6: T⁰₄ of the SCARA, with c12 = cos(θ1 + θ2), joint 3
+/// prismatic.
+#[test]
+fn scara_as_spong_prints_it() {
+    let mut rng = Rng(33);
+    let Scara { a1, a2, d4 } = SCARA;
+    for _ in 0..100 {
+        let q = [
+            rng.uniform(-3.1, 3.1),
+            rng.uniform(-3.1, 3.1),
+            rng.uniform(0.0, 0.3),
+            rng.uniform(-3.1, 3.1),
+        ];
+        let (s, c) = sc(&q);
+        let (s12, c12) = ((q[0] + q[1]).sin(), (q[0] + q[1]).cos());
+        let book = [
+            [
+                c12 * c[4] + s12 * s[4],
+                -c12 * s[4] + s12 * c[4],
+                0.0,
+                a1 * c[1] + a2 * c12,
+            ],
+            [
+                s12 * c[4] - c12 * s[4],
+                -s12 * s[4] - c12 * c[4],
+                0.0,
+                a1 * s[1] + a2 * s12,
+            ],
+            [0.0, 0.0, -1.0, -q[2] - d4],
+        ];
+        assert_pose(&SCARA.tool_to_base_matrix(&SVector::from(q)), book, "SCARA");
+    }
+    assert!(Scara::FORMULAS.contains("S12 = sin(q1 + q2), C12 = cos(q1 + q2)"));
+    // 180° is exact: the third column is (0, 0, −1) with no 1e-16 terms.
+    assert!(
+        Scara::FORMULAS.contains("  r13 = 0\n"),
+        "{}",
+        Scara::FORMULAS
+    );
+    assert!(
+        Scara::FORMULAS.contains("  r33 = −1\n"),
+        "{}",
+        Scara::FORMULAS
+    );
+}
+
+/// Reference 002, Example 7.4 and (7.62): one link turning in the x0, y0
+/// plane; the point's acceleration is the transverse term θ̈1 z0 × p1 plus
+/// the centripetal term −θ̇1² p1.
+#[test]
+fn example_7_4_transverse_and_centripetal() {
+    kinematics::chain!(pub Link = Rz(q1) Tx(l));
+    let link = Link { l: 0.7 };
+    let mut rng = Rng(74);
+    for _ in 0..20 {
+        let (q, qd, qdd) = (
+            rng.uniform(-3.0, 3.0),
+            rng.uniform(-2.0, 2.0),
+            rng.uniform(-2.0, 2.0),
+        );
+        let p = link.tool_to_base(&SVector::from([q])).translation.vector;
+        let a = link.tool_acceleration(
+            &SVector::from([q]),
+            &SVector::from([qd]),
+            &SVector::from([qdd]),
+        );
+        let expected = qdd * Vector3::z().cross(&p) - qd * qd * p;
+        assert!((a.linear - expected).norm() < 1e-14);
+        assert!((a.angular - Vector3::new(0.0, 0.0, qdd)).norm() < 1e-15);
+    }
+}
+
+/// Reference 002, (7.60)–(7.61): a point fixed in frame 2, frame 2 moving
+/// relative to frame 1 by a translation d12 and a turn, frame 1 relative to
+/// frame 0 by a turn; the point's velocity is the sum of (7.61)'s terms.
+#[test]
+fn equation_7_61_two_moving_frames() {
+    kinematics::chain!(pub TwoFrames = Rz(q1) Tx(1.2) Ty(q2) Ry(q3) Tx(0.4) Tz(0.3));
+    let mut rng = Rng(761);
+    for _ in 0..20 {
+        let q: [f64; 3] = std::array::from_fn(|_| rng.uniform(-2.0, 2.0));
+        let qd: [f64; 3] = std::array::from_fn(|_| rng.uniform(-2.0, 2.0));
+        let ours = TwoFrames.tool_velocity(&SVector::from(q), &SVector::from(qd));
+        // Frame 1 after Rz(q1); d12 = (1.2, q2, 0) in frame 1; frame 2 after Ry(q3).
+        let r1 = kinematics::nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), q[0]);
+        let w01 = Vector3::new(0.0, 0.0, qd[0]);
+        let d12 = r1 * Vector3::new(1.2, q[1], 0.0);
+        let r2 = r1 * kinematics::nalgebra::Rotation3::from_axis_angle(&Vector3::y_axis(), q[2]);
+        let w02 = w01 + r1 * Vector3::new(0.0, qd[2], 0.0);
+        let p2 = r2 * Vector3::new(0.4, 0.0, 0.3);
+        let velocity = w01.cross(&d12) + r1 * Vector3::new(0.0, qd[1], 0.0) + w02.cross(&p2);
+        assert!((ours.linear - velocity).norm() < 1e-14);
+        assert!((ours.angular - w02).norm() < 1e-15);
+    }
+}
+
+/// The three-gimbal mount's rotation is the body 3-1-2 sequence's
+/// body-to-base matrix, from the rotation engine.
+#[test]
+fn the_gimbal_is_a_rotation_sequence() {
+    let mut rng = Rng(312);
+    for _ in 0..50 {
+        let q = Vector3::new(
+            rng.uniform(-3.0, 3.0),
+            rng.uniform(-1.5, 1.5),
+            rng.uniform(-3.0, 3.0),
+        );
+        let pose = Gimbal.tool_to_base_matrix(&q);
+        let r = kinematics::seq!(3 - 1 - 2, body).body_to_base(&q);
+        assert!((pose.fixed_view::<3, 3>(0, 0) - r.matrix()).abs().max() < 1e-15);
+    }
+}
+
+/// f32 runs the same code: poses and Jacobians to f32 accuracy.
+#[test]
+fn single_precision() {
+    let mut rng = Rng(32_32);
+    for _ in 0..50 {
+        let q: [f64; 7] = std::array::from_fn(|_| rng.uniform(-3.0, 3.0));
+        let q32 = SVector::<f32, 7>::from(q.map(|x| x as f32));
+        let back: [f64; 7] = q32.map(f64::from).into();
+        let j64 = Panda.jacobian_base(&SVector::from(back));
+        let j32 = Panda.jacobian_base(&q32).map(f64::from);
+        assert!((j64 - j32).abs().max() < 2e-6);
+        let p64 = Panda.tool_to_base_matrix(&SVector::from(back));
+        let p32 = Panda.tool_to_base_matrix(&q32).map(f64::from);
+        assert!((p64 - p32).abs().max() < 2e-6);
+    }
+}

@@ -339,10 +339,24 @@ impl Infix<'_> {
                     f.write_str("(")?;
                 }
                 self.write(f, a, 1)?;
-                if matches!(g.node(a), Node::Const(_)) || matches!(g.node(b), Node::Const(_)) {
+                // A dot where the right operand opens with a digit or the
+                // left one is a number: `2·S1`, `q̇2·0.5·C12`, never `q̇20.5`.
+                let right = Infix {
+                    graph: g,
+                    id: b,
+                    dims: self.dims,
+                };
+                let mut written = String::new();
+                {
+                    use std::fmt::Write as _;
+                    let _ = write!(written, "{}", Shown(&right, 1));
+                }
+                if matches!(g.node(a), Node::Const(_))
+                    || written.starts_with(|c: char| c.is_ascii_digit())
+                {
                     f.write_str("·")?;
                 }
-                self.write(f, b, 1)?;
+                f.write_str(&written)?;
                 if level > 1 {
                     f.write_str(")")?;
                 }
@@ -360,6 +374,15 @@ impl Infix<'_> {
                 Ok(())
             }
         }
+    }
+}
+
+/// An [`Infix`] written at a precedence level.
+struct Shown<'a, 'b>(&'a Infix<'b>, u8);
+
+impl fmt::Display for Shown<'_, '_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.0.write(f, self.0.id, self.1)
     }
 }
 

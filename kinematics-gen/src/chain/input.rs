@@ -41,9 +41,23 @@ impl Parse for ChainInput {
             fork.is_empty()
         } {
             let lit: LitStr = input.parse()?;
-            lit.value()
-                .parse::<Chain>()
-                .map_err(|e| syn::Error::new(lit.span(), e))?
+            let text = lit.value();
+            // A string's inside has no spans of its own on stable Rust: the
+            // message says where in it.
+            text.parse::<Chain>().map_err(|e| {
+                let r = e.range();
+                let at = if r.is_empty() {
+                    "at the end of the string".to_owned()
+                } else {
+                    format!(
+                        "at `{}`, bytes {}..{} of the string",
+                        &text[r.clone()],
+                        r.start,
+                        r.end
+                    )
+                };
+                syn::Error::new(lit.span(), format!("{e} ({at})"))
+            })?
         } else {
             chain(input.parse::<TokenStream>()?)?
         };

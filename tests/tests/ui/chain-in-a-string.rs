@@ -1,0 +1,3 @@
+kinematics::chain!(pub Arm = "DH(theta=q1, alfa=90°)");
+
+fn main() {}
