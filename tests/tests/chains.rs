@@ -416,7 +416,7 @@ fn the_gimbal_is_a_rotation_sequence() {
 /// f32 runs the same code: poses and Jacobians to f32 accuracy.
 #[test]
 fn single_precision() {
-    let mut rng = Rng(32_32);
+    let mut rng = Rng(3232);
     for _ in 0..50 {
         let q: [f64; 7] = std::array::from_fn(|_| rng.uniform(-3.0, 3.0));
         let q32 = SVector::<f32, 7>::from(q.map(|x| x as f32));
