@@ -56,7 +56,7 @@
 //! ```
 
 use nalgebra::{
-    Matrix3, RealField, Rotation3, SMatrix, SimdBool, SimdComplexField, SimdPartialOrd,
+    Matrix3, RealField, Rotation3, SMatrix, SVector, SimdBool, SimdComplexField, SimdPartialOrd,
     SimdRealField, SimdValue, UnitQuaternion, Vector3,
 };
 pub use simba::simd::{WideF32x8, WideF64x4};
@@ -605,6 +605,38 @@ pub(crate) fn run<I, O, const K: usize>(
     let full = out.len() / n * n;
     for (c, chunk) in out[..full].chunks_exact_mut(n).enumerate() {
         O::scatter(&simd(&gather(&inputs, c * n)), chunk);
+    }
+    for (i, o) in out.iter_mut().enumerate().skip(full) {
+        *o = scalar(&core::array::from_fn(|k| inputs[k][i]));
+    }
+}
+
+/// [`run`] for vectors in and matrices out: the batch forms of the types
+/// `chain!` generates. Plumbing, re-exported hidden.
+///
+/// # Panics
+/// If an input slice and `out` differ in length.
+#[doc(hidden)]
+#[inline]
+pub fn matrices<T, const N: usize, const R: usize, const C: usize, const K: usize>(
+    inputs: [&[SVector<T, N>]; K],
+    out: &mut [SMatrix<T, R, C>],
+    simd: impl Fn(&[SVector<T::Simd, N>; K]) -> SMatrix<T::Simd, R, C>,
+    scalar: impl Fn(&[SVector<T, N>; K]) -> SMatrix<T, R, C>,
+) where
+    T: Lanes,
+{
+    check_lengths(&inputs, out.len());
+    let n = <T as Lanes>::LANES;
+    let full = out.len() / n * n;
+    for (c, chunk) in out[..full].chunks_exact_mut(n).enumerate() {
+        let lanes: [SVector<T::Simd, N>; K] = core::array::from_fn(|k| {
+            SVector::from_fn(|i, _| T::gather(|l| inputs[k][c * n + l][i]))
+        });
+        let m = simd(&lanes);
+        for (e, entry) in m.as_slice().iter().enumerate() {
+            T::spread(*entry, |l, x| chunk[l].as_mut_slice()[e] = x);
+        }
     }
     for (i, o) in out.iter_mut().enumerate().skip(full) {
         *o = scalar(&core::array::from_fn(|k| inputs[k][i]));

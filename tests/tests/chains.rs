@@ -429,3 +429,38 @@ fn single_precision() {
         assert!((p64 - p32).abs().max() < 2e-6);
     }
 }
+
+/// The batch forms give the scalar method's results bit for bit, on lanes
+/// and on the remainder.
+#[test]
+fn batches_are_the_scalar_kernels() {
+    let mut rng = Rng(4);
+    let q: Vec<SVector<f64, 7>> = (0..11)
+        .map(|_| SVector::from_fn(|_, _| rng.uniform(-3.0, 3.0)))
+        .collect();
+    let qd: Vec<SVector<f64, 7>> = (0..11)
+        .map(|_| SVector::from_fn(|_, _| rng.uniform(-2.0, 2.0)))
+        .collect();
+    let mut poses = vec![kinematics::nalgebra::Matrix4::zeros(); 11];
+    Panda.tool_to_base_matrix_batch(&q, &mut poses);
+    let mut j = vec![SMatrix::<f64, 6, 7>::zeros(); 11];
+    Panda.jacobian_base_batch(&q, &mut j);
+    let mut jt = j.clone();
+    Panda.jacobian_tool_batch(&q, &mut jt);
+    let mut jd = j.clone();
+    Panda.jacobian_base_dot_batch(&q, &qd, &mut jd);
+    for i in 0..11 {
+        assert_eq!(poses[i], Panda.tool_to_base_matrix(&q[i]));
+        assert_eq!(j[i], Panda.jacobian_base(&q[i]));
+        assert_eq!(jt[i], Panda.jacobian_tool(&q[i]));
+        assert_eq!(jd[i], Panda.jacobian_base_dot(&q[i], &qd[i]));
+    }
+    let q32: Vec<SVector<f32, 6>> = (0..19)
+        .map(|_| SVector::from_fn(|_, _| rng.uniform(-3.0, 3.0) as f32))
+        .collect();
+    let mut j32 = vec![SMatrix::<f32, 6, 6>::zeros(); 19];
+    PUMA.jacobian_base_batch(&q32, &mut j32);
+    for i in 0..19 {
+        assert_eq!(j32[i], PUMA.jacobian_base(&q32[i]));
+    }
+}

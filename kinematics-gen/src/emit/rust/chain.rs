@@ -424,6 +424,43 @@ fn method(k: &ChainKinematics, m: &Method) -> TokenStream {
     }
 }
 
+/// The batch form of a matrix-valued method: slices of configurations in,
+/// a slice of results out, each chunk of `T::LANES` run on SIMD lanes.
+fn batch(k: &ChainKinematics, m: &Method) -> TokenStream {
+    let na = nalgebra();
+    let n = Literal::usize_unsuffixed(k.chain.dof());
+    let name = format_ident!("{}", m.name);
+    let batch = format_ident!("{}_batch", m.name);
+    let names: Vec<_> = ["q", "qd", "qdd"][..m.inputs]
+        .iter()
+        .map(|s| format_ident!("{s}"))
+        .collect();
+    let ret = &m.ret;
+    let doc = format!(
+        "[`{0}`](Self::{0}) of each element of the input slices into `out`, chunks of \
+         `T::LANES` (4 for `f64`, 8 for `f32`) at a time on SIMD lanes, the rest one by one: \
+         the same results as the scalar method, bit for bit.\n\n# Panics\n\nIf an input \
+         slice and `out` differ in length.",
+        m.name
+    );
+    quote! {
+        #[doc = #doc]
+        #[inline]
+        pub fn #batch<T: ::kinematics::batch::Lanes>(
+            &self,
+            #(#names: &[#na::SVector<T, #n>],)*
+            out: &mut [#ret],
+        ) {
+            ::kinematics::__private::chain_batch(
+                [#(#names),*],
+                out,
+                |[#(#names),*]| self.#name(#(#names),*),
+                |[#(#names),*]| self.#name(#(#names),*),
+            );
+        }
+    }
+}
+
 /// The item form: the struct (its fields the named dimensions), its consts
 /// and its methods.
 pub fn item(input: &ChainInput, k: &ChainKinematics) -> TokenStream {
@@ -478,6 +515,10 @@ pub fn item(input: &ChainInput, k: &ChainKinematics) -> TokenStream {
         .map(|&l| Literal::usize_unsuffixed(l));
     let methods = methods(k);
     let bodies = methods.iter().map(|m| method(k, m));
+    let batches = methods
+        .iter()
+        .filter(|m| !m.real && m.name != "tool_velocity" && m.name != "tool_acceleration")
+        .map(|m| batch(k, m));
     let links = link_method(k);
     quote! {
         #(#attrs)*
@@ -501,6 +542,7 @@ pub fn item(input: &ChainInput, k: &ChainKinematics) -> TokenStream {
                 TABLE
             };
             #(#bodies)*
+            #(#batches)*
             #links
 
             /// The inverse of [`tool_to_base`](Self::tool_to_base): base components to

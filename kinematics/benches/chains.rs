@@ -1,0 +1,106 @@
+//! The generated chain kernels, scalar f64, on 4096 random configurations:
+//! the Panda (7 joints, modified DH with its hand) and the PUMA 560, each
+//! method alone, and the batch forms against the scalar loop. Pinocchio's
+//! C++ on the same robots is timed by `bench/pinocchio/run.sh` in the same
+//! session (it needs the `pin` wheel, which the crates never depend on).
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use kinematics::nalgebra::{Matrix4, SMatrix, SVector};
+use std::hint::black_box;
+
+kinematics::chain!(pub Panda =
+    "MDH(theta=q1, d=0.333) MDH(alpha=-90°, theta=q2) MDH(alpha=90°, theta=q3, d=0.316) \
+     MDH(alpha=90°, a=0.0825, theta=q4) MDH(alpha=-90°, a=-0.0825, theta=q5, d=0.384) \
+     MDH(alpha=90°, theta=q6) MDH(alpha=90°, a=0.088, theta=q7) Tz(0.107) Rz(-45°) Tz(0.1034)"
+);
+
+kinematics::chain!(pub Puma560 =
+    MDH(theta = q1)
+    MDH(alpha = -90 deg, theta = q2)
+    MDH(a = 0.4318, theta = q3, d = 0.15005)
+    MDH(alpha = -90 deg, a = 0.0203, theta = q4, d = 0.4318)
+    MDH(alpha = 90 deg, theta = q5)
+    MDH(alpha = -90 deg, theta = q6)
+);
+
+const TABLE: usize = 4096;
+
+fn table<const N: usize>(seed: u64) -> Vec<SVector<f64, N>> {
+    let mut state = seed;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64 * 6.0 - 3.0
+    };
+    (0..TABLE)
+        .map(|_| SVector::from_fn(|_, _| next()))
+        .collect()
+}
+
+/// One call per iteration, cycling through the table.
+fn over<T>(b: &mut criterion::Bencher, mut f: impl FnMut(usize) -> T) {
+    let mut i = 0;
+    b.iter(|| {
+        i = (i + 1) & (TABLE - 1);
+        black_box(f(black_box(i)))
+    });
+}
+
+macro_rules! robot {
+    ($c:ident, $name:literal, $robot:expr, $n:literal) => {{
+        let robot = $robot;
+        let q = table::<$n>(0x2545_f491_4f6c_dd1d);
+        let qd = table::<$n>(0x9e37_79b9_7f4a_7c15);
+        let mut g = $c.benchmark_group(concat!("chain/", $name));
+        g.bench_function("tool_to_base", |b| over(b, |i| robot.tool_to_base(&q[i])));
+        g.bench_function("tool_to_base_matrix", |b| {
+            over(b, |i| robot.tool_to_base_matrix(&q[i]))
+        });
+        g.bench_function("jacobian_base", |b| over(b, |i| robot.jacobian_base(&q[i])));
+        g.bench_function("jacobian_tool", |b| over(b, |i| robot.jacobian_tool(&q[i])));
+        g.bench_function("jacobian_base_dot", |b| {
+            over(b, |i| robot.jacobian_base_dot(&q[i], &qd[i]))
+        });
+        g.bench_function("link_to_base", |b| over(b, |i| robot.link_to_base(&q[i])));
+        let mut poses = vec![Matrix4::zeros(); TABLE];
+        g.bench_function("tool_to_base_matrix loop 4096", |b| {
+            b.iter(|| {
+                for (p, q) in poses.iter_mut().zip(&q) {
+                    *p = robot.tool_to_base_matrix(black_box(q));
+                }
+                black_box(&poses);
+            })
+        });
+        g.bench_function("tool_to_base_matrix_batch 4096", |b| {
+            b.iter(|| {
+                robot.tool_to_base_matrix_batch(black_box(&q), &mut poses);
+                black_box(&poses);
+            })
+        });
+        let mut j = vec![SMatrix::<f64, 6, $n>::zeros(); TABLE];
+        g.bench_function("jacobian_base loop 4096", |b| {
+            b.iter(|| {
+                for (j, q) in j.iter_mut().zip(&q) {
+                    *j = robot.jacobian_base(black_box(q));
+                }
+                black_box(&j);
+            })
+        });
+        g.bench_function("jacobian_base_batch 4096", |b| {
+            b.iter(|| {
+                robot.jacobian_base_batch(black_box(&q), &mut j);
+                black_box(&j);
+            })
+        });
+        g.finish();
+    }};
+}
+
+fn chains(c: &mut Criterion) {
+    robot!(c, "panda", Panda, 7);
+    robot!(c, "puma560", Puma560, 6);
+}
+
+criterion_group!(benches, chains);
+criterion_main!(benches);
