@@ -464,3 +464,24 @@ fn batches_are_the_scalar_kernels() {
         assert_eq!(j32[i], PUMA.jacobian_base(&q32[i]));
     }
 }
+
+/// The tool positions Pinocchio 3 computes for the same two robots (built
+/// joint by joint in `bench/pinocchio/bench.cpp`, which prints them) at
+/// q = (0.1, 0.2, …): an independent library's numbers, to 1e-14.
+#[test]
+fn the_tool_is_where_pinocchio_puts_it() {
+    let q7 = SVector::<f64, 7>::from_fn(|i, _| 0.1 * (i + 1) as f64);
+    let p = Panda.tool_to_base(&q7).translation.vector;
+    let pin = Vector3::new(0.135303243420999, 0.119508653772542, 0.904071236562439);
+    assert!((p - pin).abs().max() < 1e-14, "{p}");
+    let puma = Puma560 {
+        a2: 0.4318,
+        d3: 0.15005,
+        a3: 0.0203,
+        d4: 0.4318,
+    };
+    let q6 = SVector::<f64, 6>::from_fn(|i, _| 0.1 * (i + 1) as f64);
+    let p = puma.tool_to_base(&q6).translation.vector;
+    let pin = Vector3::new(0.217842738587924, 0.172660568548404, -0.474457905695236);
+    assert!((p - pin).abs().max() < 1e-14, "{p}");
+}
