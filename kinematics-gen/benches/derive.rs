@@ -1,5 +1,6 @@
 //! What the engine costs: deriving every quantity of all 24 sequences, and
-//! expanding `seq!` (derive, share, emit tokens) once and for all 24.
+//! expanding `seq!` (derive, share, emit tokens) once and for all 24, and
+//! expanding `chain!` for a 7-joint arm.
 //!
 //! `cargo bench -p kinematics-gen --bench derive` runs it in release mode;
 //! the proc macro itself runs unoptimised in a dev build, which `--stats`
@@ -47,6 +48,15 @@ fn derivation(c: &mut Criterion) {
                 black_box(kinematics_gen::seq(t.clone()));
             }
         })
+    });
+    g.bench_function("expand chain! Panda (7 joints)", |b| {
+        let panda: TokenStream = "pub Panda = \"MDH(theta=q1, d=0.333) MDH(alpha=-90°, theta=q2) \
+             MDH(alpha=90°, theta=q3, d=0.316) MDH(alpha=90°, a=0.0825, theta=q4) \
+             MDH(alpha=-90°, a=-0.0825, theta=q5, d=0.384) MDH(alpha=90°, theta=q6) \
+             MDH(alpha=90°, a=0.088, theta=q7) Tz(0.107) Rz(-45°) Tz(0.1034)\""
+            .parse()
+            .expect("a valid item");
+        b.iter(|| black_box(kinematics_gen::chain_macro(panda.clone())))
     });
     g.finish();
 }
