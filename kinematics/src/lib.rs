@@ -27,7 +27,7 @@ pub mod sin_cos;
 #[doc = include_str!("../REFERENCES.md")]
 pub mod references {}
 
-pub use chain::{Joint, Twist};
+pub use chain::{Joint, SerialChain, Twist};
 pub use error::{
     NotARotation, Singularity, gimbal_lock_threshold, rotation_tolerance, singularity_threshold,
 };

@@ -485,3 +485,66 @@ fn the_tool_is_where_pinocchio_puts_it() {
     let pin = Vector3::new(0.217842738587924, 0.172660568548404, -0.474457905695236);
     assert!((p - pin).abs().max() < 1e-14, "{p}");
 }
+
+/// The analytic Jacobian and the angle rates and accelerations of the tool,
+/// for body 3-2-1 angles of the Panda's hand, against central differences of
+/// the angles extracted from the numerically composed pose; and the
+/// sequence's singularity where the hand's pitch is ±90°.
+#[test]
+fn analytic_jacobian_through_a_rotation_sequence() {
+    use kinematics::sequences::Body321;
+    let chain = chain_of(Panda::CHAIN);
+    let angles = |q: &[f64]| -> Vector3<f64> {
+        Body321.angles_from_body_to_base(&compose(&chain, &[], q).0.rotation.to_rotation_matrix())
+    };
+    let mut rng = Rng(321);
+    let mut checked = 0;
+    while checked < 30 {
+        let q: [f64; 7] = std::array::from_fn(|_| rng.uniform(-3.0, 3.0));
+        let qd: [f64; 7] = std::array::from_fn(|_| rng.uniform(-1.0, 1.0));
+        let qdd: [f64; 7] = std::array::from_fn(|_| rng.uniform(-1.0, 1.0));
+        let a = angles(&q);
+        if a[1].cos().abs() < 0.2 || a[0].abs() > 3.0 || a[2].abs() > 3.0 {
+            continue; // near the singularity or the ±π cut of the angles
+        }
+        checked += 1;
+        let (qv, qdv, qddv) = (SVector::from(q), SVector::from(qd), SVector::from(qdd));
+        assert!((Panda.tool_angles(&Body321, &qv) - a).abs().max() < 1e-12);
+        let ja = Panda.analytic_jacobian(&Body321, &qv).unwrap();
+        let j = Panda.jacobian_base(&qv);
+        let h = 1e-6;
+        for c in 0..7 {
+            let mut plus = q;
+            let mut minus = q;
+            plus[c] += h;
+            minus[c] -= h;
+            let d = (angles(&plus) - angles(&minus)) / (2.0 * h);
+            for i in 0..3 {
+                assert!((ja[(3 + i, c)] - d[i]).abs() < 1e-7, "column {c}");
+                assert_eq!(ja[(i, c)], j[(i, c)]);
+            }
+        }
+        // Along the path q + t q̇ + t² q̈ / 2: the angles' first and second derivatives.
+        let at = |t: f64| -> [f64; 7] {
+            std::array::from_fn(|i| q[i] + t * qd[i] + 0.5 * t * t * qdd[i])
+        };
+        let h = 1e-4;
+        let (ap, a0, am) = (angles(&at(h)), angles(&at(0.0)), angles(&at(-h)));
+        let rates = Panda.tool_angle_rates(&Body321, &qv, &qdv).unwrap();
+        assert!((rates - (ap - am) / (2.0 * h)).abs().max() < 1e-6);
+        assert!((rates - ja.fixed_rows::<3>(3) * qdv).abs().max() < 1e-12);
+        let accels = Panda.tool_angle_accels(&Body321, &qv, &qdv, &qddv).unwrap();
+        assert!((accels - (ap - 2.0 * a0 + am) / (h * h)).abs().max() < 1e-4);
+    }
+    // Pitch +90°: the gimbal Rz(q1) Ry(q2) Rx(q3) is body 3-2-1 itself.
+    let q = Vector3::new(0.3, std::f64::consts::FRAC_PI_2, -0.2);
+    let e = Gimbal321.analytic_jacobian(&Body321, &q).unwrap_err();
+    assert!(e.to_string().contains("cos θ2"), "{e}");
+    assert!(
+        Gimbal321
+            .tool_angle_rates(&Body321, &q, &Vector3::new(0.1, 0.2, 0.3))
+            .is_err()
+    );
+}
+
+kinematics::chain!(pub Gimbal321 = Rz(q1) Ry(q2) Rx(q3));

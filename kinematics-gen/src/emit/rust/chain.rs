@@ -545,6 +545,66 @@ pub fn item(input: &ChainInput, k: &ChainKinematics) -> TokenStream {
             #(#batches)*
             #links
 
+            /// The tool's orientation as the angles of rotation sequence `seq`
+            /// ([`SerialChain::tool_angles`](::kinematics::SerialChain::tool_angles)).
+            #[inline]
+            pub fn tool_angles<S: ::kinematics::RotationSequence, T>(
+                &self,
+                seq: &S,
+                q: &#na::SVector<T, #nl>,
+            ) -> #na::Vector3<T>
+            where T: #na::RealField + ::core::marker::Copy {
+                <Self as ::kinematics::SerialChain<#nl>>::tool_angles(self, seq, q)
+            }
+
+            /// The analytic Jacobian for rotation sequence `seq`, rows (v, θ̇)
+            /// ([`SerialChain::analytic_jacobian`](::kinematics::SerialChain::analytic_jacobian)).
+            ///
+            /// # Errors
+            /// The sequence's [`Singularity`](::kinematics::Singularity) at the tool's orientation.
+            #[inline]
+            pub fn analytic_jacobian<S: ::kinematics::RotationSequence, T>(
+                &self,
+                seq: &S,
+                q: &#na::SVector<T, #nl>,
+            ) -> ::core::result::Result<#na::SMatrix<T, 6, #nl>, ::kinematics::Singularity>
+            where T: #na::RealField + ::core::marker::Copy {
+                <Self as ::kinematics::SerialChain<#nl>>::analytic_jacobian(self, seq, q)
+            }
+
+            /// The rates of the tool's angles in `seq`
+            /// ([`SerialChain::tool_angle_rates`](::kinematics::SerialChain::tool_angle_rates)).
+            ///
+            /// # Errors
+            /// The sequence's [`Singularity`](::kinematics::Singularity) at the tool's orientation.
+            #[inline]
+            pub fn tool_angle_rates<S: ::kinematics::RotationSequence, T>(
+                &self,
+                seq: &S,
+                q: &#na::SVector<T, #nl>,
+                qd: &#na::SVector<T, #nl>,
+            ) -> ::core::result::Result<#na::Vector3<T>, ::kinematics::Singularity>
+            where T: #na::RealField + ::core::marker::Copy {
+                <Self as ::kinematics::SerialChain<#nl>>::tool_angle_rates(self, seq, q, qd)
+            }
+
+            /// The accelerations of the tool's angles in `seq`
+            /// ([`SerialChain::tool_angle_accels`](::kinematics::SerialChain::tool_angle_accels)).
+            ///
+            /// # Errors
+            /// The sequence's [`Singularity`](::kinematics::Singularity) at the tool's orientation.
+            #[inline]
+            pub fn tool_angle_accels<S: ::kinematics::RotationSequence, T>(
+                &self,
+                seq: &S,
+                q: &#na::SVector<T, #nl>,
+                qd: &#na::SVector<T, #nl>,
+                qdd: &#na::SVector<T, #nl>,
+            ) -> ::core::result::Result<#na::Vector3<T>, ::kinematics::Singularity>
+            where T: #na::RealField + ::core::marker::Copy {
+                <Self as ::kinematics::SerialChain<#nl>>::tool_angle_accels(self, seq, q, qd, qdd)
+            }
+
             /// The inverse of [`tool_to_base`](Self::tool_to_base): base components to
             /// tool components.
             #[inline]
@@ -552,6 +612,38 @@ pub fn item(input: &ChainInput, k: &ChainKinematics) -> TokenStream {
             pub fn base_to_tool<T>(&self, q: &#na::SVector<T, #nl>) -> #na::Isometry3<T>
             where T: #na::RealField + ::core::marker::Copy {
                 self.tool_to_base(q).inverse()
+            }
+        }
+
+        impl ::kinematics::SerialChain<#nl> for #name {
+            #[inline]
+            fn tool_to_base_matrix<T>(&self, q: &#na::SVector<T, #nl>) -> #na::Matrix4<T>
+            where T: #na::SimdRealField + ::core::marker::Copy {
+                #name::tool_to_base_matrix(self, q)
+            }
+            #[inline]
+            fn jacobian_base<T>(&self, q: &#na::SVector<T, #nl>) -> #na::SMatrix<T, 6, #nl>
+            where T: #na::SimdRealField + ::core::marker::Copy {
+                #name::jacobian_base(self, q)
+            }
+            #[inline]
+            fn tool_velocity<T>(
+                &self,
+                q: &#na::SVector<T, #nl>,
+                qd: &#na::SVector<T, #nl>,
+            ) -> ::kinematics::Twist<T>
+            where T: #na::SimdRealField + ::core::marker::Copy {
+                #name::tool_velocity(self, q, qd)
+            }
+            #[inline]
+            fn tool_acceleration<T>(
+                &self,
+                q: &#na::SVector<T, #nl>,
+                qd: &#na::SVector<T, #nl>,
+                qdd: &#na::SVector<T, #nl>,
+            ) -> ::kinematics::Twist<T>
+            where T: #na::SimdRealField + ::core::marker::Copy {
+                #name::tool_acceleration(self, q, qd, qdd)
             }
         }
     }
