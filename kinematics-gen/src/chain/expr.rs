@@ -326,48 +326,63 @@ impl Infix<'_> {
                 }
                 Ok(())
             }
-            Node::Mul(a, b) => {
-                // Constants, then lengths, then the rest: `2·a2C2`, as printed.
-                let rank = |id: Id| match g.node(id) {
+            Node::Mul(..) => {
+                // The whole product flattened, its factors in the order the
+                // books write them: numbers, lengths, sines and cosines,
+                // rates, then sums in parentheses (`2·a2C2q̇1`).
+                let mut factors = Vec::new();
+                let mut stack = vec![id];
+                while let Some(x) = stack.pop() {
+                    match g.node(x) {
+                        Node::Mul(a, b) => stack.extend([b, a]),
+                        _ => factors.push(x),
+                    }
+                }
+                let rank = |id: &Id| match g.node(*id) {
                     Node::Const(_) => 0,
                     Node::Sym(Sym::Dim(_) | Sym::Q(_)) => 1,
+                    Node::Sym(Sym::Rate(_) | Sym::Accel(_)) => 3,
                     Node::Sym(_) => 2,
-                    _ => 3,
+                    _ => 4,
                 };
-                let (a, b) = if rank(b) < rank(a) { (b, a) } else { (a, b) };
+                factors.sort_by_key(rank);
                 if level > 1 {
                     f.write_str("(")?;
                 }
-                self.write(f, a, 1)?;
-                // A dot where the right operand opens with a digit or the
-                // left one is a number: `2·S1`, `q̇2·0.5·C12`, never `q̇20.5`.
-                let right = Infix {
-                    graph: g,
-                    id: b,
-                    dims: self.dims,
-                };
-                let mut written = String::new();
-                {
-                    use std::fmt::Write as _;
-                    let _ = write!(written, "{}", Shown(&right, 1));
+                let mut previous_is_number = false;
+                for (i, &x) in factors.iter().enumerate() {
+                    let mut written = String::new();
+                    {
+                        use std::fmt::Write as _;
+                        let shown = Infix {
+                            graph: g,
+                            id: x,
+                            dims: self.dims,
+                        };
+                        let _ = write!(written, "{}", Shown(&shown, 1));
+                    }
+                    // A dot after a number and before one: `2·S1`, `q̇2·0.5`.
+                    if i > 0
+                        && (previous_is_number || written.starts_with(|c: char| c.is_ascii_digit()))
+                    {
+                        f.write_str("·")?;
+                    }
+                    previous_is_number = matches!(g.node(x), Node::Const(_));
+                    f.write_str(&written)?;
                 }
-                if matches!(g.node(a), Node::Const(_))
-                    || written.starts_with(|c: char| c.is_ascii_digit())
-                {
-                    f.write_str("·")?;
-                }
-                f.write_str(&written)?;
                 if level > 1 {
                     f.write_str(")")?;
                 }
                 Ok(())
             }
             Node::Neg(a) => {
+                // `−ab` needs no parentheses; `−(a + b)` does.
+                let sum = matches!(g.node(a), Node::Add(..) | Node::Sub(..));
                 if level > 0 {
                     f.write_str("(")?;
                 }
                 f.write_str("−")?;
-                self.write(f, a, 2)?;
+                self.write(f, a, if sum { 2 } else { 1 })?;
                 if level > 0 {
                     f.write_str(")")?;
                 }

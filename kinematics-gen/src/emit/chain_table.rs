@@ -120,7 +120,19 @@ pub fn table(k: &ChainKinematics) -> String {
         .collect();
     let count = |roots: &[Id]| {
         let (m, a, n) = op_count(k, roots);
-        format!("{m} multiplications, {a} additions, {n} negations")
+        let plural = |k: usize, word: &str| {
+            if k == 1 {
+                format!("1 {word}")
+            } else {
+                format!("{k} {word}s")
+            }
+        };
+        format!(
+            "{}, {}, {}",
+            plural(m, "multiplication"),
+            plural(a, "addition"),
+            plural(n, "negation")
+        )
     };
     let _ = writeln!(
         out,
