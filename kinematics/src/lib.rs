@@ -127,7 +127,9 @@ pub use kinematics_macros::seq;
 /// `Rx Ry Rz Tx Ty Tz` from base to tool, each of a joint variable
 /// (`q1` … `qn`, in order, each once, possibly negated and offset), a constant
 /// or a named length, and `DH(...)` / `MDH(...)` rows with named parameters,
-/// each four elementary transforms. As tokens, degrees are written `deg`
+/// each four elementary transforms, or `urdf("file.urdf", base = "link", tip =
+/// "link")`, a URDF file (its path relative to the crate's `Cargo.toml`) read
+/// when the macro expands. As tokens, degrees are written `deg`
 /// (`Rx(-90 deg)`, `Rx(-90deg)`); as one string literal, `°` may stand
 /// (`"Rx(-90°)"`). A malformed chain is a compile error on the offending
 /// token.

@@ -548,3 +548,31 @@ fn analytic_jacobian_through_a_rotation_sequence() {
 }
 
 kinematics::chain!(pub Gimbal321 = Rz(q1) Ry(q2) Rx(q3));
+
+// The Panda again, from its URDF (franka_description's joint origins).
+kinematics::chain!(pub PandaUrdf = urdf("urdf/panda.urdf", base = "panda_link0", tip = "panda_hand_tcp"));
+
+/// The URDF, the modified-DH rows and the elementary transforms of one
+/// robot give one pose and one Jacobian; the URDF's quarter turns, written
+/// 1.5707963267948966, stay exact (no 6e-17 entries in its table).
+#[test]
+fn the_panda_from_its_urdf() {
+    check!(PandaUrdf, PandaUrdf, [0.0; 0], 7, 0x0dd);
+    let mut rng = Rng(8);
+    for _ in 0..50 {
+        let q = SVector::<f64, 7>::from_fn(|_, _| rng.uniform(-3.0, 3.0));
+        let (a, b) = (
+            PandaUrdf.tool_to_base_matrix(&q),
+            Panda.tool_to_base_matrix(&q),
+        );
+        assert!((a - b).abs().max() < 1e-15, "{a} {b}");
+        assert!(
+            (PandaUrdf.jacobian_base(&q) - Panda.jacobian_base(&q))
+                .abs()
+                .max()
+                < 1e-15
+        );
+    }
+    assert!(PandaUrdf::CHAIN.starts_with("Tz(0.333) Rz(q1) Rx(-90°) Rz(q2) Ty(-0.316) Rx(90°)"));
+    assert!(!PandaUrdf::FORMULAS.contains("e-17") && !PandaUrdf::FORMULAS.contains("e-16"));
+}

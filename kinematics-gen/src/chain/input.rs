@@ -22,6 +22,58 @@ pub struct ChainInput {
     pub head: ItemHead,
     /// The chain.
     pub chain: Chain,
+    /// For a chain read from a URDF file, its absolute path, which the
+    /// expansion includes so that cargo rebuilds when the file changes.
+    pub file: Option<String>,
+}
+
+/// `urdf("path", base = "link", tip = "link")`, the path relative to the
+/// invoking crate's `CARGO_MANIFEST_DIR`.
+fn urdf(input: ParseStream) -> syn::Result<(Chain, String)> {
+    let word: Ident = input.parse()?;
+    let args;
+    syn::parenthesized!(args in input);
+    let path: LitStr = args.parse()?;
+    let mut links: [Option<LitStr>; 2] = [None, None];
+    while !args.is_empty() {
+        args.parse::<Token![,]>()?;
+        if args.is_empty() {
+            break;
+        }
+        let key: Ident = args.parse()?;
+        let slot = match key.to_string().as_str() {
+            "base" => 0,
+            "tip" => 1,
+            _ => {
+                return Err(syn::Error::new(
+                    key.span(),
+                    format!("expected `base = \"link\"` or `tip = \"link\"`, found `{key}`"),
+                ));
+            }
+        };
+        args.parse::<Token![=]>()?;
+        links[slot] = Some(args.parse()?);
+    }
+    let [Some(base), Some(tip)] = links else {
+        return Err(syn::Error::new(
+            word.span(),
+            "urdf(…) takes the file, then `base = \"link\"` and `tip = \"link\"`",
+        ));
+    };
+    let dir = std::env::var("CARGO_MANIFEST_DIR").unwrap_or_else(|_| ".".into());
+    let full = std::path::Path::new(&dir).join(path.value());
+    let xml = std::fs::read_to_string(&full).map_err(|e| {
+        syn::Error::new(path.span(), format!("cannot read {}: {e}", full.display()))
+    })?;
+    let text = super::urdf::chain_text(&xml, &base.value(), &tip.value())
+        .map_err(|e| syn::Error::new(path.span(), e))?;
+    let chain = text.parse::<Chain>().map_err(|e| {
+        syn::Error::new(
+            path.span(),
+            format!("{e}, in the chain the file gives: {text}"),
+        )
+    })?;
+    Ok((chain, full.display().to_string()))
 }
 
 impl Parse for ChainInput {
@@ -35,6 +87,17 @@ impl Parse for ChainInput {
         }
         let name: Ident = input.parse()?;
         input.parse::<Token![=]>()?;
+        if input.peek(Ident) && input.peek2(syn::token::Paren) && {
+            let fork = input.fork();
+            fork.parse::<Ident>()? == "urdf"
+        } {
+            let (chain, file) = urdf(input)?;
+            return Ok(ChainInput {
+                head: ItemHead { attrs, vis, name },
+                chain,
+                file: Some(file),
+            });
+        }
         let chain = if input.peek(LitStr) && {
             let fork = input.fork();
             fork.parse::<LitStr>()?;
@@ -64,6 +127,7 @@ impl Parse for ChainInput {
         Ok(ChainInput {
             head: ItemHead { attrs, vis, name },
             chain,
+            file: None,
         })
     }
 }

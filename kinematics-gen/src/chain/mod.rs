@@ -7,3 +7,4 @@
 pub mod derive;
 pub mod expr;
 pub(crate) mod input;
+pub mod urdf;

@@ -520,7 +520,15 @@ pub fn item(input: &ChainInput, k: &ChainKinematics) -> TokenStream {
         .filter(|m| !m.real && m.name != "tool_velocity" && m.name != "tool_acceleration")
         .map(|m| batch(k, m));
     let links = link_method(k);
+    // A URDF file is read by the macro; including its bytes makes cargo
+    // rebuild when it changes.
+    let tracked = input.file.as_ref().map(|f| {
+        quote!(
+            const _: &[u8] = ::core::include_bytes!(#f);
+        )
+    });
     quote! {
+        #tracked
         #(#attrs)*
         #[doc = #struct_doc]
         #declaration
@@ -659,6 +667,7 @@ pub fn pretty(k: &ChainKinematics) -> String {
             name: format_ident!("Chain"),
         },
         chain: k.chain.clone(),
+        file: None,
     };
     let file: syn::File = syn::parse2(item(&input, k)).expect("the expansion is valid Rust");
     prettyplease::unparse(&file)
