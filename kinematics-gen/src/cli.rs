@@ -416,8 +416,11 @@ fn chain_output(spec: &str, format: Format) -> Result<String, Failure> {
     match format {
         Format::Text => Ok(crate::emit::chain_table::table(&k)),
         Format::Rust => Ok(rust::chain::pretty(&k)),
+        Format::Python => Ok(crate::emit::chain_code::python(&k)),
+        Format::C => Ok(crate::emit::chain_code::c(&k)),
         other => Err(Failure::Usage(format!(
-            "error: a chain prints as --format text or rust; --format {} is for sequences\n",
+            "error: a chain prints as --format text, rust, python or c; --format {} is for \
+             sequences so far\n",
             other
                 .to_possible_value()
                 .expect("every format has a name")

@@ -107,6 +107,12 @@ impl Graph {
         self.add_node(Node::Sym(s))
     }
 
+    /// The node of constant `x`, which the graph must already hold (the
+    /// printers ask for 0 and 1, which every derivation builds).
+    pub fn value_id(&self, x: f64) -> Id {
+        self.index[&Node::Const(x.to_bits())]
+    }
+
     /// The value of a constant node.
     pub fn value(&self, id: Id) -> Option<f64> {
         match self.node(id) {

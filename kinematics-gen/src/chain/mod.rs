@@ -7,4 +7,5 @@
 pub mod derive;
 pub mod expr;
 pub(crate) mod input;
+pub mod program;
 pub mod urdf;

@@ -6,6 +6,7 @@
 //! share, `program` what the code printers share.
 
 pub mod c;
+pub mod chain_code;
 pub mod chain_table;
 #[cfg(feature = "cli")]
 pub mod figure;

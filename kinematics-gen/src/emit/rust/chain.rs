@@ -9,43 +9,16 @@
 //! `RealField`; every path is absolute, through `::kinematics::__private`.
 
 use crate::chain::derive::{ChainKinematics, Pose};
-use crate::chain::expr::{Graph, Id, Node, Sym};
+use crate::chain::expr::{Id, Sym};
 use crate::chain::input::ChainInput;
+use crate::chain::program::{self, Op, Operand, Program, Target};
 use crate::emit::chain_table;
 use kinematics_spec::chain::Joint;
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
-use std::collections::{BTreeSet, HashMap};
 
 fn nalgebra() -> TokenStream {
     quote!(::kinematics::__private::nalgebra)
-}
-
-/// The identifier a symbol is bound to in generated code.
-fn ident(g: &Graph, s: Sym, dims: &[String]) -> proc_macro2::Ident {
-    let sum = |k: u16| -> String {
-        g.sums()[usize::from(k)]
-            .iter()
-            .map(|(j, neg)| {
-                if *neg {
-                    format!("m{j}")
-                } else {
-                    format!("{j}")
-                }
-            })
-            .collect::<Vec<_>>()
-            .join("_")
-    };
-    match s {
-        Sym::Sin(k) => format_ident!("s{k}"),
-        Sym::Cos(k) => format_ident!("c{k}"),
-        Sym::SinSum(k) => format_ident!("s{}", sum(k)),
-        Sym::CosSum(k) => format_ident!("c{}", sum(k)),
-        Sym::Q(k) => format_ident!("q{k}"),
-        Sym::Rate(k) => format_ident!("qd{k}"),
-        Sym::Accel(k) => format_ident!("qdd{k}"),
-        Sym::Dim(k) => format_ident!("d_{}", dims[usize::from(k)]),
-    }
 }
 
 fn constant(x: f64) -> TokenStream {
@@ -60,182 +33,85 @@ fn constant(x: f64) -> TokenStream {
     }
 }
 
-/// The straight-line code of some outputs.
-struct Program<'a> {
-    k: &'a ChainKinematics,
-    statements: Vec<TokenStream>,
-    temporaries: HashMap<Id, usize>,
-}
-
-impl<'a> Program<'a> {
-    fn new(k: &'a ChainKinematics, roots: &[Id]) -> Program<'a> {
-        let g = &k.graph;
-        let dims = k.chain.dimensions();
-        let live = g.live(roots);
-        // The symbols needed, through the angle sums' definitions.
-        let mut syms: BTreeSet<Sym> = (0..g.node_count())
-            .filter(|&i| live[i])
-            .filter_map(|i| match g.node(Id(i as u32)) {
-                Node::Sym(s) => Some(s),
-                _ => None,
-            })
-            .collect();
-        loop {
-            let before = syms.len();
-            for (k_sum, (s, c)) in k.sum_definitions.iter().enumerate() {
-                let k_sum = k_sum as u16;
-                if syms.contains(&Sym::SinSum(k_sum)) || syms.contains(&Sym::CosSum(k_sum)) {
-                    let inner = g.live(&[*s, *c]);
-                    for i in (0..g.node_count()).filter(|&i| inner[i]) {
-                        if let Node::Sym(s) = g.node(Id(i as u32)) {
-                            syms.insert(s);
-                        }
-                    }
-                }
-            }
-            if syms.len() == before {
-                break;
-            }
-        }
-        let mut statements = Vec::new();
-        let revolute: Vec<usize> = (0..k.chain.dof())
-            .filter(|&j| {
-                let j = crate::poly::Index::new(j);
-                syms.contains(&Sym::Sin(j)) || syms.contains(&Sym::Cos(j))
-            })
-            .collect();
-        for chunk in revolute.chunks(4) {
-            let pattern = chunk.iter().map(|&j| {
-                let j = crate::poly::Index::new(j);
-                let bind = |s: Sym| {
-                    if syms.contains(&s) {
-                        let i = ident(g, s, dims);
-                        quote!(#i)
-                    } else {
-                        quote!(_)
-                    }
-                };
-                let (s, c) = (bind(Sym::Sin(j)), bind(Sym::Cos(j)));
-                quote!((#s, #c))
-            });
-            let args = chunk.iter().map(|&j| {
-                let j = Literal::usize_unsuffixed(j);
-                quote!(q[#j])
-            });
-            statements
-                .push(quote!(let [#(#pattern),*] = ::kinematics::sin_cos::packed([#(#args),*]);));
-        }
-        for s in &syms {
-            let name = ident(g, *s, dims);
-            let read = |array: &str, j: usize| {
-                let array = format_ident!("{array}");
-                let j = Literal::usize_unsuffixed(j);
-                quote!(let #name: T = #array[#j];)
-            };
-            statements.extend(match *s {
-                Sym::Q(j) => Some(read("q", j.get())),
-                Sym::Rate(j) => Some(read("qd", j.get())),
-                Sym::Accel(j) => Some(read("qdd", j.get())),
-                Sym::Dim(d) => {
-                    let field = format_ident!("{}", dims[usize::from(d)]);
-                    let na = nalgebra();
-                    Some(quote!(let #name: T = #na::convert::<f64, T>(self.#field);))
-                }
-                _ => None,
-            });
-        }
-        // Angle sums, shorter ones first: each is built on its prefix.
-        let mut sums: Vec<u16> = (0..g.sums().len() as u16)
-            .filter(|&k| syms.contains(&Sym::SinSum(k)) || syms.contains(&Sym::CosSum(k)))
-            .collect();
-        sums.sort_by_key(|&k| g.sums()[usize::from(k)].len());
-        for k_sum in sums {
-            let (s, c) = k.sum_definitions[usize::from(k_sum)];
-            for (sym, def) in [(Sym::SinSum(k_sum), s), (Sym::CosSum(k_sum), c)] {
-                let name = ident(g, sym, dims);
-                let value = inline(g, def, dims);
-                statements.push(quote!(let #name: T = #value;));
-            }
-        }
-        let mut program = Program {
-            k,
-            statements,
-            temporaries: HashMap::new(),
-        };
-        for i in (0..g.node_count()).filter(|&i| live[i]) {
-            let id = Id(i as u32);
-            let value = match g.node(id) {
-                Node::Const(_) | Node::Sym(_) => continue,
-                Node::Add(a, b) => {
-                    let (a, b) = (program.operand(a), program.operand(b));
-                    quote!(#a + #b)
-                }
-                Node::Sub(a, b) => {
-                    let (a, b) = (program.operand(a), program.operand(b));
-                    quote!(#a - #b)
-                }
-                Node::Mul(a, b) => {
-                    let (a, b) = (program.operand(a), program.operand(b));
-                    quote!(#a * #b)
-                }
-                Node::Neg(a) => {
-                    let a = program.operand(a);
-                    quote!(-#a)
-                }
-            };
-            let n = program.temporaries.len() + 1;
-            program.temporaries.insert(id, n);
-            let t = format_ident!("t{n}");
-            program.statements.push(quote!(let #t: T = #value;));
-        }
-        program
-    }
-
-    fn operand(&self, id: Id) -> TokenStream {
-        let g = &self.k.graph;
-        match g.node(id) {
-            Node::Const(bits) => constant(f64::from_bits(bits)),
-            Node::Sym(s) => {
-                let i = ident(g, s, self.k.chain.dimensions());
-                quote!(#i)
-            }
-            _ => {
-                let t = format_ident!("t{}", self.temporaries[&id]);
-                quote!(#t)
-            }
-        }
-    }
-
-    fn operands(&self, ids: &[Id]) -> Vec<TokenStream> {
-        ids.iter().map(|&id| self.operand(id)).collect()
-    }
-}
-
-/// A small expression (an angle sum's definition) as one Rust expression.
-fn inline(g: &Graph, id: Id, dims: &[String]) -> TokenStream {
-    match g.node(id) {
-        Node::Const(bits) => constant(f64::from_bits(bits)),
-        Node::Sym(s) => {
-            let i = ident(g, s, dims);
+fn operand(k: &ChainKinematics, o: Operand) -> TokenStream {
+    match o {
+        Operand::Const(x) => constant(x),
+        Operand::Sym(s) => {
+            let i = format_ident!("{}", program::identifier(k, s));
             quote!(#i)
         }
-        Node::Add(a, b) => {
-            let (a, b) = (inline(g, a, dims), inline(g, b, dims));
-            quote!((#a + #b))
-        }
-        Node::Sub(a, b) => {
-            let (a, b) = (inline(g, a, dims), inline(g, b, dims));
-            quote!((#a - #b))
-        }
-        Node::Mul(a, b) => {
-            let (a, b) = (inline(g, a, dims), inline(g, b, dims));
-            quote!((#a * #b))
-        }
-        Node::Neg(a) => {
-            let a = inline(g, a, dims);
-            quote!((-#a))
+        Operand::Temp(n) => {
+            let t = format_ident!("t{n}");
+            quote!(#t)
         }
     }
+}
+
+/// The statements of a program, and its outputs as operands.
+fn statements(k: &ChainKinematics, roots: &[Id]) -> (Vec<TokenStream>, Vec<TokenStream>) {
+    let na = nalgebra();
+    let p = Program::new(k, roots);
+    let mut out = Vec::new();
+    for chunk in p.trig.chunks(4) {
+        let pattern = chunk.iter().map(|&(j, sin, cos)| {
+            let bind = |on: bool, s: Sym| {
+                if on {
+                    let i = format_ident!("{}", program::identifier(k, s));
+                    quote!(#i)
+                } else {
+                    quote!(_)
+                }
+            };
+            let (s, c) = (bind(sin, Sym::Sin(j)), bind(cos, Sym::Cos(j)));
+            quote!((#s, #c))
+        });
+        let args = chunk.iter().map(|&(j, _, _)| {
+            let j = Literal::usize_unsuffixed(j.get());
+            quote!(q[#j])
+        });
+        out.push(quote!(let [#(#pattern),*] = ::kinematics::sin_cos::packed([#(#args),*]);));
+    }
+    for &s in &p.inputs {
+        let name = format_ident!("{}", program::identifier(k, s));
+        let (array, at) = program::source(k, s);
+        out.push(if array.is_empty() {
+            let field = format_ident!("{at}");
+            quote!(let #name: T = #na::convert::<f64, T>(self.#field);)
+        } else {
+            let array = format_ident!("{array}");
+            let at = Literal::usize_unsuffixed(at.parse().expect("an index"));
+            quote!(let #name: T = #array[#at];)
+        });
+    }
+    for &(target, op) in &p.statements {
+        let o = |x| operand(k, x);
+        let value = match op {
+            Op::Add(a, b) => {
+                let (a, b) = (o(a), o(b));
+                quote!(#a + #b)
+            }
+            Op::Sub(a, b) => {
+                let (a, b) = (o(a), o(b));
+                quote!(#a - #b)
+            }
+            Op::Mul(a, b) => {
+                let (a, b) = (o(a), o(b));
+                quote!(#a * #b)
+            }
+            Op::Neg(a) => {
+                let a = o(a);
+                quote!(-#a)
+            }
+            Op::Copy(a) => o(a),
+        };
+        let name = match target {
+            Target::Temp(n) => format_ident!("t{n}"),
+            Target::Sym(s) => format_ident!("{}", program::identifier(k, s)),
+        };
+        out.push(quote!(let #name: T = #value;));
+    }
+    let outputs = p.outputs.iter().map(|&x| operand(k, x)).collect();
+    (out, outputs)
 }
 
 fn pose_roots(p: &Pose) -> Vec<Id> {
@@ -397,9 +273,8 @@ fn method(k: &ChainKinematics, m: &Method) -> TokenStream {
     let name = format_ident!("{}", m.name);
     let names = ["q", "qd", "qdd"].map(|s| format_ident!("{s}"));
     let names = &names[..m.inputs];
-    let program = Program::new(k, &m.roots);
-    let stmts = &program.statements;
-    let outs = program.operands(&m.roots);
+    let (stmts, outs) = statements(k, &m.roots);
+    let stmts = &stmts;
     let value = (m.build)(&outs, k.chain.dof());
     let bound = if m.real {
         quote!(T: #na::RealField + ::core::marker::Copy)
@@ -678,9 +553,8 @@ fn link_method(k: &ChainKinematics) -> TokenStream {
     let na = nalgebra();
     let n = Literal::usize_unsuffixed(k.chain.dof());
     let roots: Vec<Id> = k.links.iter().flat_map(pose_roots).collect();
-    let program = Program::new(k, &roots);
-    let stmts = &program.statements;
-    let outs = program.operands(&roots);
+    let (stmts, outs) = statements(k, &roots);
+    let stmts = &stmts;
     let poses = outs.chunks(12).map(isometry);
     quote! {
         /// The pose of each link's frame, link components to base components: the
