@@ -10,8 +10,10 @@ use std::path::Path;
 
 /// The modules, lowest first: the errors and the `sin_cos` kernel at the
 /// bottom, the run-time `Sequence` as a value below the trait and the
-/// generated types, the dispatch and the propagators on top.
-const LAYERS: [&str; 14] = [
+/// generated types, the chains' trait on the rotation sequences' (its analytic
+/// Jacobian runs through their rate maps), the dispatch and the propagators
+/// on top.
+const LAYERS: [&str; 15] = [
     "error",
     "sin_cos",
     "batch::x86",
@@ -22,6 +24,7 @@ const LAYERS: [&str; 14] = [
     "sequence",
     "continuous",
     "rotation_sequence",
+    "chain",
     "sequences",
     "dynamic",
     "propagate::adaptive",
