@@ -576,3 +576,62 @@ fn the_panda_from_its_urdf() {
     assert!(PandaUrdf::CHAIN.starts_with("Tz(0.333) Rz(q1) Rx(-90°) Rz(q2) Ty(-0.316) Rx(90°)"));
     assert!(!PandaUrdf::FORMULAS.contains("e-17") && !PandaUrdf::FORMULAS.contains("e-16"));
 }
+
+/// det J is the product of the printed factors (up to sign) for the PUMA 560
+/// and the Stanford arm, and `is_singular` names the factor that vanishes:
+/// the wrist at q5 = 0, the elbow where the arm is stretched (d4 cos q3 =
+/// −a3 sin q3 in this frame), the shoulder where the wrist centre is over
+/// the plane of axis 1.
+#[test]
+fn singular_configurations_are_the_factors_of_det_j() {
+    let mut rng = Rng(66);
+    for _ in 0..100 {
+        let q: SVector<f64, 6> = SVector::from_fn(|_, _| rng.uniform(-3.0, 3.0));
+        let det = PUMA.jacobian_base(&q).determinant();
+        let product: f64 = PUMA.singular_factors(&q).iter().product();
+        assert!((det.abs() - product.abs()).abs() < 1e-12, "{det} {product}");
+        let mut qs = q;
+        qs[2] = rng.uniform(0.1, 0.8);
+        let det = STANFORD.jacobian_base(&qs).determinant();
+        let product: f64 = STANFORD.singular_factors(&qs).iter().product();
+        assert!((det.abs() - product.abs()).abs() < 1e-12, "{det} {product}");
+    }
+    assert_eq!(
+        Puma560::SINGULAR_FACTORS,
+        [
+            "wrist: −S5 = 0",
+            "shoulder: a2C2 + a3C23 − d4S23 = 0",
+            "elbow: a2(a3S3 + d4C3) = 0"
+        ]
+    );
+    assert_eq!(
+        Stanford::SINGULAR_FACTORS,
+        ["wrist: −S5 = 0", "arm: −q3²S2 = 0"]
+    );
+    let q = SVector::<f64, 6>::new(0.3, 0.0, 0.4, 0.5, 0.7, 0.1);
+    assert_eq!(STANFORD.is_singular(&q), Some("arm: −q3²S2 = 0"));
+    let q = SVector::<f64, 6>::new(0.3, 0.2, -0.4, 0.5, 0.0, 0.1);
+    assert_eq!(PUMA.is_singular(&q), Some("wrist: −S5 = 0"));
+    // The elbow: a3 sin q3 + d4 cos q3 = 0.
+    let q3 = (-PUMA.d4).atan2(PUMA.a3);
+    let q = SVector::<f64, 6>::new(0.3, 0.2, q3, 0.5, 0.7, 0.1);
+    assert_eq!(PUMA.is_singular(&q), Some("elbow: a2(a3S3 + d4C3) = 0"));
+    // The shoulder: q2 so that a2 cos q2 + a3 cos(q2 + q3) − d4 sin(q2 + q3) = 0.
+    let (q3, mut q2) = (0.4f64, 0.0f64);
+    for _ in 0..60 {
+        let f = PUMA.a2 * q2.cos() + PUMA.a3 * (q2 + q3).cos() - PUMA.d4 * (q2 + q3).sin();
+        let df = -PUMA.a2 * q2.sin() - PUMA.a3 * (q2 + q3).sin() - PUMA.d4 * (q2 + q3).cos();
+        q2 -= f / df;
+    }
+    let q = SVector::<f64, 6>::new(0.3, q2, q3, 0.5, 0.7, 0.1);
+    assert_eq!(
+        PUMA.is_singular(&q),
+        Some("shoulder: a2C2 + a3C23 − d4S23 = 0")
+    );
+    assert_eq!(
+        PUMA.is_singular(&SVector::<f64, 6>::new(0.3, 0.2, -0.4, 0.5, 0.7, 0.1)),
+        None
+    );
+    // Ten joints: J is not square, and no factors are generated.
+    assert!(!Ten::FORMULAS.contains("det J"));
+}

@@ -18,7 +18,7 @@
 
 use super::expr::{Graph, Id, Sym};
 use crate::poly::Index;
-use kinematics_spec::chain::{Chain, Constant, Joint, Motion, Value};
+use kinematics_spec::chain::{Chain, Constant, Factor, Joint, Motion, Value};
 
 /// A 3×3 matrix of nodes, row-major.
 pub type Mat = [[Id; 3]; 3];
@@ -55,6 +55,9 @@ pub struct ChainKinematics {
     /// Each angle sum's sine and cosine from the sines and cosines of
     /// smaller sums (`S23 = S2C3 + C2S3`), in the order of [`Graph::sums`].
     pub sum_definitions: Vec<(Id, Id)>,
+    /// The singular configurations as factors of det J, where the chain has
+    /// six joints.
+    pub singular: super::singular::Singular,
 }
 
 /// A rotation waiting to be multiplied in: about `axis`, by the sum of
@@ -67,14 +70,14 @@ struct Pending {
 
 /// One joint's axis and a point on it, in base components, as the column
 /// construction needs them.
-struct Axis {
-    joint: Joint,
-    negated: bool,
-    z: Vec3,
+pub(crate) struct Axis {
+    pub joint: Joint,
+    pub negated: bool,
+    pub z: Vec3,
     /// The number of translations before the joint: its point `o` is the sum
     /// of those, and `p − o` the sum of the rest, so the two never cancel
     /// as `x − (x + y)`.
-    at: usize,
+    pub at: usize,
 }
 
 fn identity(g: &mut Graph) -> Mat {
@@ -223,11 +226,36 @@ fn length(g: &mut Graph, v: &Value) -> Id {
     acc
 }
 
-/// Derives everything `chain!` provides for `chain`.
-pub fn derive(chain: &Chain) -> ChainKinematics {
-    let mut g = Graph::default();
-    let mut m = identity(&mut g);
-    let mut p = zero3(&mut g);
+/// One pass over factors: each joint's axis, the translations, the link
+/// frames and the final pose, in the components of the frame the factors
+/// start from.
+pub(crate) struct Walk {
+    pub axes: Vec<Axis>,
+    /// Each translation as a vector, in order.
+    pub steps: Vec<Vec3>,
+    /// Each translation's unit direction.
+    pub directions: Vec<Vec3>,
+    pub links: Vec<Pose>,
+    pub tool: Pose,
+}
+
+impl Walk {
+    /// The sum of translations `from..to`: the vector between two points of
+    /// the chain, built from the factors between them so that nothing cancels.
+    pub fn between(&self, g: &mut Graph, from: usize, to: usize) -> Vec3 {
+        let mut acc = zero3(g);
+        for step in &self.steps[from..to] {
+            acc = add3(g, &acc, step);
+        }
+        acc
+    }
+}
+
+/// Walks `factors` from the identity; a link frame is recorded after each
+/// count of factors in `link_ends`.
+pub(crate) fn walk(g: &mut Graph, factors: &[Factor], link_ends: &[usize]) -> Walk {
+    let mut m = identity(g);
+    let mut p = zero3(g);
     let mut steps: Vec<Vec3> = Vec::new();
     let mut directions: Vec<Vec3> = Vec::new();
     let mut pending: Option<Pending> = None;
@@ -240,11 +268,11 @@ pub fn derive(chain: &Chain) -> ChainKinematics {
         }
         None => *m,
     };
-    for (i, f) in chain.factors().iter().enumerate() {
+    for (i, f) in factors.iter().enumerate() {
         match f.motion {
             Motion::Rotation => {
                 if pending.as_ref().is_some_and(|pend| pend.axis != f.axis) {
-                    m = current(&mut g, &m, &pending);
+                    m = current(g, &m, &pending);
                     pending = None;
                 }
                 let pend = pending.get_or_insert_with(|| Pending {
@@ -265,10 +293,10 @@ pub fn derive(chain: &Chain) -> ChainKinematics {
                 pend.constant.degrees += f.value.constant.degrees;
             }
             Motion::Translation => {
-                let r = current(&mut g, &m, &pending);
+                let r = current(g, &m, &pending);
                 let z = [0, 1, 2].map(|row| r[row][f.axis]);
-                let d = length(&mut g, &f.value);
-                let step = scale3(&mut g, d, &z);
+                let d = length(g, &f.value);
+                let step = scale3(g, d, &z);
                 if let Some(j) = f.value.joint {
                     axes.push(Axis {
                         joint: Joint::Prismatic,
@@ -277,13 +305,13 @@ pub fn derive(chain: &Chain) -> ChainKinematics {
                         at: steps.len(),
                     });
                 }
-                p = add3(&mut g, &p, &step);
+                p = add3(g, &p, &step);
                 steps.push(step);
                 directions.push(z);
             }
         }
-        if chain.links().contains(&(i + 1)) {
-            let rotation = current(&mut g, &m, &pending);
+        if link_ends.contains(&(i + 1)) {
+            let rotation = current(g, &m, &pending);
             links.push(Pose {
                 rotation,
                 origin: p,
@@ -291,9 +319,32 @@ pub fn derive(chain: &Chain) -> ChainKinematics {
         }
     }
     let tool = Pose {
-        rotation: current(&mut g, &m, &pending),
+        rotation: current(g, &m, &pending),
         origin: p,
     };
+    Walk {
+        axes,
+        steps,
+        directions,
+        links,
+        tool,
+    }
+}
+
+/// Derives everything `chain!` provides for `chain`.
+pub fn derive(chain: &Chain) -> ChainKinematics {
+    let mut g = Graph::default();
+    let base = walk(&mut g, chain.factors(), chain.links());
+    let Walk {
+        axes,
+        steps,
+        directions,
+        links,
+        tool,
+    } = &base;
+    let (steps, directions, tool) = (steps.clone(), directions.clone(), *tool);
+    let links = links.clone();
+    let axes: &[Axis] = axes;
     let zero = g.constant(0.0);
     // From each translation to the tool: `p − o` of a joint after `at` of them.
     let mut to_tool = vec![[zero; 3]; steps.len() + 1];
@@ -378,6 +429,8 @@ pub fn derive(chain: &Chain) -> ChainKinematics {
     let from_accels = combine(&mut g, &jacobian_base, &accels);
     let from_rates = combine(&mut g, &jacobian_base_dot, &rates);
     let acceleration = [0, 1, 2, 3, 4, 5].map(|i| g.add(from_accels[i], from_rates[i]));
+    // Before the sums are defined: the factors' frames may add sums of their own.
+    let singular = super::singular::factors(&mut g, chain, &base);
     let mut sum_definitions = Vec::new();
     let mut k = 0;
     while k < g.sums().len() {
@@ -399,6 +452,7 @@ pub fn derive(chain: &Chain) -> ChainKinematics {
         velocity,
         acceleration,
         sum_definitions,
+        singular,
     }
 }
 

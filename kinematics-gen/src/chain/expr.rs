@@ -135,8 +135,70 @@ impl Graph {
         }
     }
 
+    /// The factors of a product, flattened and sorted (a non-product is its
+    /// own one factor).
+    fn factors(&self, id: Id) -> Vec<Id> {
+        let mut out = Vec::new();
+        let mut stack = vec![id];
+        while let Some(x) = stack.pop() {
+            match self.node(x) {
+                Node::Mul(p, q) => stack.extend([p, q]),
+                _ => out.push(x),
+            }
+        }
+        out.sort();
+        out
+    }
+
+    /// `x·Sk² + x·Ck²` is `x`: where `a` and `b` are products that differ
+    /// only in `Sk·Sk` against `Ck·Ck`, the common factor `x`.
+    fn pythagoras(&mut self, a: Id, b: Id) -> Option<Id> {
+        let (fa, fb) = (self.factors(a), self.factors(b));
+        if fa.len() != fb.len() || fa.len() < 2 {
+            return None;
+        }
+        let squared = |f: &[Id], g: &Graph| -> Vec<(Sym, Vec<Id>)> {
+            let mut out = Vec::new();
+            for w in 0..f.len().saturating_sub(1) {
+                if f[w] == f[w + 1]
+                    && let Node::Sym(
+                        s @ (Sym::Sin(_) | Sym::Cos(_) | Sym::SinSum(_) | Sym::CosSum(_)),
+                    ) = g.node(f[w])
+                {
+                    let mut rest = f.to_vec();
+                    rest.drain(w..w + 2);
+                    out.push((s, rest));
+                }
+            }
+            out
+        };
+        let partner = |s: Sym| match s {
+            Sym::Sin(k) => Sym::Cos(k),
+            Sym::Cos(k) => Sym::Sin(k),
+            Sym::SinSum(k) => Sym::CosSum(k),
+            Sym::CosSum(k) => Sym::SinSum(k),
+            other => other,
+        };
+        let (sa, sb) = (squared(&fa, self), squared(&fb, self));
+        let rest = sa.into_iter().find_map(|(s, rest)| {
+            sb.iter()
+                .any(|(t, other)| *t == partner(s) && *other == rest)
+                .then_some(rest)
+        })?;
+        let mut acc = self.constant(1.0);
+        for x in rest {
+            acc = self.mul(acc, x);
+        }
+        Some(acc)
+    }
+
     /// `a + b`.
     pub fn add(&mut self, a: Id, b: Id) -> Id {
+        if let (Node::Mul(..), Node::Mul(..)) = (self.node(a), self.node(b))
+            && let Some(x) = self.pythagoras(a, b)
+        {
+            return x;
+        }
         match (self.node(a), self.node(b)) {
             (Node::Const(x), Node::Const(y)) => {
                 self.constant(f64::from_bits(x) + f64::from_bits(y))
@@ -356,7 +418,15 @@ impl Infix<'_> {
                     f.write_str("(")?;
                 }
                 let mut previous_is_number = false;
-                for (i, &x) in factors.iter().enumerate() {
+                // Equal factors side by side as one power: `q3²S2`.
+                let mut runs: Vec<(Id, usize)> = Vec::new();
+                for &x in &factors {
+                    match runs.last_mut() {
+                        Some((y, n)) if *y == x => *n += 1,
+                        _ => runs.push((x, 1)),
+                    }
+                }
+                for (i, &(x, power)) in runs.iter().enumerate() {
                     let mut written = String::new();
                     {
                         use std::fmt::Write as _;
@@ -375,6 +445,16 @@ impl Infix<'_> {
                     }
                     previous_is_number = matches!(g.node(x), Node::Const(_));
                     f.write_str(&written)?;
+                    if power > 1 {
+                        const DIGITS: [char; 10] =
+                            ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+                        let superscript: String = power
+                            .to_string()
+                            .bytes()
+                            .map(|b| DIGITS[usize::from(b - b'0')])
+                            .collect();
+                        f.write_str(&superscript)?;
+                    }
                 }
                 if level > 1 {
                     f.write_str(")")?;
@@ -461,5 +541,33 @@ mod tests {
             dims: &[],
         };
         assert_eq!(shown.to_string(), "S1C1 + 2·S1");
+    }
+
+    #[test]
+    fn sine_squared_plus_cosine_squared() {
+        let mut g = Graph::default();
+        let (s, c) = (
+            g.sym(Sym::Sin(Index::new(1))),
+            g.sym(Sym::Cos(Index::new(1))),
+        );
+        let q = g.sym(Sym::Q(Index::new(2)));
+        let (ss, cc) = (g.mul(s, s), g.mul(c, c));
+        let (a, b) = (g.mul(q, ss), g.mul(cc, q));
+        assert_eq!(g.add(a, b), q);
+        let one = g.constant(1.0);
+        assert_eq!(g.add(ss, cc), one);
+        // Not when the other factors differ.
+        let (sc, x) = (g.mul(s, c), g.mul(q, cc));
+        let y = g.mul(q, sc);
+        let sum = g.add(x, y);
+        assert!(matches!(g.node(sum), Node::Add(..)));
+        let qq = g.mul(q, q);
+        let p = g.mul(qq, s);
+        let shown = Infix {
+            graph: &g,
+            id: p,
+            dims: &[],
+        };
+        assert_eq!(shown.to_string(), "q3²S2");
     }
 }

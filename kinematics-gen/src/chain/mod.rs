@@ -8,4 +8,5 @@ pub mod derive;
 pub mod expr;
 pub(crate) mod input;
 pub mod program;
+pub mod singular;
 pub mod urdf;

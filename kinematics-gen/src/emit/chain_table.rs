@@ -7,6 +7,7 @@
 
 use crate::chain::derive::{ChainKinematics, Pose};
 use crate::chain::expr::{Graph, Id, Infix, Node, Sym, symbol_name};
+use crate::chain::singular::Singular;
 use kinematics_spec::chain::Joint;
 use std::fmt::Write;
 
@@ -164,6 +165,25 @@ pub fn table(k: &ChainKinematics) -> String {
         "jacobian_base_dot: column by column, ż = ω⁻ × z, d/dt (z × (p − o)) = ż × (p − o) + z × (ṗ − ȯ) ({})",
         count(&dot)
     );
+    match &k.singular {
+        Singular::Factors(factors) => {
+            let _ = writeln!(
+                out,
+                "\nsingular where det J = 0, det J = ± the product of (a spherical wrist: J is \
+                 block-triangular at the wrist centre):"
+            );
+            for f in factors {
+                let _ = writeln!(out, "  {}: {} = 0", f.name, entry(k, f.value));
+            }
+        }
+        Singular::Unfactored(why) => {
+            let _ = writeln!(
+                out,
+                "\ndet J does not factor here ({why}); it is not printed."
+            );
+        }
+        Singular::NotSquare => {}
+    }
     if k.jacobian_base_dot.len() <= 2 {
         for (j, col) in k.jacobian_base_dot.iter().enumerate() {
             for (i, &id) in col.iter().enumerate() {

@@ -12,6 +12,7 @@ use crate::chain::derive::{ChainKinematics, Pose};
 use crate::chain::expr::{Id, Sym};
 use crate::chain::input::ChainInput;
 use crate::chain::program::{self, Op, Operand, Program, Target};
+use crate::chain::singular::Singular;
 use crate::emit::chain_table;
 use kinematics_spec::chain::Joint;
 use proc_macro2::{Literal, TokenStream};
@@ -395,6 +396,7 @@ pub fn item(input: &ChainInput, k: &ChainKinematics) -> TokenStream {
         .filter(|m| !m.real && m.name != "tool_velocity" && m.name != "tool_acceleration")
         .map(|m| batch(k, m));
     let links = link_method(k);
+    let singular = singular_methods(k);
     // A URDF file is read by the macro; including its bytes makes cargo
     // rebuild when it changes.
     let tracked = input.file.as_ref().map(|f| {
@@ -427,6 +429,7 @@ pub fn item(input: &ChainInput, k: &ChainKinematics) -> TokenStream {
             #(#bodies)*
             #(#batches)*
             #links
+            #singular
 
             /// The tool's orientation as the angles of rotation sequence `seq`
             /// ([`SerialChain::tool_angles`](::kinematics::SerialChain::tool_angles)).
@@ -546,6 +549,88 @@ pub fn pretty(k: &ChainKinematics) -> String {
     };
     let file: syn::File = syn::parse2(item(&input, k)).expect("the expansion is valid Rust");
     prettyplease::unparse(&file)
+}
+
+/// `SINGULAR_FACTORS`, `singular_factors` and `is_singular`, for a chain
+/// whose det J factors.
+fn singular_methods(k: &ChainKinematics) -> TokenStream {
+    let Singular::Factors(factors) = &k.singular else {
+        return TokenStream::new();
+    };
+    let na = nalgebra();
+    let n = Literal::usize_unsuffixed(k.chain.dof());
+    let count = Literal::usize_unsuffixed(factors.len());
+    let conditions: Vec<String> = factors
+        .iter()
+        .map(|f| {
+            let value = crate::chain::expr::Infix {
+                graph: &k.graph,
+                id: f.value,
+                dims: k.chain.dimensions(),
+            };
+            format!("{}: {value} = 0", f.name)
+        })
+        .collect();
+    let roots: Vec<Id> = factors.iter().map(|f| f.value).collect();
+    let (stmts, outs) = statements(k, &roots);
+    // The chain's size: its constant lengths and its named ones.
+    let constant: f64 = k
+        .chain
+        .factors()
+        .iter()
+        .filter(|f| f.motion == kinematics_spec::chain::Motion::Translation)
+        .map(|f| f.value.constant.plain.abs())
+        .sum();
+    let constant = Literal::f64_suffixed(constant);
+    let dims = k.chain.dimensions().iter().map(|d| {
+        let d = format_ident!("{d}");
+        quote!(+ <T as #na::ComplexField>::abs(#na::convert::<f64, T>(self.#d)))
+    });
+    let checks = factors.iter().enumerate().map(|(i, f)| {
+        let i = Literal::usize_unsuffixed(i);
+        let degree = f.degree;
+        quote! {
+            if <T as #na::ComplexField>::abs(factors[#i])
+                < threshold * <T as #na::ComplexField>::powi(size, #degree)
+            {
+                return ::core::option::Option::Some(Self::SINGULAR_FACTORS[#i]);
+            }
+        }
+    });
+    let list = conditions.join("; ");
+    let doc = format!(
+        "The factors of det J at `q`, in the order of          [`SINGULAR_FACTORS`](Self::SINGULAR_FACTORS): {list}. det J is their product, up          to sign."
+    );
+    quote! {
+        /// Where det J vanishes, one condition a factor: J is block-triangular at the
+        /// wrist centre, so det J is the wrist's factor times the arm's.
+        pub const SINGULAR_FACTORS: [&'static str; #count] = [#(#conditions),*];
+
+        #[doc = #doc]
+        #[inline]
+        #[must_use]
+        #[allow(clippy::too_many_lines, clippy::unreadable_literal, clippy::approx_constant)]
+        pub fn singular_factors<T>(&self, q: &#na::SVector<T, #n>) -> [T; #count]
+        where T: #na::SimdRealField + ::core::marker::Copy {
+            #(#stmts)*
+            [#(#outs),*]
+        }
+
+        /// The first of [`SINGULAR_FACTORS`](Self::SINGULAR_FACTORS) that holds at `q`:
+        /// a factor whose magnitude is below
+        /// [`singularity_threshold`](::kinematics::singularity_threshold) (√ε) times the
+        /// chain's size (the sum of its constant and named lengths) to the factor's
+        /// power of length; `None` where J is invertible.
+        #[must_use]
+        pub fn is_singular<T>(&self, q: &#na::SVector<T, #n>) -> ::core::option::Option<&'static str>
+        where T: #na::RealField + ::core::marker::Copy {
+            let factors = self.singular_factors(q);
+            let size: T = #na::convert::<f64, T>(#constant) #(#dims)*;
+            let threshold = ::kinematics::singularity_threshold::<T>();
+            #(#checks)*
+            ::core::option::Option::None
+        }
+    }
 }
 
 /// `link_to_base`: the pose of every link's frame.

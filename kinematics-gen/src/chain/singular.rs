@@ -1,0 +1,250 @@
+//! The singular configurations of a six-joint chain as factors of det J.
+//!
+//! An arm with a spherical wrist (the last three axes revolute and through
+//! one point, the wrist centre) decouples there: with the wrist centre as
+//! the reference point, J is block-triangular, `[[A, 0], [B, C]]`, and moving
+//! the reference point to the tool multiplies J by a matrix of determinant 1,
+//! so `det J = det A · det C`. `det C = z4 · (z5 × z6)` is the wrist factor;
+//! `A`'s columns are `z × (w − o)` (revolute) or `z` (prismatic) for the
+//! first three joints, `w` the wrist centre. Where axes 2 and 3 are parallel
+//! (the PUMA, most anthropomorphic arms), `(z × a) × (z × b) = z (z · (a × b))`
+//! splits `det A` again, into the shoulder factor `(z1 × r1) · z2` and the
+//! elbow factor `z2 · (l23 × r3)`, `l23` the link from axis 2 to axis 3.
+//!
+//! A determinant does not change when its vectors are written in another
+//! frame, so each factor is written in the frame right after the first
+//! joint it involves (after joint 4 for the wrist, 1 for the shoulder, 2 for
+//! the elbow): that joint's angle drops out, and the factors come out as the
+//! textbooks print them (`S5`, `a2C2 + a3C23 − d4S23`).
+//!
+//! The wrist is recognised numerically (the three axes meet within 1e-9 of
+//! the chain's size at three random configurations), the factorisation is
+//! then exact. A six-joint chain without a spherical wrist is reported as
+//! not factoring, rather than given as an unreadable polynomial.
+
+use super::derive::{Vec3, Walk, walk};
+use super::expr::{Graph, Id, Sym};
+use kinematics_spec::chain::{Chain, Joint};
+
+/// One factor of det J.
+#[derive(Clone, Debug)]
+pub struct SingularFactor {
+    /// `wrist`, `shoulder`, `elbow` or `arm` (det A where it does not split).
+    pub name: &'static str,
+    /// Its value.
+    pub value: Id,
+    /// How many lengths it is the product of: the threshold of
+    /// `is_singular` scales with the chain's size to this power.
+    pub degree: i32,
+}
+
+/// What the chain's singularities are.
+#[derive(Clone, Debug)]
+pub enum Singular {
+    /// det J is the product of these (up to sign).
+    Factors(Vec<SingularFactor>),
+    /// Six joints, but no structure the factorisation uses: why.
+    Unfactored(&'static str),
+    /// Not six joints: J is not square.
+    NotSquare,
+}
+
+fn dot(g: &mut Graph, a: &Vec3, b: &Vec3) -> Id {
+    let mut acc = g.constant(0.0);
+    for i in 0..3 {
+        let p = g.mul(a[i], b[i]);
+        acc = g.add(acc, p);
+    }
+    acc
+}
+
+fn cross(g: &mut Graph, a: &Vec3, b: &Vec3) -> Vec3 {
+    let term = |g: &mut Graph, i: usize, j: usize| {
+        let x = g.mul(a[i], b[j]);
+        let y = g.mul(a[j], b[i]);
+        g.sub(x, y)
+    };
+    [term(g, 1, 2), term(g, 2, 0), term(g, 0, 1)]
+}
+
+fn unit(g: &mut Graph, axis: usize) -> Vec3 {
+    let (zero, one) = (g.constant(0.0), g.constant(1.0));
+    let mut v = [zero; 3];
+    v[axis] = one;
+    v
+}
+
+/// A point of the chain in the walk's frame: the sum of the first `at`
+/// translations.
+fn point(g: &mut Graph, w: &Walk, at: usize) -> Vec3 {
+    w.between(g, 0, at)
+}
+
+/// Values of the symbols at a random configuration, for the numeric test of
+/// the wrist: angles in (−3, 3), lengths and prismatic variables in (0.5, 1.5).
+fn sample(g: &Graph, seed: u64) -> impl Fn(Sym) -> f64 + '_ {
+    let value = move |kind: u64, k: usize| {
+        let mut x = seed ^ (kind << 32) ^ (k as u64 + 1).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        (x >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let angle = move |k: usize| value(1, k) * 6.0 - 3.0;
+    move |s| match s {
+        Sym::Sin(j) => angle(j.get()).sin(),
+        Sym::Cos(j) => angle(j.get()).cos(),
+        Sym::SinSum(n) | Sym::CosSum(n) => {
+            let a: f64 = g.sums()[usize::from(n)]
+                .iter()
+                .map(|(j, neg)| {
+                    if *neg {
+                        -angle(j.get())
+                    } else {
+                        angle(j.get())
+                    }
+                })
+                .sum();
+            if matches!(s, Sym::SinSum(_)) {
+                a.sin()
+            } else {
+                a.cos()
+            }
+        }
+        Sym::Q(j) => 0.5 + value(2, j.get()),
+        Sym::Dim(d) => 0.5 + value(3, usize::from(d)),
+        Sym::Rate(_) | Sym::Accel(_) => 0.0,
+    }
+}
+
+/// Which of the wrist's three joint points is the wrist centre (on all three
+/// axes at every sampled configuration), as an index among `w.axes`.
+fn wrist_centre(g: &mut Graph, w: &Walk) -> Option<usize> {
+    let n = w.axes.len();
+    let wrist = &w.axes[n - 3..];
+    let candidates: Vec<(usize, Vec3)> = (n - 3..n)
+        .map(|i| {
+            let o = point(g, w, w.axes[i].at);
+            (i, o)
+        })
+        .collect();
+    let lines: Vec<(Vec3, Vec3)> = wrist
+        .iter()
+        .map(|a| {
+            let o = point(g, w, a.at);
+            (o, a.z)
+        })
+        .collect();
+    candidates.into_iter().find_map(|(i, x)| {
+        let on_every_line = (0..3u64).all(|seed| {
+            let env = sample(g, 0x5eed + seed);
+            let eval = |v: &Vec3| v.map(|c| g.eval(c, &env));
+            let xv = eval(&x);
+            let size: f64 = 1.0 + xv.iter().map(|c| c.abs()).sum::<f64>();
+            lines.iter().all(|(o, z)| {
+                let (ov, zv) = (eval(o), eval(z));
+                let d = [xv[0] - ov[0], xv[1] - ov[1], xv[2] - ov[2]];
+                let c = [
+                    d[1] * zv[2] - d[2] * zv[1],
+                    d[2] * zv[0] - d[0] * zv[2],
+                    d[0] * zv[1] - d[1] * zv[0],
+                ];
+                c.iter().map(|x| x.abs()).fold(0.0, f64::max) < 1e-9 * size
+            })
+        });
+        on_every_line.then_some(i)
+    })
+}
+
+/// The factors of det J for `chain`, whose base-frame walk is `base`, up to
+/// sign (a negated joint variable flips a column, not a zero).
+pub(crate) fn factors(g: &mut Graph, chain: &Chain, base: &Walk) -> Singular {
+    if chain.dof() != 6 {
+        return Singular::NotSquare;
+    }
+    let joints = chain.joints();
+    if joints[3..].iter().any(|j| *j != Joint::Revolute) {
+        return Singular::Unfactored(
+            "the last three joints are not all revolute: no spherical wrist",
+        );
+    }
+    let Some(centre) = wrist_centre(g, base) else {
+        return Singular::Unfactored(
+            "the last three axes do not meet in one point: no spherical wrist",
+        );
+    };
+    // The walk from just after joint k's factor, and where the wrist centre
+    // is among its translations: joint k's own axis is its factor's
+    // coordinate axis there, and (revolute) its point the origin.
+    let after = |g: &mut Graph, k: usize| -> (Walk, usize) {
+        let start = chain.joint_factor(k) + 1;
+        let skipped = base.axes[k].at + usize::from(joints[k] == Joint::Prismatic);
+        let w = walk(g, &chain.factors()[start..], &[]);
+        (w, base.axes[centre].at - skipped)
+    };
+    let axis_of = |k: usize| chain.factors()[chain.joint_factor(k)].axis;
+    // The wrist, in the frame after joint 4: z4 · (z5 × z6).
+    let (w4, _) = after(g, 3);
+    let z4 = unit(g, axis_of(3));
+    let z56 = cross(g, &w4.axes[0].z, &w4.axes[1].z);
+    let wrist = SingularFactor {
+        name: "wrist",
+        value: dot(g, &z4, &z56),
+        degree: 0,
+    };
+    // The arm, in the frame after joint 1: A's columns at the centre.
+    let (w1, centre1) = after(g, 0);
+    let column = |g: &mut Graph, k: usize, z: Vec3, at: usize| -> Vec3 {
+        match joints[k] {
+            Joint::Revolute => {
+                let r = w1.between(g, at, centre1);
+                cross(g, &z, &r)
+            }
+            Joint::Prismatic => z,
+        }
+    };
+    let z1 = unit(g, axis_of(0));
+    let c1 = column(g, 0, z1, 0);
+    let (a2, a3) = (&w1.axes[0], &w1.axes[1]);
+    let parallel = joints[1] == Joint::Revolute && joints[2] == Joint::Revolute && a2.z == a3.z;
+    if parallel {
+        // Shoulder (z1 × r1) · z2, in the frame after joint 1; elbow
+        // z2 · (l23 × r3), in the frame after joint 2.
+        let shoulder = dot(g, &c1, &a2.z);
+        let (w2, centre2) = after(g, 1);
+        let z2 = unit(g, axis_of(1));
+        let at3 = w2.axes[0].at;
+        let l23 = w2.between(g, 0, at3);
+        let r3 = w2.between(g, at3, centre2);
+        let lr = cross(g, &l23, &r3);
+        let elbow = dot(g, &z2, &lr);
+        return Singular::Factors(vec![
+            wrist,
+            SingularFactor {
+                name: "shoulder",
+                value: shoulder,
+                degree: 1,
+            },
+            SingularFactor {
+                name: "elbow",
+                value: elbow,
+                degree: 2,
+            },
+        ]);
+    }
+    let c2 = column(g, 1, a2.z, a2.at);
+    let c3 = column(g, 2, a3.z, a3.at);
+    let c23 = cross(g, &c2, &c3);
+    let degree = joints[..3]
+        .iter()
+        .filter(|j| **j == Joint::Revolute)
+        .count() as i32;
+    Singular::Factors(vec![
+        wrist,
+        SingularFactor {
+            name: "arm",
+            value: dot(g, &c1, &c23),
+            degree,
+        },
+    ])
+}
