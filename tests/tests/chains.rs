@@ -635,3 +635,74 @@ fn singular_configurations_are_the_factors_of_det_j() {
     // Ten joints: J is not square, and no factors are generated.
     assert!(!Ten::FORMULAS.contains("det J"));
 }
+
+/// (7.64) for the Panda's and the Stanford arm's tools: the terms sum to the
+/// tool's acceleration, and the `origin` term is the second derivative of
+/// the last joint's point (central differences of the composed chain along
+/// q + t q̇ + t² q̈ / 2).
+#[test]
+fn the_terms_of_7_64() {
+    fn check<const N: usize>(
+        chain: &Chain,
+        dims: &[f64],
+        acc: &dyn Fn(
+            &[f64; N],
+            &[f64; N],
+            &[f64; N],
+        ) -> (kinematics::motion::PointAcceleration<f64>, Vector3<f64>),
+    ) {
+        let mut rng = Rng(764);
+        for _ in 0..20 {
+            let q: [f64; N] = std::array::from_fn(|i| match chain.joints()[i] {
+                kinematics::Joint::Revolute => rng.uniform(-3.0, 3.0),
+                kinematics::Joint::Prismatic => rng.uniform(0.1, 0.5),
+            });
+            let qd: [f64; N] = std::array::from_fn(|_| rng.uniform(-1.0, 1.0));
+            let qdd: [f64; N] = std::array::from_fn(|_| rng.uniform(-1.0, 1.0));
+            let (terms, total) = acc(&q, &qd, &qdd);
+            assert!((terms.total() - total).abs().max() < 1e-12);
+            let last = chain.joint_factor(N - 1);
+            let point = |t: f64| {
+                let x: Vec<f64> = (0..N)
+                    .map(|i| q[i] + t * qd[i] + 0.5 * t * t * qdd[i])
+                    .collect();
+                compose_first(chain, dims, &x, last).0.translation.vector
+            };
+            let h = 1e-4;
+            let fd = (point(h) - 2.0 * point(0.0) + point(-h)) / (h * h);
+            assert!(
+                (terms.origin - fd).abs().max() < 1e-5,
+                "{} {fd}",
+                terms.origin
+            );
+        }
+    }
+    check::<7>(&chain_of(Panda::CHAIN), &[], &|q, qd, qdd| {
+        let (q, qd, qdd) = (SVector::from(*q), SVector::from(*qd), SVector::from(*qdd));
+        (
+            Panda.tool_point_acceleration(&q, &qd, &qdd),
+            Panda.tool_acceleration(&q, &qd, &qdd).linear,
+        )
+    });
+    check::<6>(&chain_of(Stanford::CHAIN), &STANFORD_DIMS, &|q, qd, qdd| {
+        let (q, qd, qdd) = (SVector::from(*q), SVector::from(*qd), SVector::from(*qdd));
+        (
+            STANFORD.tool_point_acceleration(&q, &qd, &qdd),
+            STANFORD.tool_acceleration(&q, &qd, &qdd).linear,
+        )
+    });
+    // One link (Example 7.4): no origin motion, no Coriolis term.
+    kinematics::chain!(pub Link = Rz(q1) Tx(0.7));
+    let t = Link.tool_point_acceleration(
+        &SVector::from([0.3]),
+        &SVector::from([1.1]),
+        &SVector::from([0.4]),
+    );
+    assert_eq!(
+        t.origin.norm() + t.coriolis.norm() + t.transverse.norm() + t.centripetal.norm(),
+        0.0
+    );
+    let p = Link.tool_to_base(&SVector::from([0.3])).translation.vector;
+    let expected: Vector3<f64> = 0.4 * Vector3::z().cross(&p) - 1.1 * 1.1 * p;
+    assert!((t.relative - expected).norm() < 1e-15);
+}

@@ -52,6 +52,11 @@ pub struct ChainKinematics {
     pub velocity: [Id; 6],
     /// The tool's acceleration `(a, α)` in base components: `J q̈ + J̇ q̇`.
     pub acceleration: [Id; 6],
+    /// The tool origin's acceleration term by term (reference 002, 7.64),
+    /// relative to the link before the last joint: the acceleration of that
+    /// link's point on the last axis, transverse, centripetal, Coriolis and
+    /// relative terms, each in base components.
+    pub point_acceleration: [Vec3; 5],
     /// Each angle sum's sine and cosine from the sines and cosines of
     /// smaller sums (`S23 = S2C3 + C2S3`), in the order of [`Graph::sums`].
     pub sum_definitions: Vec<(Id, Id)>,
@@ -391,7 +396,12 @@ pub fn derive(chain: &Chain) -> ChainKinematics {
     let mut omega = zero3(&mut g);
     let mut point_velocity = zero3(&mut g);
     let mut jacobian_base_dot = Vec::new();
+    // The angular velocity of the link before the last joint.
+    let mut omega_last = zero3(&mut g);
     for (j, a) in axes.iter().enumerate() {
+        if j + 1 == axes.len() {
+            omega_last = omega;
+        }
         if j > 0 {
             let prev = &axes[j - 1];
             let mut lever = zero3(&mut g);
@@ -429,6 +439,16 @@ pub fn derive(chain: &Chain) -> ChainKinematics {
     let from_accels = combine(&mut g, &jacobian_base, &accels);
     let from_rates = combine(&mut g, &jacobian_base_dot, &rates);
     let acceleration = [0, 1, 2, 3, 4, 5].map(|i| g.add(from_accels[i], from_rates[i]));
+    let point_acceleration = point_terms(
+        &mut g,
+        axes,
+        &to_tool,
+        &jacobian_base,
+        &jacobian_base_dot,
+        (&rates, &accels),
+        omega_last,
+        [acceleration[0], acceleration[1], acceleration[2]],
+    );
     // Before the sums are defined: the factors' frames may add sums of their own.
     let singular = super::singular::factors(&mut g, chain, &base);
     let mut sum_definitions = Vec::new();
@@ -451,9 +471,70 @@ pub fn derive(chain: &Chain) -> ChainKinematics {
         jacobian_base_dot,
         velocity,
         acceleration,
+        point_acceleration,
         sum_definitions,
         singular,
     }
+}
+
+/// (7.64) for the tool origin `p`, frame 1 the link before the last joint
+/// `n`, `r = p − o` from that joint's point: the link's angular acceleration
+/// `α` (the angular rows of the first n − 1 columns of `J q̈ + J̇ q̇`), the
+/// transverse term `α × r`, centripetal `ω × (ω × r)`, Coriolis `2 ω × v`
+/// with `v` the velocity joint n gives `p`, the relative term (joint n alone:
+/// `q̈n z × r + q̇n² z × (z × r)`, or `q̈n z` when prismatic), and the
+/// origin's acceleration, what the total leaves of them.
+#[allow(clippy::too_many_arguments)]
+fn point_terms(
+    g: &mut Graph,
+    axes: &[Axis],
+    to_tool: &[Vec3],
+    jacobian: &[[Id; 6]],
+    jacobian_dot: &[[Id; 6]],
+    (rates, accels): (&[Id], &[Id]),
+    omega: Vec3,
+    total: Vec3,
+) -> [Vec3; 5] {
+    let n = axes.len() - 1;
+    let last = &axes[n];
+    let lin = |c: &[Id; 6]| [c[0], c[1], c[2]];
+    let ang = |c: &[Id; 6]| [c[3], c[4], c[5]];
+    let mut alpha = zero3(g);
+    for j in 0..n {
+        let a = scale3(g, accels[j], &ang(&jacobian[j]));
+        let b = scale3(g, rates[j], &ang(&jacobian_dot[j]));
+        alpha = add3(g, &alpha, &a);
+        alpha = add3(g, &alpha, &b);
+    }
+    let r = to_tool[last.at];
+    let transverse = cross(g, &alpha, &r);
+    let wr = cross(g, &omega, &r);
+    let centripetal = cross(g, &omega, &wr);
+    let v = scale3(g, rates[n], &lin(&jacobian[n]));
+    let wv = cross(g, &omega, &v);
+    let two = g.constant(2.0);
+    let coriolis = scale3(g, two, &wv);
+    let z = if last.negated {
+        last.z.map(|x| g.neg(x))
+    } else {
+        last.z
+    };
+    let relative = match last.joint {
+        Joint::Revolute => {
+            let zr = cross(g, &z, &r);
+            let zzr = cross(g, &z, &zr);
+            let a = scale3(g, accels[n], &zr);
+            let qd2 = g.mul(rates[n], rates[n]);
+            let b = scale3(g, qd2, &zzr);
+            add3(g, &a, &b)
+        }
+        Joint::Prismatic => scale3(g, accels[n], &z),
+    };
+    let mut origin = total;
+    for term in [&transverse, &centripetal, &coriolis, &relative] {
+        origin = sub3(g, &origin, term);
+    }
+    [origin, transverse, centripetal, coriolis, relative]
 }
 
 fn signed(g: &mut Graph, negated: bool, v: Vec3, w: Vec3) -> [Id; 6] {

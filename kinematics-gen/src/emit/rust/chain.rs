@@ -397,6 +397,7 @@ pub fn item(input: &ChainInput, k: &ChainKinematics) -> TokenStream {
         .map(|m| batch(k, m));
     let links = link_method(k);
     let singular = singular_methods(k);
+    let terms = point_method(k);
     // A URDF file is read by the macro; including its bytes makes cargo
     // rebuild when it changes.
     let tracked = input.file.as_ref().map(|f| {
@@ -430,6 +431,7 @@ pub fn item(input: &ChainInput, k: &ChainKinematics) -> TokenStream {
             #(#batches)*
             #links
             #singular
+            #terms
 
             /// The tool's orientation as the angles of rotation sequence `seq`
             /// ([`SerialChain::tool_angles`](::kinematics::SerialChain::tool_angles)).
@@ -549,6 +551,48 @@ pub fn pretty(k: &ChainKinematics) -> String {
     };
     let file: syn::File = syn::parse2(item(&input, k)).expect("the expansion is valid Rust");
     prettyplease::unparse(&file)
+}
+
+/// `tool_point_acceleration`: (7.64) term by term.
+fn point_method(k: &ChainKinematics) -> TokenStream {
+    let na = nalgebra();
+    let n = Literal::usize_unsuffixed(k.chain.dof());
+    let roots: Vec<Id> = k.point_acceleration.iter().flatten().copied().collect();
+    let (stmts, outs) = statements(k, &roots);
+    let [o, t, c, co, r] = [0, 1, 2, 3, 4].map(|i| {
+        let v = &outs[3 * i..3 * i + 3];
+        quote!(#na::Vector3::new(#(#v),*))
+    });
+    quote! {
+        /// The tool origin's acceleration term by term, as reference 002's (7.64)
+        /// names them, with frame 1 the link before the last joint and the point
+        /// the tool origin, all in base components: `origin` the acceleration of
+        /// that link's point on the last joint's axis, `transverse` α × r,
+        /// `centripetal` ω × (ω × r), `coriolis` 2 ω × v (v the velocity the last
+        /// joint gives the tool), `relative` the last joint's own contribution
+        /// (r from that point to the tool origin; ω, α of the link). Their
+        /// [`total`](::kinematics::motion::PointAcceleration::total) is
+        /// `tool_acceleration(q, qd, qdd).linear`.
+        #[inline]
+        #[must_use]
+        #[allow(clippy::too_many_lines, clippy::unreadable_literal, clippy::approx_constant)]
+        pub fn tool_point_acceleration<T>(
+            &self,
+            q: &#na::SVector<T, #n>,
+            qd: &#na::SVector<T, #n>,
+            qdd: &#na::SVector<T, #n>,
+        ) -> ::kinematics::motion::PointAcceleration<T>
+        where T: #na::RealField + ::core::marker::Copy {
+            #(#stmts)*
+            ::kinematics::motion::PointAcceleration {
+                origin: #o,
+                transverse: #t,
+                centripetal: #c,
+                coriolis: #co,
+                relative: #r,
+            }
+        }
+    }
 }
 
 /// `SINGULAR_FACTORS`, `singular_factors` and `is_singular`, for a chain
