@@ -636,21 +636,20 @@ fn singular_configurations_are_the_factors_of_det_j() {
     assert!(!Ten::FORMULAS.contains("det J"));
 }
 
+/// A chain's (7.64) terms and its tool acceleration at (q, q̇, q̈).
+type Terms<const N: usize> = dyn Fn(
+    &[f64; N],
+    &[f64; N],
+    &[f64; N],
+) -> (kinematics::motion::PointAcceleration<f64>, Vector3<f64>);
+
 /// (7.64) for the Panda's and the Stanford arm's tools: the terms sum to the
 /// tool's acceleration, and the `origin` term is the second derivative of
 /// the last joint's point (central differences of the composed chain along
 /// q + t q̇ + t² q̈ / 2).
 #[test]
 fn the_terms_of_7_64() {
-    fn check<const N: usize>(
-        chain: &Chain,
-        dims: &[f64],
-        acc: &dyn Fn(
-            &[f64; N],
-            &[f64; N],
-            &[f64; N],
-        ) -> (kinematics::motion::PointAcceleration<f64>, Vector3<f64>),
-    ) {
+    fn check<const N: usize>(chain: &Chain, dims: &[f64], acc: &Terms<N>) {
         let mut rng = Rng(764);
         for _ in 0..20 {
             let q: [f64; N] = std::array::from_fn(|i| match chain.joints()[i] {
