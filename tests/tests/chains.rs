@@ -705,3 +705,33 @@ fn the_terms_of_7_64() {
     let expected: Vector3<f64> = 0.4 * Vector3::z().cross(&p) - 1.1 * 1.1 * p;
     assert!((t.relative - expected).norm() < 1e-15);
 }
+
+/// Reference 001's worked example (001:223-252): {B} turned 30° about ẑ_A
+/// with its origin at (1, 3, 4); ᴮP = (1, 2, 3) is ᴬP = (0.866, 5.23, 7.00)
+/// as the book prints it (to its two decimals), here as a one-joint chain
+/// at q1 = 30°, and its compound with a second frame equals the product.
+#[test]
+fn reference_001_worked_example() {
+    kinematics::chain!(pub Frames = Tx(1) Ty(3) Tz(4) Rz(q1));
+    let pose = Frames.tool_to_base(&SVector::from([30f64.to_radians()]));
+    let p = pose * kinematics::nalgebra::Point3::new(1.0, 2.0, 3.0);
+    assert!(
+        (p.coords - Vector3::new(0.866, 5.23, 7.00)).abs().max() < 5e-3,
+        "{p}"
+    );
+    assert!(
+        (p.coords - Vector3::new(3f64.sqrt() / 2.0, 3.5 + 3f64.sqrt(), 7.0))
+            .abs()
+            .max()
+            < 1e-15
+    );
+    // ᴬ_C T = ᴬ_B T ᴮ_C T: a second frame 2 along the new x, turned about it.
+    kinematics::chain!(pub Compound = Tx(1) Ty(3) Tz(4) Rz(q1) Tx(2) Rx(q2));
+    let q = SVector::from([0.4, -0.7]);
+    let b_c = kinematics::nalgebra::Isometry3::from_parts(
+        kinematics::nalgebra::Translation3::new(2.0, 0.0, 0.0),
+        kinematics::nalgebra::UnitQuaternion::from_axis_angle(&Vector3::x_axis(), -0.7),
+    );
+    let a_b = Frames.tool_to_base(&SVector::from([0.4]));
+    assert!(pose_diff(&Compound.tool_to_base(&q), &(a_b * b_c)) < 1e-15);
+}
