@@ -1,7 +1,7 @@
 //! Serial chains: the engine behind `kinematics::chain!`. A chain of the
 //! language of `kinematics_spec::chain` becomes one shared expression graph
 //! ([`expr`]) holding its pose, link poses, Jacobians, J̇ and tool motion
-//! ([`derive`]); the Rust printer (`emit::rust::chain`) and the table printer
+//! ([`derive`](mod@derive)); the Rust printer (`emit::rust::chain`) and the table printer
 //! (`emit::chain_table`) write it out.
 
 pub mod derive;
