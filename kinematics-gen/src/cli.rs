@@ -418,14 +418,9 @@ fn chain_output(spec: &str, format: Format) -> Result<String, Failure> {
         Format::Rust => Ok(rust::chain::pretty(&k)),
         Format::Python => Ok(crate::emit::chain_code::python(&k)),
         Format::C => Ok(crate::emit::chain_code::c(&k)),
-        other => Err(Failure::Usage(format!(
-            "error: a chain prints as --format text, rust, python or c; --format {} is for \
-             sequences so far\n",
-            other
-                .to_possible_value()
-                .expect("every format has a name")
-                .get_name()
-        ))),
+        Format::Latex => Ok(latex::chain(&k)),
+        Format::Markdown => Ok(markdown::chain(&k)),
+        Format::Json => Ok(json::chain(&k)),
     }
 }
 

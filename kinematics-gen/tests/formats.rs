@@ -683,3 +683,77 @@ fn every_printer_prints_every_quantity() {
     assert!(c::header(&ks, &Quantity::ALL).contains("body_to_base_partials"));
     assert!(python::module(&ks, &Quantity::ALL).contains("def space_323_quaternion("));
 }
+
+/// Chains whose tables cover every section: the PUMA 560 (angle sums,
+/// named lengths, the singular factors), the Stanford arm (a prismatic
+/// joint, a power), a planar arm (J̇ written out) with a dimension named
+/// with an underscore.
+fn chains() -> Vec<kinematics_gen::chain::derive::ChainKinematics> {
+    [
+        "MDH(theta=q1) MDH(alpha=-90°, theta=q2) MDH(a=a2, theta=q3, d=d3) \
+         MDH(alpha=-90°, a=a3, theta=q4, d=d4) MDH(alpha=90°, theta=q5) MDH(alpha=-90°, theta=q6)",
+        "DH(theta=q1, alpha=-90°) DH(theta=q2, d=d2, alpha=90°) DH(d=q3) \
+         DH(theta=q4, alpha=-90°) DH(theta=q5, alpha=90°) DH(theta=q6, d=d6)",
+        "Rz(q1) Tx(l1) Rz(-q2 + 30°) Tx(l_2)",
+    ]
+    .iter()
+    .map(|s| kinematics_gen::chain::derive::derive(&s.parse().unwrap()))
+    .collect()
+}
+
+#[test]
+fn chain_latex_and_markdown_render_in_katex() {
+    let Some(dir) = katex_dir("the chain tables' LaTeX and Markdown (rendered by KaTeX)") else {
+        return;
+    };
+    let mut display = Vec::new();
+    let mut inline = Vec::new();
+    for k in chains() {
+        let tex = latex::chain(&k);
+        for block in tex.split("\\begin{align}").skip(1) {
+            let body = block.split("\\end{align}").next().unwrap();
+            display.push(format!("\\begin{{aligned}}{body}\\end{{aligned}}"));
+        }
+        let (d, i) = math(&markdown::chain(&k));
+        display.extend(d);
+        inline.extend(i);
+    }
+    assert!(
+        display.len() >= 9 && inline.len() > 200,
+        "{} {}",
+        display.len(),
+        inline.len()
+    );
+    let out = katex(dir, &display, &inline);
+    assert_eq!(
+        out.trim(),
+        format!("rendered {}", display.len() + inline.len())
+    );
+}
+
+#[test]
+fn chain_json_holds_the_tables_entries() {
+    for k in chains() {
+        let v: serde_json::Value = serde_json::from_str(&json::chain(&k)).unwrap();
+        assert_eq!(v["chain"], k.chain.to_string());
+        assert_eq!(v["dof"], k.chain.dof());
+        let table = kinematics_gen::emit::chain_table::table(&k);
+        let mut entries = 0;
+        for section in v["sections"].as_array().unwrap() {
+            for e in section["entries"].as_array().unwrap() {
+                let (label, text) = (e["label"].as_str().unwrap(), e["text"].as_str().unwrap());
+                let line = if section["name"] == "singular" {
+                    format!("  {label}: {text} = 0\n")
+                } else {
+                    format!("  {label} = {text}\n")
+                };
+                if text.chars().count() <= 480 {
+                    assert!(table.contains(&line), "{line}");
+                }
+                assert!(!e["latex"].as_str().unwrap().contains('−'));
+                entries += 1;
+            }
+        }
+        assert!(entries >= 12 + 6 * k.chain.dof());
+    }
+}

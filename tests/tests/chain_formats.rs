@@ -170,7 +170,7 @@ fn c_header_compiles_strictly_and_matches_rust() {
 }
 
 #[test]
-fn the_cli_points_at_the_token_and_refuses_other_formats() {
+fn the_cli_points_at_the_token_and_prints_every_format() {
     let run = |args: &[&str]| {
         let (mut out, mut err) = (Vec::new(), Vec::new());
         let code = kinematics_gen::cli::run(
@@ -190,12 +190,11 @@ fn the_cli_points_at_the_token_and_refuses_other_formats() {
         err,
         "error: a unit of angle on a length: `°`, `deg` and `rad` belong in rotations\n  Rz(q1) Tx(0.5°)\n               ^\n"
     );
-    let (code, _, err) = run(&["--chain", "Rz(q1)", "--format", "latex"]);
-    assert_eq!(code, 2);
-    assert!(
-        err.contains("a chain prints as --format text, rust, python or c"),
-        "{err}"
-    );
+    for format in ["latex", "markdown", "json", "rust"] {
+        let (code, out, err) = run(&["--chain", "Rz(q1) Tx(1)", "--format", format]);
+        assert_eq!(code, 0, "{format}: {err}");
+        assert!(!out.is_empty(), "{format}");
+    }
     let (code, _, err) = run(&["--chain", "Rz(q1)", "--all"]);
     assert_eq!(code, 2);
     assert!(err.contains("cannot be used with"), "{err}");

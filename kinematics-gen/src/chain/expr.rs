@@ -351,46 +351,102 @@ pub struct Infix<'a> {
     pub graph: &'a Graph,
     pub id: Id,
     pub dims: &'a [String],
+    /// LaTeX (`s_{1} c_{23}`, `\dot{q}_{1}`) rather than the tables' text.
+    pub latex: bool,
+}
+
+/// A symbol in LaTeX: `s_{1}`, `c_{23}`, `q_{3}`, `\dot{q}_{2}`, `\ddot{q}_{2}`;
+/// a dimension `a_{2}` where its name is letters then digits, else upright.
+pub fn latex_name(g: &Graph, s: Sym, dims: &[String]) -> String {
+    let sum = |k: u16| -> String {
+        g.sums()[usize::from(k)]
+            .iter()
+            .map(|(j, neg)| {
+                if *neg {
+                    format!("-{j}")
+                } else {
+                    format!("{j}")
+                }
+            })
+            .collect()
+    };
+    match s {
+        Sym::Sin(k) => format!("s_{{{k}}}"),
+        Sym::Cos(k) => format!("c_{{{k}}}"),
+        Sym::SinSum(k) => format!("s_{{{}}}", sum(k)),
+        Sym::CosSum(k) => format!("c_{{{}}}", sum(k)),
+        Sym::Q(k) => format!("q_{{{k}}}"),
+        Sym::Rate(k) => format!("\\dot{{q}}_{{{k}}}"),
+        Sym::Accel(k) => format!("\\ddot{{q}}_{{{k}}}"),
+        Sym::Dim(k) => {
+            let name = &dims[usize::from(k)];
+            let split = name
+                .find(|c: char| c.is_ascii_digit())
+                .unwrap_or(name.len());
+            let (letters, digits) = name.split_at(split);
+            let plain = letters.chars().all(|c| c.is_ascii_alphabetic())
+                && digits.chars().all(|c| c.is_ascii_digit());
+            match (plain, letters.chars().count(), digits.is_empty()) {
+                (true, 1, true) => letters.to_owned(),
+                (true, 1, false) => format!("{letters}_{{{digits}}}"),
+                _ => format!("\\mathrm{{{}}}", name.replace('_', "\\_")),
+            }
+        }
+    }
 }
 
 impl Infix<'_> {
+    fn open(&self) -> &'static str {
+        if self.latex { "\\left(" } else { "(" }
+    }
+
+    fn close(&self) -> &'static str {
+        if self.latex { "\\right)" } else { ")" }
+    }
+
+    fn minus(&self) -> &'static str {
+        if self.latex { "-" } else { "−" }
+    }
+
     fn write(&self, f: &mut fmt::Formatter<'_>, id: Id, level: u8) -> fmt::Result {
         // Levels: 0 a sum's operand, 1 a product's operand, 2 a negation's.
         let g = self.graph;
         match g.node(id) {
             Node::Const(bits) => {
                 let x = f64::from_bits(bits);
+                let (open, close, minus) = (self.open(), self.close(), self.minus());
                 if x < 0.0 && level > 0 {
-                    write!(f, "(−{})", -x)
+                    write!(f, "{open}{minus}{}{close}", -x)
                 } else if x < 0.0 {
-                    write!(f, "−{}", -x)
+                    write!(f, "{minus}{}", -x)
                 } else {
                     write!(f, "{x}")
                 }
             }
+            Node::Sym(s) if self.latex => f.write_str(&latex_name(g, s, self.dims)),
             Node::Sym(s) => f.write_str(&symbol_name(g, s, self.dims)),
             Node::Add(a, b) | Node::Sub(a, b) => {
-                let op = if matches!(g.node(id), Node::Add(..)) {
-                    " + "
-                } else {
-                    " − "
+                let difference = matches!(g.node(id), Node::Sub(..));
+                let op = match (difference, self.latex) {
+                    (false, _) => " + ",
+                    (true, false) => " − ",
+                    (true, true) => " - ",
                 };
                 if level > 0 {
-                    f.write_str("(")?;
+                    f.write_str(self.open())?;
                 }
                 self.write(f, a, 0)?;
                 f.write_str(op)?;
                 // The right operand of a difference keeps its own sums apart.
-                let right = if op == " − " { 1 } else { 0 };
-                if right == 1 && matches!(g.node(b), Node::Add(..) | Node::Sub(..)) {
-                    f.write_str("(")?;
+                if difference && matches!(g.node(b), Node::Add(..) | Node::Sub(..)) {
+                    f.write_str(self.open())?;
                     self.write(f, b, 0)?;
-                    f.write_str(")")?;
+                    f.write_str(self.close())?;
                 } else {
                     self.write(f, b, 0)?;
                 }
                 if level > 0 {
-                    f.write_str(")")?;
+                    f.write_str(self.close())?;
                 }
                 Ok(())
             }
@@ -415,7 +471,7 @@ impl Infix<'_> {
                 };
                 factors.sort_by_key(rank);
                 if level > 1 {
-                    f.write_str("(")?;
+                    f.write_str(self.open())?;
                 }
                 let mut previous_is_number = false;
                 // Equal factors side by side as one power: `q3²S2`.
@@ -434,6 +490,7 @@ impl Infix<'_> {
                             graph: g,
                             id: x,
                             dims: self.dims,
+                            latex: self.latex,
                         };
                         let _ = write!(written, "{}", Shown(&shown, 1));
                     }
@@ -441,11 +498,13 @@ impl Infix<'_> {
                     if i > 0
                         && (previous_is_number || written.starts_with(|c: char| c.is_ascii_digit()))
                     {
-                        f.write_str("·")?;
+                        f.write_str(if self.latex { " \\cdot " } else { "·" })?;
                     }
                     previous_is_number = matches!(g.node(x), Node::Const(_));
                     f.write_str(&written)?;
-                    if power > 1 {
+                    if power > 1 && self.latex {
+                        write!(f, "^{{{power}}}")?;
+                    } else if power > 1 {
                         const DIGITS: [char; 10] =
                             ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
                         let superscript: String = power
@@ -457,7 +516,7 @@ impl Infix<'_> {
                     }
                 }
                 if level > 1 {
-                    f.write_str(")")?;
+                    f.write_str(self.close())?;
                 }
                 Ok(())
             }
@@ -465,12 +524,12 @@ impl Infix<'_> {
                 // `−ab` needs no parentheses; `−(a + b)` does.
                 let sum = matches!(g.node(a), Node::Add(..) | Node::Sub(..));
                 if level > 0 {
-                    f.write_str("(")?;
+                    f.write_str(self.open())?;
                 }
-                f.write_str("−")?;
+                f.write_str(self.minus())?;
                 self.write(f, a, if sum { 2 } else { 1 })?;
                 if level > 0 {
-                    f.write_str(")")?;
+                    f.write_str(self.close())?;
                 }
                 Ok(())
             }
@@ -539,6 +598,7 @@ mod tests {
             graph: &g,
             id,
             dims: &[],
+            latex: false,
         };
         assert_eq!(shown.to_string(), "S1C1 + 2·S1");
     }
@@ -567,6 +627,7 @@ mod tests {
             graph: &g,
             id: p,
             dims: &[],
+            latex: false,
         };
         assert_eq!(shown.to_string(), "q3²S2");
     }

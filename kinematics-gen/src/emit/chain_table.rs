@@ -5,7 +5,7 @@
 //! entry longer than a reader can check is replaced by its length, and the
 //! generated code is the place to read it.
 
-use crate::chain::derive::{ChainKinematics, Pose};
+use crate::chain::derive::ChainKinematics;
 use crate::chain::expr::{Graph, Id, Infix, Node, Sym, symbol_name};
 use crate::chain::singular::Singular;
 use kinematics_spec::chain::Joint;
@@ -19,6 +19,7 @@ fn entry(k: &ChainKinematics, id: Id) -> String {
         graph: &k.graph,
         id,
         dims: k.chain.dimensions(),
+        latex: false,
     }
     .to_string();
     if s.chars().count() > LONGEST {
@@ -29,6 +30,19 @@ fn entry(k: &ChainKinematics, id: Id) -> String {
     } else {
         s
     }
+}
+
+/// An entry in LaTeX, or `None` where it is too long to read (twice the
+/// text's bound: LaTeX spends more characters on the same formula).
+pub fn latex_entry(k: &ChainKinematics, id: Id) -> Option<String> {
+    let s = Infix {
+        graph: &k.graph,
+        id,
+        dims: k.chain.dimensions(),
+        latex: true,
+    }
+    .to_string();
+    (s.chars().count() <= 2 * LONGEST).then_some(s)
 }
 
 /// The arithmetic of some outputs, every shared node counted once:
@@ -50,17 +64,6 @@ pub fn op_count(k: &ChainKinematics, roots: &[Id]) -> (usize, usize, usize) {
         }
     }
     (mul, add, neg)
-}
-
-fn pose(out: &mut String, k: &ChainKinematics, p: &Pose) {
-    for (i, row) in p.rotation.iter().enumerate() {
-        for (j, &id) in row.iter().enumerate() {
-            let _ = writeln!(out, "  r{}{} = {}", i + 1, j + 1, entry(k, id));
-        }
-    }
-    for (i, &id) in p.origin.iter().enumerate() {
-        let _ = writeln!(out, "  p{} = {}", ["x", "y", "z"][i], entry(k, id));
-    }
 }
 
 fn sum_names(g: &Graph, dims: &[String]) -> Vec<String> {
@@ -87,38 +90,29 @@ fn sum_names(g: &Graph, dims: &[String]) -> Vec<String> {
         .collect()
 }
 
-/// The whole table.
-pub fn table(k: &ChainKinematics) -> String {
-    let mut out = String::new();
-    let c = &k.chain;
-    let kinds: String = c
-        .joints()
-        .iter()
-        .map(|j| match j {
-            Joint::Revolute => 'R',
-            Joint::Prismatic => 'P',
-        })
-        .collect();
-    let _ = writeln!(out, "Chain {c}");
-    let _ = writeln!(out, "{} joints ({kinds}), base to tool.", c.dof());
-    if !c.dimensions().is_empty() {
-        let _ = writeln!(out, "Named dimensions: {}.", c.dimensions().join(", "));
-    }
-    let _ = writeln!(
-        out,
-        "Sk = sin qk, Ck = cos qk for revolute joints; qk itself for prismatic ones."
-    );
-    for s in sum_names(&k.graph, c.dimensions()) {
-        let _ = writeln!(out, "{s}");
-    }
-    let tool_roots: Vec<Id> = k
-        .tool
-        .rotation
-        .iter()
-        .flatten()
-        .copied()
-        .chain(k.tool.origin)
-        .collect();
+/// One entry of a section: its label in text and in LaTeX, and its value.
+pub struct Entry {
+    pub label: String,
+    pub latex: String,
+    pub value: Id,
+}
+
+/// One quantity of a chain's table, for every human-readable printer.
+pub struct Section {
+    /// The method's name (`tool_to_base`), or `singular`.
+    pub name: &'static str,
+    /// What it is, in words.
+    pub what: &'static str,
+    /// Its operation count, in words (empty for the singular factors).
+    pub ops: String,
+    /// Its entries; empty where only the count is printed.
+    pub entries: Vec<Entry>,
+}
+
+/// The sections every printer shows: the pose, `jacobian_base`, the count
+/// of `jacobian_tool`, J̇ (its entries for up to two joints, beyond which
+/// they are too long to read), and det J's factors where it has them.
+pub fn sections(k: &ChainKinematics) -> Vec<Section> {
     let count = |roots: &[Id]| {
         let (m, a, n) = op_count(k, roots);
         let plural = |k: usize, word: &str| {
@@ -135,62 +129,143 @@ pub fn table(k: &ChainKinematics) -> String {
             plural(n, "negation")
         )
     };
-    let _ = writeln!(
-        out,
-        "\ntool_to_base: tool components to base components, [R p; 0 1] ({})",
-        count(&tool_roots)
-    );
-    pose(&mut out, k, &k.tool);
-    let jacobian: Vec<Id> = k.jacobian_base.iter().flatten().copied().collect();
-    let _ = writeln!(
-        out,
-        "\njacobian_base: rows (v, ω) in base components, one column per joint ({})",
-        count(&jacobian)
-    );
-    for (j, col) in k.jacobian_base.iter().enumerate() {
-        for (i, &id) in col.iter().enumerate() {
-            let row = ["vx", "vy", "vz", "ωx", "ωy", "ωz"][i];
-            let _ = writeln!(out, "  J[{row}, q{}] = {}", j + 1, entry(k, id));
+    let rows = ["vx", "vy", "vz", "ωx", "ωy", "ωz"];
+    let latex_rows = ["v_x", "v_y", "v_z", "\\omega_x", "\\omega_y", "\\omega_z"];
+    let columns = |cols: &[[Id; 6]], text: &str, latex: &str| -> Vec<Entry> {
+        cols.iter()
+            .enumerate()
+            .flat_map(|(j, col)| {
+                col.iter().enumerate().map(move |(i, &value)| Entry {
+                    label: format!("{text}[{}, q{}]", rows[i], j + 1),
+                    latex: format!("{latex}_{{{}, {}}}", latex_rows[i], j + 1),
+                    value,
+                })
+            })
+            .collect()
+    };
+    let mut pose = Vec::new();
+    for (i, row) in k.tool.rotation.iter().enumerate() {
+        for (j, &value) in row.iter().enumerate() {
+            pose.push(Entry {
+                label: format!("r{}{}", i + 1, j + 1),
+                latex: format!("r_{{{}{}}}", i + 1, j + 1),
+                value,
+            });
         }
     }
+    for (i, &value) in k.tool.origin.iter().enumerate() {
+        let axis = ["x", "y", "z"][i];
+        pose.push(Entry {
+            label: format!("p{axis}"),
+            latex: format!("p_{axis}"),
+            value,
+        });
+    }
+    let roots = |entries: &[Entry]| -> Vec<Id> { entries.iter().map(|e| e.value).collect() };
+    let mut out = vec![Section {
+        name: "tool_to_base",
+        what: "tool components to base components, [R p; 0 1]",
+        ops: count(&roots(&pose)),
+        entries: pose,
+    }];
+    let jacobian = columns(&k.jacobian_base, "J", "J");
+    out.push(Section {
+        name: "jacobian_base",
+        what: "rows (v, ω) in base components, one column per joint",
+        ops: count(&roots(&jacobian)),
+        entries: jacobian,
+    });
     let tool: Vec<Id> = k.jacobian_tool.iter().flatten().copied().collect();
-    let dot: Vec<Id> = k.jacobian_base_dot.iter().flatten().copied().collect();
-    let _ = writeln!(
-        out,
-        "\njacobian_tool: Rᵀ times each block of jacobian_base ({})",
-        count(&tool)
-    );
-    let _ = writeln!(
-        out,
-        "jacobian_base_dot: column by column, ż = ω⁻ × z, d/dt (z × (p − o)) = ż × (p − o) + z × (ṗ − ȯ) ({})",
-        count(&dot)
-    );
-    match &k.singular {
-        Singular::Factors(factors) => {
-            let _ = writeln!(
-                out,
-                "\nsingular where det J = 0, det J = ± the product of (a spherical wrist: J is \
-                 block-triangular at the wrist centre):"
-            );
-            for f in factors {
-                let _ = writeln!(out, "  {}: {} = 0", f.name, entry(k, f.value));
-            }
-        }
-        Singular::Unfactored(why) => {
-            let _ = writeln!(
-                out,
-                "\ndet J does not factor here ({why}); it is not printed."
-            );
-        }
-        Singular::NotSquare => {}
+    out.push(Section {
+        name: "jacobian_tool",
+        what: "Rᵀ times each block of jacobian_base",
+        ops: count(&tool),
+        entries: Vec::new(),
+    });
+    let dot = columns(&k.jacobian_base_dot, "J̇", "\\dot{J}");
+    out.push(Section {
+        name: "jacobian_base_dot",
+        what: "column by column, ż = ω⁻ × z, d/dt (z × (p − o)) = ż × (p − o) + z × (ṗ − ȯ)",
+        ops: count(&roots(&dot)),
+        entries: if k.jacobian_base_dot.len() <= 2 {
+            dot
+        } else {
+            Vec::new()
+        },
+    });
+    if let Singular::Factors(factors) = &k.singular {
+        out.push(Section {
+            name: "singular",
+            what: "where det J = 0: det J = ± the product of (a spherical wrist: J is \
+                   block-triangular at the wrist centre)",
+            ops: String::new(),
+            entries: factors
+                .iter()
+                .map(|f| Entry {
+                    label: f.name.to_owned(),
+                    latex: format!("\\text{{{}}}", f.name),
+                    value: f.value,
+                })
+                .collect(),
+        });
     }
-    if k.jacobian_base_dot.len() <= 2 {
-        for (j, col) in k.jacobian_base_dot.iter().enumerate() {
-            for (i, &id) in col.iter().enumerate() {
-                let row = ["vx", "vy", "vz", "ωx", "ωy", "ωz"][i];
-                let _ = writeln!(out, "  J̇[{row}, q{}] = {}", j + 1, entry(k, id));
+    out
+}
+
+/// The sums' definitions and the chain's description, the table's head.
+pub fn head(k: &ChainKinematics) -> Vec<String> {
+    let c = &k.chain;
+    let kinds: String = c
+        .joints()
+        .iter()
+        .map(|j| match j {
+            Joint::Revolute => 'R',
+            Joint::Prismatic => 'P',
+        })
+        .collect();
+    let mut out = vec![
+        format!("Chain {c}"),
+        format!("{} joints ({kinds}), base to tool.", c.dof()),
+    ];
+    if !c.dimensions().is_empty() {
+        out.push(format!("Named dimensions: {}.", c.dimensions().join(", ")));
+    }
+    out.push("Sk = sin qk, Ck = cos qk for revolute joints; qk itself for prismatic ones.".into());
+    out.extend(sum_names(&k.graph, c.dimensions()));
+    out
+}
+
+/// The whole table.
+pub fn table(k: &ChainKinematics) -> String {
+    let mut out = head(k).join("\n");
+    out.push('\n');
+    for section in sections(k) {
+        let blank = if section.name == "jacobian_base_dot" {
+            ""
+        } else {
+            "\n"
+        };
+        if section.name == "singular" {
+            let _ = writeln!(out, "\nsingular {}:", section.what);
+            for e in &section.entries {
+                let _ = writeln!(out, "  {}: {} = 0", e.label, entry(k, e.value));
             }
+            continue;
         }
+        let _ = writeln!(
+            out,
+            "{blank}{}: {} ({})",
+            section.name, section.what, section.ops
+        );
+        for e in &section.entries {
+            let _ = writeln!(out, "  {} = {}", e.label, entry(k, e.value));
+        }
+    }
+    if let Singular::Unfactored(why) = &k.singular {
+        let _ = writeln!(
+            out,
+            "\ndet J does not factor here ({why}); it is not printed."
+        );
     }
     out
 }

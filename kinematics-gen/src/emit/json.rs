@@ -88,3 +88,68 @@ pub fn document(ks: &[Kinematics], quantities: &[Quantity]) -> String {
     };
     serde_json::to_string_pretty(&value).expect("JSON values always serialise")
 }
+
+/// A chain as JSON: the chain in elementary form, its joints and named
+/// dimensions, its angle sums, and each section of the table with every
+/// entry in text and LaTeX (entries the table leaves out included in full).
+pub fn chain(k: &crate::chain::derive::ChainKinematics) -> String {
+    use super::chain_table;
+    use crate::chain::expr::Infix;
+    let write = |id, latex| {
+        Infix {
+            graph: &k.graph,
+            id,
+            dims: k.chain.dimensions(),
+            latex,
+        }
+        .to_string()
+    };
+    let joints: Vec<&str> = k
+        .chain
+        .joints()
+        .iter()
+        .map(|j| match j {
+            kinematics_spec::chain::Joint::Revolute => "revolute",
+            kinematics_spec::chain::Joint::Prismatic => "prismatic",
+        })
+        .collect();
+    let sums: Vec<Value> = k
+        .graph
+        .sums()
+        .iter()
+        .map(|sum| {
+            let terms: Vec<Value> = sum
+                .iter()
+                .map(|(j, negated)| json!({"joint": j.get() + 1, "negated": negated}))
+                .collect();
+            json!(terms)
+        })
+        .collect();
+    let sections: Vec<Value> = chain_table::sections(k)
+        .iter()
+        .map(|s| {
+            let entries: Vec<Value> = s
+                .entries
+                .iter()
+                .map(|e| {
+                    json!({
+                        "label": e.label,
+                        "latex_label": e.latex,
+                        "text": write(e.value, false),
+                        "latex": write(e.value, true),
+                    })
+                })
+                .collect();
+            json!({"name": s.name, "what": s.what, "ops": s.ops, "entries": entries})
+        })
+        .collect();
+    let doc = json!({
+        "chain": k.chain.to_string(),
+        "dof": k.chain.dof(),
+        "joints": joints,
+        "dimensions": k.chain.dimensions(),
+        "sums": sums,
+        "sections": sections,
+    });
+    serde_json::to_string_pretty(&doc).expect("JSON of strings and numbers") + "\n"
+}

@@ -179,6 +179,47 @@ pub fn document(k: &Kinematics, quantities: &[Quantity]) -> String {
     s
 }
 
+/// A chain's table as LaTeX: the chain and its symbols as comments, then
+/// one `align` block per section of [`chain_table::sections`](super::chain_table::sections),
+/// `s_{23}` for sin(q2 + q3) as the text's `S23`; an entry too long to read
+/// is a comment saying so.
+pub fn chain(k: &crate::chain::derive::ChainKinematics) -> String {
+    use super::chain_table;
+    let mut out = String::new();
+    for line in chain_table::head(k) {
+        out.push_str(&format!("% {line}\n"));
+    }
+    for section in chain_table::sections(k) {
+        out.push_str(&format!("\n% {}: {}", section.name, section.what));
+        if !section.ops.is_empty() {
+            out.push_str(&format!(" ({})", section.ops));
+        }
+        out.push('\n');
+        if section.entries.is_empty() {
+            continue;
+        }
+        let mut lines = Vec::new();
+        for e in &section.entries {
+            match chain_table::latex_entry(k, e.value) {
+                None => out.push_str(&format!(
+                    "% {}: too long to read; see the generated code\n",
+                    e.label
+                )),
+                Some(value) if section.name == "singular" => {
+                    lines.push(format!("{} &: {value} = 0", e.latex));
+                }
+                Some(value) => lines.push(format!("{} &= {value}", e.latex)),
+            }
+        }
+        if !lines.is_empty() {
+            out.push_str("\\begin{align}\n");
+            out.push_str(&lines.join(" \\\\\n"));
+            out.push_str("\n\\end{align}\n");
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -50,3 +50,40 @@ pub fn document(ks: &[Kinematics], quantities: &[Quantity]) -> String {
     }
     s
 }
+
+/// A chain's table as Markdown: the head as text, each section a heading
+/// and a table of `$label$ | $formula$` rows (GitHub renders the math).
+pub fn chain(k: &crate::chain::derive::ChainKinematics) -> String {
+    use super::chain_table;
+    let mut out = String::new();
+    let head = chain_table::head(k);
+    out.push_str(&format!("# {}\n\n", head[0]));
+    for line in &head[1..] {
+        out.push_str(&format!("{line}\n\n"));
+    }
+    for section in chain_table::sections(k) {
+        out.push_str(&format!("## `{}`\n\n{}", section.name, section.what));
+        if !section.ops.is_empty() {
+            out.push_str(&format!(" ({})", section.ops));
+        }
+        out.push_str(".\n\n");
+        if section.entries.is_empty() {
+            continue;
+        }
+        out.push_str("| entry | formula |\n| --- | --- |\n");
+        for e in &section.entries {
+            match chain_table::latex_entry(k, e.value) {
+                None => out.push_str(&format!(
+                    "| ${}$ | too long to read; see the generated code |\n",
+                    e.latex
+                )),
+                Some(value) if section.name == "singular" => {
+                    out.push_str(&format!("| ${}$ | ${value} = 0$ |\n", e.latex));
+                }
+                Some(value) => out.push_str(&format!("| ${}$ | ${value}$ |\n", e.latex)),
+            }
+        }
+        out.push('\n');
+    }
+    out
+}

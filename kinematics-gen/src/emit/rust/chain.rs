@@ -618,6 +618,7 @@ fn singular_methods(k: &ChainKinematics) -> TokenStream {
                 graph: &k.graph,
                 id: f.value,
                 dims: k.chain.dimensions(),
+                latex: false,
             };
             format!("{}: {value} = 0", f.name)
         })
