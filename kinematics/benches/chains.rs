@@ -93,6 +93,32 @@ macro_rules! robot {
                 black_box(&j);
             })
         });
+        let cols: Vec<Vec<f64>> = (0..$n).map(|j| q.iter().map(|x| x[j]).collect()).collect();
+        let inputs: [&[f64]; $n] = std::array::from_fn(|j| cols[j].as_slice());
+        let mut pose_cols = vec![vec![0.0; TABLE]; 16];
+        g.bench_function("tool_to_base_matrix_columns 4096", |b| {
+            b.iter(|| {
+                let out: [&mut [f64]; 16] = pose_cols
+                    .iter_mut()
+                    .map(Vec::as_mut_slice)
+                    .collect::<Vec<_>>()
+                    .try_into()
+                    .unwrap();
+                robot.tool_to_base_matrix_columns(black_box(inputs), out);
+            })
+        });
+        let mut j_cols = vec![vec![0.0; TABLE]; 6 * $n];
+        g.bench_function("jacobian_base_columns 4096", |b| {
+            b.iter(|| {
+                let out: [&mut [f64]; 6 * $n] = j_cols
+                    .iter_mut()
+                    .map(Vec::as_mut_slice)
+                    .collect::<Vec<_>>()
+                    .try_into()
+                    .unwrap();
+                robot.jacobian_base_columns(black_box(inputs), out);
+            })
+        });
         g.finish();
     }};
 }

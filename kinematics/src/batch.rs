@@ -643,6 +643,55 @@ pub fn matrices<T, const N: usize, const R: usize, const C: usize, const K: usiz
     }
 }
 
+/// The columns form of [`matrices`]: each input vector as `N` slices (one
+/// per joint), each output entry as its own slice, row-major (`out[i * C +
+/// j]` holds entry (i, j)), so that a chunk of lanes is one load or store per
+/// component. Plumbing of the `chain!` types, re-exported hidden.
+///
+/// # Panics
+/// If the slices differ in length.
+#[doc(hidden)]
+#[inline]
+pub fn matrix_columns<
+    T,
+    const N: usize,
+    const R: usize,
+    const C: usize,
+    const K: usize,
+    const M: usize,
+>(
+    inputs: [[&[T]; N]; K],
+    mut out: [&mut [T]; M],
+    simd: impl Fn(&[SVector<T::Simd, N>; K]) -> SMatrix<T::Simd, R, C>,
+    scalar: impl Fn(&[SVector<T, N>; K]) -> SMatrix<T, R, C>,
+) where
+    T: Lanes,
+{
+    const { assert!(M == R * C, "one output column per entry") };
+    let len = out.first().map_or(0, |c| c.len());
+    let same =
+        inputs.iter().flatten().all(|c| c.len() == len) && out.iter().all(|c| c.len() == len);
+    assert!(same, "every column, in and out, must have the same length");
+    let n = <T as Lanes>::LANES;
+    let full = len / n * n;
+    for start in (0..full).step_by(n) {
+        let lanes: [SVector<T::Simd, N>; K] =
+            core::array::from_fn(|k| SVector::from_fn(|i, _| T::load(&inputs[k][i][start..])));
+        let m = simd(&lanes);
+        for (e, column) in out.iter_mut().enumerate() {
+            T::store(m[(e / C, e % C)], &mut column[start..]);
+        }
+    }
+    for i in full..len {
+        let x: [SVector<T, N>; K] =
+            core::array::from_fn(|k| SVector::from_fn(|j, _| inputs[k][j][i]));
+        let m = scalar(&x);
+        for (e, column) in out.iter_mut().enumerate() {
+            column[i] = m[(e / C, e % C)];
+        }
+    }
+}
+
 /// [`run`] for a rate map: `simd` gives the outputs and the singular factor
 /// of each lane, `scalar` the checked result. Stops at the first element whose
 /// factor is below the threshold, as the scalar method would.

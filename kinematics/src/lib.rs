@@ -154,6 +154,7 @@ pub use kinematics_macros::chain;
 #[doc(hidden)]
 pub mod __private {
     pub use crate::batch::matrices as chain_batch;
+    pub use crate::batch::matrix_columns as chain_columns;
     pub use crate::error::singularity;
     pub use crate::euler::{angles_from_quaternion, atan2_half_open, lanes_atan2_half_open};
     pub use nalgebra;

@@ -735,3 +735,48 @@ fn reference_001_worked_example() {
     let a_b = Frames.tool_to_base(&SVector::from([0.4]));
     assert!(pose_diff(&Compound.tool_to_base(&q), &(a_b * b_c)) < 1e-15);
 }
+
+/// The columns forms give the scalar method's entries bit for bit, row-major.
+#[test]
+fn columns_are_the_scalar_kernels() {
+    let mut rng = Rng(5);
+    let len = 13;
+    let q: Vec<Vec<f64>> = (0..7)
+        .map(|_| (0..len).map(|_| rng.uniform(-3.0, 3.0)).collect())
+        .collect();
+    let qd: Vec<Vec<f64>> = (0..7)
+        .map(|_| (0..len).map(|_| rng.uniform(-2.0, 2.0)).collect())
+        .collect();
+    let qs: [&[f64]; 7] = std::array::from_fn(|j| q[j].as_slice());
+    let qds: [&[f64]; 7] = std::array::from_fn(|j| qd[j].as_slice());
+    let mut pose = vec![vec![0.0; len]; 16];
+    let mut jd = vec![vec![0.0; len]; 42];
+    {
+        let out: [&mut [f64]; 16] = pose
+            .iter_mut()
+            .map(Vec::as_mut_slice)
+            .collect::<Vec<_>>()
+            .try_into()
+            .unwrap();
+        Panda.tool_to_base_matrix_columns(qs, out);
+        let out: [&mut [f64]; 42] = jd
+            .iter_mut()
+            .map(Vec::as_mut_slice)
+            .collect::<Vec<_>>()
+            .try_into()
+            .unwrap();
+        Panda.jacobian_base_dot_columns(qs, qds, out);
+    }
+    for i in 0..len {
+        let x = SVector::<f64, 7>::from_fn(|j, _| q[j][i]);
+        let xd = SVector::<f64, 7>::from_fn(|j, _| qd[j][i]);
+        let m = Panda.tool_to_base_matrix(&x);
+        let d = Panda.jacobian_base_dot(&x, &xd);
+        for e in 0..16 {
+            assert_eq!(pose[e][i], m[(e / 4, e % 4)]);
+        }
+        for e in 0..42 {
+            assert_eq!(jd[e][i], d[(e / 7, e % 7)]);
+        }
+    }
+}

@@ -337,6 +337,51 @@ fn batch(k: &ChainKinematics, m: &Method) -> TokenStream {
     }
 }
 
+/// The columns form of a matrix-valued method: each joint's values as one
+/// slice, each output entry (row-major) as one slice.
+fn columns_form(k: &ChainKinematics, m: &Method) -> TokenStream {
+    let n = k.chain.dof();
+    let nl = Literal::usize_unsuffixed(n);
+    let name = format_ident!("{}", m.name);
+    let columns = format_ident!("{}_columns", m.name);
+    let (rows, cols) = if m.name == "tool_to_base_matrix" {
+        (4, 4)
+    } else {
+        (6, n)
+    };
+    let entries = Literal::usize_unsuffixed(rows * cols);
+    let names: Vec<_> = ["q", "qd", "qdd"][..m.inputs]
+        .iter()
+        .map(|s| format_ident!("{s}"))
+        .collect();
+    let doc = format!(
+        "[`{0}`](Self::{0}) over columns: each input as {n} slices (one per joint, `q1` \
+         first), each of the {1} output entries as its own slice, row-major (slice `i * {2} + j` \
+         holds entry (i, j)); chunks of `T::LANES` run on SIMD lanes with one load or store per \
+         slice, the rest one by one, with the scalar method's results bit for bit.\n\n\
+         # Panics\n\nIf the slices differ in length.",
+        m.name,
+        rows * cols,
+        cols
+    );
+    quote! {
+        #[doc = #doc]
+        #[inline]
+        pub fn #columns<T: ::kinematics::batch::Lanes>(
+            &self,
+            #(#names: [&[T]; #nl],)*
+            out: [&mut [T]; #entries],
+        ) {
+            ::kinematics::__private::chain_columns(
+                [#(#names),*],
+                out,
+                |[#(#names),*]| self.#name(#(#names),*),
+                |[#(#names),*]| self.#name(#(#names),*),
+            );
+        }
+    }
+}
+
 /// The item form: the struct (its fields the named dimensions), its consts
 /// and its methods.
 pub fn item(input: &ChainInput, k: &ChainKinematics) -> TokenStream {
@@ -395,7 +440,10 @@ pub fn item(input: &ChainInput, k: &ChainKinematics) -> TokenStream {
     let batches = methods
         .iter()
         .filter(|m| !m.real && m.name != "tool_velocity" && m.name != "tool_acceleration")
-        .map(|m| batch(k, m));
+        .map(|m| {
+            let (slices, columns) = (batch(k, m), columns_form(k, m));
+            quote!(#slices #columns)
+        });
     let links = link_method(k);
     let singular = singular_methods(k);
     let terms = point_method(k);
