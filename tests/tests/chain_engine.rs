@@ -30,8 +30,8 @@ fn chain_text(factors: &[(u8, u8, bool, bool, f64)]) -> String {
             let op = if x < 0.0 { "-" } else { "+" };
             format!("{sign}q{joint} {op} {}", x.abs())
         } else if kind < 3 && negated {
-            // A multiple of 90°, which must stay exact.
-            format!("{}°", 90 * (x * 2.0).round() as i32)
+            // A multiple of 15°: the multiples of 30° and 45° are exact.
+            format!("{}°", 15 * (x * 8.0).round() as i32)
         } else {
             format!("{x}")
         };
@@ -102,6 +102,26 @@ proptest! {
         prop_assert!(max_diff(&jd, &fd) < 1e-6 * (1.0 + fd.abs().max()), "{text}: {}", max_diff(&jd, &fd));
         prop_assert_eq!(chain.joints().iter().filter(|j| **j == Joint::Prismatic).count(),
             factors.iter().filter(|f| f.2 && f.0 >= 3).count());
+    }
+}
+
+proptest! {
+    #![proptest_config(proptest_config())]
+
+    /// The macro never panics, whatever the string: a chain expands, anything
+    /// else is one `compile_error!`.
+    #[test]
+    fn the_macro_never_panics(text in "[RTxyzqDHM()=,+*°. 0-9a-z_-]{0,40}") {
+        let literal = proc_macro2::Literal::string(&text);
+        let tokens: proc_macro2::TokenStream = format!("pub A = {literal}").parse().unwrap();
+        let out = kinematics_gen::chain_macro(tokens).to_string();
+        match text.parse::<Chain>() {
+            Ok(_) => prop_assert!(!out.contains("compile_error"), "{text}"),
+            Err(e) => {
+                prop_assert_eq!(out.matches("compile_error").count(), 1);
+                prop_assert!(out.contains(&e.to_string()), "{} {}", text, out);
+            }
+        }
     }
 }
 

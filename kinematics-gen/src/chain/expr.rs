@@ -207,6 +207,15 @@ impl Graph {
             _ if self.is(b, 0.0) => a,
             (_, Node::Neg(y)) => self.sub(a, y),
             (Node::Neg(x), _) => self.sub(b, x),
+            // `x + (−c)` is `x − c`, as the tables print it.
+            (_, Node::Const(y)) if f64::from_bits(y) < 0.0 => {
+                let c = self.constant(-f64::from_bits(y));
+                self.sub(a, c)
+            }
+            (Node::Const(x), _) if f64::from_bits(x) < 0.0 => {
+                let c = self.constant(-f64::from_bits(x));
+                self.sub(b, c)
+            }
             _ => self.add_node(Node::Add(a.min(b), a.max(b))),
         }
     }
@@ -322,16 +331,23 @@ impl Graph {
 /// The name a symbol is printed with in tables: `S1`, `C23`, `q3`, `q̇2`,
 /// `q̈2`, or the dimension's own name from `dims`.
 pub fn symbol_name(g: &Graph, s: Sym, dims: &[String]) -> String {
+    // `S23` as the books write a sum of one-digit joints; `S(1−2)` and
+    // `S(10+11)` where juxtaposed digits would be ambiguous.
     let sum = |k: u16| -> String {
-        g.sums()[usize::from(k)]
+        let sum = &g.sums()[usize::from(k)];
+        if sum.iter().all(|(j, neg)| !neg && j.get() < 9) {
+            return sum.iter().map(|(j, _)| j.to_string()).collect();
+        }
+        let terms: String = sum
             .iter()
             .enumerate()
             .map(|(i, (j, neg))| match (i, neg) {
-                (0, true) => format!("−{j}"),
                 (_, true) => format!("−{j}"),
-                _ => format!("{j}"),
+                (0, false) => format!("{j}"),
+                (_, false) => format!("+{j}"),
             })
-            .collect()
+            .collect();
+        format!("({terms})")
     };
     match s {
         Sym::Sin(k) => format!("S{k}"),

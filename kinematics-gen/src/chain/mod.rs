@@ -1,7 +1,8 @@
 //! Serial chains: the engine behind `kinematics::chain!`. A chain of the
 //! language of `kinematics_spec::chain` becomes one shared expression graph
 //! ([`expr`]) holding its pose, link poses, Jacobians, J̇ and tool motion
-//! ([`derive`](mod@derive)); the Rust printer (`emit::rust::chain`) and the table printer
+//! ([`derive`](mod@derive), on one pass over the factors, [`walk`], which
+//! [`singular`] walks again for det J's factors); the Rust printer (`emit::rust::chain`) and the table printer
 //! (`emit::chain_table`) write it out.
 
 pub mod derive;
@@ -10,3 +11,4 @@ pub(crate) mod input;
 pub mod program;
 pub mod singular;
 pub mod urdf;
+pub mod walk;

@@ -22,8 +22,8 @@
 //! then exact. A six-joint chain without a spherical wrist is reported as
 //! not factoring, rather than given as an unreadable polynomial.
 
-use super::derive::{Vec3, Walk, walk};
 use super::expr::{Graph, Id, Sym};
+use super::walk::{Vec3, Walk, cross, walk};
 use kinematics_spec::chain::{Chain, Joint};
 
 /// One factor of det J.
@@ -56,15 +56,6 @@ fn dot(g: &mut Graph, a: &Vec3, b: &Vec3) -> Id {
         acc = g.add(acc, p);
     }
     acc
-}
-
-fn cross(g: &mut Graph, a: &Vec3, b: &Vec3) -> Vec3 {
-    let term = |g: &mut Graph, i: usize, j: usize| {
-        let x = g.mul(a[i], b[j]);
-        let y = g.mul(a[j], b[i]);
-        g.sub(x, y)
-    };
-    [term(g, 1, 2), term(g, 2, 0), term(g, 0, 1)]
 }
 
 fn unit(g: &mut Graph, axis: usize) -> Vec3 {
@@ -223,7 +214,8 @@ pub(crate) fn factors(g: &mut Graph, chain: &Chain, base: &Walk) -> Singular {
             SingularFactor {
                 name: "shoulder",
                 value: shoulder,
-                degree: 1,
+                // (z1 × r1) · z2 is a length; z1 · z2 (prismatic) is not.
+                degree: i32::from(joints[0] == Joint::Revolute),
             },
             SingularFactor {
                 name: "elbow",

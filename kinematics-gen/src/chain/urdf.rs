@@ -117,6 +117,11 @@ pub fn chain_text(xml: &str, base: &str, tip: &str) -> Result<String, String> {
     let mut path = Vec::new();
     let mut link = tip;
     while link != base {
+        if path.len() > by_child.len() {
+            return Err(format!(
+                "the links above `{tip}` form a cycle that never reaches `{base}`"
+            ));
+        }
         let Some(j) = by_child.get(link) else {
             return Err(format!(
                 "no serial path from `{base}` to `{tip}`: `{link}` has no parent joint"
@@ -218,6 +223,11 @@ mod tests {
         assert!(e(ARM, "fore", "hand").contains("no moving joint"));
         let skew = ARM.replace("0 -1 0", "0 1 1");
         assert!(e(&skew, "base", "hand").contains("joint `slide` moves about the axis"));
+        let cycle = ARM.replace(
+            "<parent link=\"base\"/><child link=\"upper\"/>",
+            "<parent link=\"fore\"/><child link=\"upper\"/>",
+        );
+        assert!(e(&cycle, "base", "hand").contains("form a cycle"));
         let floating = ARM.replace("\"prismatic\"", "\"floating\"");
         assert!(e(&floating, "base", "hand").contains("joint `slide` is \"floating\""));
         assert!(e("<robot", "a", "b").starts_with("not a URDF file"));

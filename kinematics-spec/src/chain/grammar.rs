@@ -113,13 +113,41 @@ pub(super) fn parse(s: &str) -> Result<Chain, Failure> {
     }
     let mut first = true;
     while p.peek().is_some() {
-        if !first {
-            p.eat('*');
+        if !first && p.eat('*') && p.peek().is_none() {
+            return p.fail(ChainProblem::ExpectedFactor {
+                found: "the end".into(),
+            });
         }
         first = false;
         p.factor()?;
     }
+    if p.chain.joints.is_empty() {
+        return Err((ChainProblem::NoJoint, 0..s.len()));
+    }
     Ok(p.chain)
+}
+
+/// The words Rust reserves, which cannot name a field of the generated type.
+const KEYWORDS: [&str; 52] = [
+    "Self", "abstract", "as", "async", "await", "become", "box", "break", "const", "continue",
+    "crate", "do", "dyn", "else", "enum", "extern", "false", "final", "fn", "for", "gen", "if",
+    "impl", "in", "let", "loop", "macro", "match", "mod", "move", "mut", "override", "priv", "pub",
+    "ref", "return", "self", "static", "struct", "super", "trait", "true", "try", "type", "typeof",
+    "union", "unsafe", "unsized", "use", "virtual", "where", "while",
+];
+
+/// Whether `word` can name a dimension: an ASCII identifier, not a keyword
+/// (nor `_`, `yield` or `deg`/`rad`, the units).
+fn valid_name(word: &str) -> bool {
+    let mut chars = word.chars();
+    let first = chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_');
+    first
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+        && word != "_"
+        && !KEYWORDS.contains(&word)
+        && !["yield", "deg", "rad"].contains(&word)
 }
 
 /// The state of one DH row being read: its parameters, as factors.
@@ -401,6 +429,9 @@ impl Reader<'_> {
                         negated,
                     });
                 } else {
+                    if !valid_name(&word) {
+                        return self.fail(ChainProblem::BadName { word });
+                    }
                     if motion == Motion::Rotation {
                         return self.fail(ChainProblem::DimensionInRotation { name: word });
                     }
@@ -417,7 +448,8 @@ impl Reader<'_> {
                 if matches!(self.peek(), Some(Token::Punct('°')))
                     || matches!(self.peek(), Some(Token::Word(w)) if w == "deg" || w == "rad")
                 {
-                    return self.fail(ChainProblem::UnitOnLength);
+                    let name = self.tokens[self.next - 1].0.text();
+                    return self.fail(ChainProblem::UnitOnName { name });
                 }
                 Ok(())
             }
@@ -485,7 +517,11 @@ mod tests {
             ("Rz(q1) Rz(q1)", "q1 is used twice", 10..12),
             ("Rz(q1 + q2)", "one joint variable at most", 8..10),
             ("Tz(0.3°)", "a unit of angle on a length", 6..8),
-            ("Tz(a2 deg)", "a unit of angle on a length", 6..9),
+            (
+                "Tz(a2 deg)",
+                "not after `a2`: a named dimension is a length",
+                6..9,
+            ),
             ("Rz(a2)", "`a2` cannot be an angle", 3..5),
             ("DH(q1)", "name each DH parameter", 3..5),
             ("DH(theta=q1, alfa=0)", "did you mean `alpha`?", 13..17),
@@ -494,6 +530,12 @@ mod tests {
             ("DH(theta=q1, d=q2)", "one joint variable at most", 15..17),
             ("DH(theta=q1 d=0)", "expected `)`", 12..13),
             ("Rz(q1) * * Rz(q2)", "expected a factor", 9..10),
+            ("Rz(q1) *", "expected a factor", 8..8),
+            ("Tz(1) Rx(90°)", "has no joint variable", 0..14),
+            ("Rz(q1°)", "go after numbers, not after `q1`", 5..7),
+            ("Rz(q1) Tx(type)", "`type` cannot name a length", 10..14),
+            ("Rz(q1) Tx(_)", "`_` cannot name a length", 10..11),
+            ("Rz(q1) Tx(a²)", "`a²` cannot name a length", 10..13),
         ];
         for (s, message, range) in cases {
             let (m, r) = error(s);

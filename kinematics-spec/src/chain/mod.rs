@@ -13,13 +13,16 @@
 //!          | "DH"  "(" param ("," param)* ")"   standard DH: Rz(θ) Tz(d) Tx(a) Rx(α)
 //!          | "MDH" "(" param ("," param)* ")"   modified (Craig): Rx(α) Tx(a) Rz(θ) Tz(d)
 //! param   := ("theta" | "θ" | "d" | "a" | "alpha" | "α") "=" value     (missing ones are 0)
-//! value   := ["-"] term (("+" | "-") term)*
+//! value   := ["+" | "-"] term (("+" | "-") term)*
 //! term    := NUMBER [UNIT]      a constant; UNIT is "°" or "deg" (degrees) or "rad"
 //!          | qK                 joint variable K, numbered from the base: q1, q2, …
 //!          | NAME               a named length, a field of the generated type
 //! ```
 //!
 //! Rules, each an error on the token that breaks it:
+//! - at least one factor moves with a joint variable;
+//! - a named length is an ASCII identifier that is not a Rust keyword (it
+//!   becomes a field);
 //! - joint variables are `q1` … `qn`, in order from the base, each once, with
 //!   no gap; a value holds at most one, possibly negated (`Rz(-q4 + 90°)`);
 //! - a rotation's value is an angle: numbers in radians, or in degrees with
@@ -134,8 +137,9 @@ impl Chain {
     }
 }
 
-/// The chain in the elementary form, which reads back to the same chain
-/// (DH rows are written out as their factors).
+/// The chain in the elementary form, which reads back to the same factors
+/// and joints (DH rows are written out as their factors; their link frames,
+/// [`Chain::links`], become those of the elementary form).
 impl fmt::Display for Chain {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         for (i, factor) in self.factors.iter().enumerate() {

@@ -53,6 +53,13 @@ pub enum ChainProblem {
     TwoJointsInRow,
     /// A value that is not finite (`1e999`).
     NotFinite { word: String },
+    /// No factor moves: a chain has at least one joint variable.
+    NoJoint,
+    /// A unit after a joint variable or a named length.
+    UnitOnName { name: String },
+    /// A word that cannot name a length: not an ASCII identifier, or a word
+    /// Rust reserves (the name becomes a field of the generated type).
+    BadName { word: String },
 }
 
 impl fmt::Display for ChainProblem {
@@ -137,6 +144,22 @@ impl fmt::Display for ChainProblem {
                 f.write_str("a DH row moves with one joint variable at most")
             }
             ChainProblem::NotFinite { word } => write!(f, "`{word}` is not a finite number"),
+            ChainProblem::NoJoint => f.write_str(
+                "the chain has no joint variable: at least one factor moves with `q1`",
+            ),
+            ChainProblem::UnitOnName { name } => {
+                write!(f, "`°`, `deg` and `rad` go after numbers, not after `{name}`")?;
+                let joint = name.strip_prefix('q').is_some_and(|d| d.bytes().all(|b| b.is_ascii_digit()));
+                f.write_str(if joint {
+                    ": a joint variable is in radians (or the length unit)"
+                } else {
+                    ": a named dimension is a length"
+                })
+            }
+            ChainProblem::BadName { word } => write!(
+                f,
+                "`{word}` cannot name a length: a named dimension is a Rust field name (ASCII letters, digits and `_`, not a keyword)"
+            ),
         }
     }
 }

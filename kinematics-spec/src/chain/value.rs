@@ -45,7 +45,9 @@ impl Constant {
             return None;
         }
         let d = self.degrees % 360.0;
+        // A tiny negative remainder rounds up to 360 itself: a full turn.
         let d = if d < 0.0 { d + 360.0 } else { d };
+        let d = if d >= 360.0 { 0.0 } else { d };
         // Each quadrant from its first octant: (sin, cos) of 0°, 30°, 45°, 60°.
         const H2: f64 = core::f64::consts::FRAC_1_SQRT_2;
         const H3: f64 = 0.866_025_403_784_438_6;
@@ -136,6 +138,10 @@ mod tests {
         assert_eq!(deg(30.0), Some((0.5, 0.866_025_403_784_438_6)));
         assert_eq!(deg(-150.0), Some((-0.5, -0.866_025_403_784_438_6)));
         assert_eq!(deg(0.0), Some((0.0, 1.0)));
+        // 0.3° − 0.1° − 0.2° sums to −2.8e-17°, which `% 360` and `+ 360`
+        // round to a full turn: no rotation, not a quarter turn.
+        assert_eq!(deg(0.3 - 0.1 - 0.2), Some((0.0, 1.0)));
+        assert_eq!(deg(-1e-20), Some((0.0, 1.0)));
         assert_eq!(deg(10.0), None);
         let mixed = Constant {
             plain: 0.1,

@@ -8,11 +8,12 @@
 //! it runs on nalgebra's SIMD lanes) except where nalgebra's pose types need
 //! `RealField`; every path is absolute, through `::kinematics::__private`.
 
-use crate::chain::derive::{ChainKinematics, Pose};
+use crate::chain::derive::ChainKinematics;
 use crate::chain::expr::{Id, Sym};
 use crate::chain::input::ChainInput;
 use crate::chain::program::{self, Op, Operand, Program, Target};
 use crate::chain::singular::Singular;
+use crate::chain::walk::Pose;
 use crate::emit::chain_table;
 use kinematics_spec::chain::Joint;
 use proc_macro2::{Literal, TokenStream};
