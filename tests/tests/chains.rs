@@ -780,3 +780,89 @@ fn columns_are_the_scalar_kernels() {
         }
     }
 }
+
+// A 6R arm whose axes 2 and 3 are not parallel (the generic arm factor), and
+// an arm with a prismatic first joint (the shoulder factor without a length),
+// both with spherical wrists.
+kinematics::chain!(pub Skew6 = Rz(q1) Tz(0.4) Ry(q2) Tx(0.3) Rz(q3) Tx(0.25) Rz(q4) Ry(q5) Rz(q6) Tx(0.1));
+// Joint 3 rolls about the line to the wrist centre: singular everywhere.
+kinematics::chain!(pub Rolling6 = Rz(q1) Tz(0.4) Ry(q2) Tx(0.3) Rx(q3) Tx(0.25) Rz(q4) Ry(q5) Rz(q6));
+kinematics::chain!(pub Lift6 = Tz(q1) Rz(q2) Tx(0.3) Rz(q3) Tx(0.2) Rx(q4) Ry(q5) Rx(q6) Tz(0.05));
+// A prismatic last joint, for (7.64)'s relative term along an axis.
+kinematics::chain!(pub Slide = Rz(q1) Tx(0.5) Ry(q2) Tz(q3));
+
+/// The branches of the factorisation the PUMA and Stanford arm do not take:
+/// det J is still the product of the printed factors.
+#[test]
+fn every_branch_of_the_factorisation() {
+    assert_eq!(Skew6::SINGULAR_FACTORS.len(), 2);
+    assert!(Skew6::SINGULAR_FACTORS[1].starts_with("arm: "));
+    // The shoulder factor of a sliding first joint is a constant: left out.
+    assert_eq!(
+        Lift6::SINGULAR_FACTORS,
+        ["wrist: −S5 = 0", "elbow: 0.3·0.2·S3 = 0"]
+    );
+    assert!(!Skew6::SINGULAR_FACTORS[1].starts_with("arm: 0 "));
+    assert_eq!(Rolling6::SINGULAR_FACTORS[1], "arm: 0 = 0");
+    assert!(Rolling6::FORMULAS.contains("arm: 0 = 0 (at every configuration)"));
+    let q = SVector::<f64, 6>::new(0.1, 0.2, 0.3, 0.4, 0.5, 0.6);
+    assert_eq!(Rolling6.is_singular(&q), Some("arm: 0 = 0"));
+    assert!(Rolling6.jacobian_base(&q).determinant().abs() < 1e-15);
+    let mut rng = Rng(6);
+    for _ in 0..100 {
+        let q: SVector<f64, 6> = SVector::from_fn(|_, _| rng.uniform(-3.0, 3.0));
+        for (det, product) in [
+            (
+                Skew6.jacobian_base(&q).determinant(),
+                Skew6.singular_factors(&q).iter().product::<f64>(),
+            ),
+            (
+                Lift6.jacobian_base(&q).determinant(),
+                Lift6.singular_factors(&q).iter().product::<f64>(),
+            ),
+        ] {
+            assert!((det.abs() - product.abs()).abs() < 1e-12, "{det} {product}");
+        }
+    }
+    check!(Skew6, Skew6, [0.0; 0], 6, 0x5e6);
+    check!(Lift6, Lift6, [0.0; 0], 6, 0x11f);
+}
+
+/// (7.64) with a prismatic last joint: the relative term is q̈3 along the
+/// axis, the Coriolis term 2 ω × q̇3 z.
+#[test]
+fn the_terms_of_7_64_for_a_sliding_tool() {
+    let chain = chain_of(Slide::CHAIN);
+    let mut rng = Rng(7);
+    for _ in 0..20 {
+        let q: [f64; 3] = [
+            rng.uniform(-3.0, 3.0),
+            rng.uniform(-3.0, 3.0),
+            rng.uniform(0.1, 0.5),
+        ];
+        let qd: [f64; 3] = std::array::from_fn(|_| rng.uniform(-1.0, 1.0));
+        let qdd: [f64; 3] = std::array::from_fn(|_| rng.uniform(-1.0, 1.0));
+        let (qv, qdv, qddv) = (SVector::from(q), SVector::from(qd), SVector::from(qdd));
+        let t = Slide.tool_point_acceleration(&qv, &qdv, &qddv);
+        assert!(
+            (t.total() - Slide.tool_acceleration(&qv, &qdv, &qddv).linear)
+                .abs()
+                .max()
+                < 1e-12
+        );
+        let z = Slide.tool_to_base(&qv).rotation * Vector3::z();
+        assert!((t.relative - qdd[2] * z).norm() < 1e-14);
+        let omega = Slide.tool_velocity(&qv, &qdv).angular;
+        assert!((t.coriolis - 2.0 * omega.cross(&(qd[2] * z))).norm() < 1e-14);
+        let last = chain.joint_factor(2);
+        let point = |s: f64| {
+            let x: Vec<f64> = (0..3)
+                .map(|i| q[i] + s * qd[i] + 0.5 * s * s * qdd[i])
+                .collect();
+            compose_first(&chain, &[], &x, last).0.translation.vector
+        };
+        let h = 1e-4;
+        let fd = (point(h) - 2.0 * point(0.0) + point(-h)) / (h * h);
+        assert!((t.origin - fd).abs().max() < 1e-5);
+    }
+}

@@ -209,20 +209,23 @@ pub(crate) fn factors(g: &mut Graph, chain: &Chain, base: &Walk) -> Singular {
         let r3 = w2.between(g, at3, centre2);
         let lr = cross(g, &l23, &r3);
         let elbow = dot(g, &z2, &lr);
-        return Singular::Factors(vec![
-            wrist,
-            SingularFactor {
-                name: "shoulder",
-                value: shoulder,
-                // (z1 × r1) · z2 is a length; z1 · z2 (prismatic) is not.
-                degree: i32::from(joints[0] == Joint::Revolute),
-            },
-            SingularFactor {
-                name: "elbow",
-                value: elbow,
-                degree: 2,
-            },
-        ]);
+        return Singular::Factors(vanishing(
+            g,
+            vec![
+                wrist,
+                SingularFactor {
+                    name: "shoulder",
+                    value: shoulder,
+                    // (z1 × r1) · z2 is a length; z1 · z2 (prismatic) is not.
+                    degree: i32::from(joints[0] == Joint::Revolute),
+                },
+                SingularFactor {
+                    name: "elbow",
+                    value: elbow,
+                    degree: 2,
+                },
+            ],
+        ));
     }
     let c2 = column(g, 1, a2.z, a2.at);
     let c3 = column(g, 2, a3.z, a3.at);
@@ -231,12 +234,27 @@ pub(crate) fn factors(g: &mut Graph, chain: &Chain, base: &Walk) -> Singular {
         .iter()
         .filter(|j| **j == Joint::Revolute)
         .count() as i32;
-    Singular::Factors(vec![
-        wrist,
-        SingularFactor {
-            name: "arm",
-            value: dot(g, &c1, &c23),
-            degree,
-        },
-    ])
+    let arm = dot(g, &c1, &c23);
+    Singular::Factors(vanishing(
+        g,
+        vec![
+            wrist,
+            SingularFactor {
+                name: "arm",
+                value: arm,
+                degree,
+            },
+        ],
+    ))
+}
+
+/// The factors that can vanish: a non-zero constant (the shoulder of an arm
+/// whose first joint slides along the second axis) never does and is left
+/// out; a zero one (an axis through the wrist centre) stays, singular
+/// everywhere.
+fn vanishing(g: &Graph, factors: Vec<SingularFactor>) -> Vec<SingularFactor> {
+    factors
+        .into_iter()
+        .filter(|f| g.value(f.value).is_none_or(|x| x == 0.0))
+        .collect()
 }

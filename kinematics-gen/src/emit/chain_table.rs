@@ -248,7 +248,12 @@ pub fn table(k: &ChainKinematics) -> String {
         if section.name == "singular" {
             let _ = writeln!(out, "\nsingular {}:", section.what);
             for e in &section.entries {
-                let _ = writeln!(out, "  {}: {} = 0", e.label, entry(k, e.value));
+                let always = if k.graph.value(e.value) == Some(0.0) {
+                    " (at every configuration)"
+                } else {
+                    ""
+                };
+                let _ = writeln!(out, "  {}: {} = 0{always}", e.label, entry(k, e.value));
             }
             continue;
         }
