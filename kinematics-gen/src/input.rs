@@ -46,15 +46,19 @@ impl Parse for SeqInput {
 }
 
 /// Reads a spec from tokens with the shared grammar; the error is spanned on
-/// the token it concerns (the whole invocation when something is missing).
+/// the token it concerns (the last token when something is missing at the
+/// end).
 pub fn spec(tokens: TokenStream) -> syn::Result<Spec> {
     let mut lexed = Vec::new();
     lex(tokens, &mut lexed);
     let (lexemes, spans): (Vec<Lexeme>, Vec<Span>) = lexed.into_iter().unzip();
     kinematics_spec::parse(&lexemes).map_err(|e| {
+        // Something missing at the end is reported on the last token written
+        // (after the axes, where a frame belongs), or on the whole call when
+        // nothing was.
         let span = match e.at {
             At::Lexeme(i) => spans[i],
-            At::End => Span::call_site(),
+            At::End => spans.last().copied().unwrap_or_else(Span::call_site),
         };
         syn::Error::new(span, e.problem)
     })

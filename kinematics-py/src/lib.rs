@@ -242,17 +242,9 @@ impl Sequence {
     /// letters are intrinsic (body), lowercase extrinsic (space).
     #[staticmethod]
     fn from_scipy(seq: &str) -> PyResult<Self> {
-        let frame = if seq.len() == 3 && seq.chars().all(|c| "XYZ".contains(c)) {
-            "body"
-        } else if seq.len() == 3 && seq.chars().all(|c| "xyz".contains(c)) {
-            "space"
-        } else {
-            return Err(PyValueError::new_err(format!(
-                "expected three axis letters, all uppercase (intrinsic: body) or all \
-                 lowercase (extrinsic: space), such as \"ZYX\" or \"xyz\"; got {seq:?}"
-            )));
-        };
-        Sequence::new(&format!("{} {frame}", seq.to_lowercase()))
+        kinematics::Sequence::from_scipy(seq)
+            .map(Sequence)
+            .map_err(|e| PyValueError::new_err(e.to_string()))
     }
 
     /// The sequence in words, e.g. `"body 3-2-1"`.

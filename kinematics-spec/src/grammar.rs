@@ -87,8 +87,47 @@ pub fn lex(s: &str) -> Vec<(Lexeme, Range<usize>)> {
     out
 }
 
-/// Parses a spec, or says what is wrong and where.
+/// Parses a spec, or says what is wrong and where; a spec written as SciPy
+/// or transforms3d write theirs gets a message naming the right spelling.
 pub fn parse(lexemes: &[Lexeme]) -> Result<Spec, Error> {
+    parse_spec(lexemes).map_err(|e| peer_spelling(lexemes, e))
+}
+
+/// A bare `ZYX` or `xyz` (SciPy's case rule) missing its frame, or a
+/// transforms3d `rzyx` read as four axes: the message that says so.
+fn peer_spelling(lexemes: &[Lexeme], e: Error) -> Error {
+    let xyz = |w: &str| w.len() == 3 && w.chars().all(|c| "xyzXYZ".contains(c));
+    match (&e.problem, lexemes) {
+        (Problem::MissingFrame, [Lexeme::Word(w)]) if xyz(w) => {
+            let upper = w.chars().all(|c| c.is_ascii_uppercase());
+            let lower = w.chars().all(|c| c.is_ascii_lowercase());
+            if upper || lower {
+                return Error {
+                    at: e.at,
+                    problem: Problem::ScipyAxes {
+                        axes: w.clone(),
+                        intrinsic: upper,
+                    },
+                };
+            }
+            e
+        }
+        (Problem::AxisCount { word, count: 4 }, _)
+            if word.starts_with(['r', 's']) && xyz(&word[1..]) =>
+        {
+            Error {
+                at: e.at,
+                problem: Problem::Transforms3dAxes {
+                    word: word.clone(),
+                    rotating: word.starts_with('r'),
+                },
+            }
+        }
+        _ => e,
+    }
+}
+
+fn parse_spec(lexemes: &[Lexeme]) -> Result<Spec, Error> {
     if lexemes.is_empty() {
         return Err(Error {
             at: At::End,

@@ -53,6 +53,16 @@ pub enum Problem {
     },
     /// Something after the complete spec (other than one trailing comma).
     Trailing { found: String },
+    /// Three axis letters with no frame, which SciPy reads by their case
+    /// (uppercase intrinsic, lowercase extrinsic): `intrinsic` says which.
+    ScipyAxes { axes: String, intrinsic: bool },
+    /// A transforms3d axes string (`rzyx`, `sxyz`): `rotating` for `r`.
+    Transforms3dAxes { word: String, rotating: bool },
+    /// Not a SciPy sequence string ([`Spec::from_scipy`](crate::Spec::from_scipy)).
+    NotScipy { word: String },
+    /// Not a transforms3d axes string
+    /// ([`Spec::from_transforms3d`](crate::Spec::from_transforms3d)).
+    NotTransforms3d { word: String },
 }
 
 /// The frame words and what may stand in their place, from
@@ -156,6 +166,41 @@ impl fmt::Display for Problem {
             Problem::Trailing { found } => write!(
                 f,
                 "unexpected `{found}`: the axes and the frame are complete; only a `,` may follow them"
+            ),
+            Problem::ScipyAxes { axes, intrinsic } => {
+                let (word, case) = if *intrinsic {
+                    ("intrinsic", "uppercase")
+                } else {
+                    ("extrinsic", "lowercase")
+                };
+                write!(
+                    f,
+                    "expected a frame after the axes: {FRAMES}; SciPy reads {case} `{axes}` as \
+                     {word}: write `{axes} {word}`, or use `Sequence::from_scipy(\"{axes}\")`"
+                )
+            }
+            Problem::Transforms3dAxes { word, rotating } => {
+                let (kind, frame) = if *rotating {
+                    ("rotating", "body")
+                } else {
+                    ("static", "space")
+                };
+                write!(
+                    f,
+                    "`{word}` is a transforms3d axes string ({kind} axes): write `{} {frame}`, or \
+                     use `Sequence::from_transforms3d(\"{word}\")`",
+                    &word[1..]
+                )
+            }
+            Problem::NotScipy { word } => write!(
+                f,
+                "a SciPy sequence is three axis letters, all uppercase (intrinsic: body) or all \
+                 lowercase (extrinsic: space), such as `ZYX` or `xyz`: not `{word}`"
+            ),
+            Problem::NotTransforms3d { word } => write!(
+                f,
+                "a transforms3d axes string is `s` (static axes: space) or `r` (rotating axes: \
+                 body) and three of x, y, z, such as `sxyz` or `rzyx`: not `{word}`"
             ),
         }
     }

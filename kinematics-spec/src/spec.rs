@@ -242,6 +242,81 @@ impl fmt::Display for ParseSpecError {
 
 impl core::error::Error for ParseSpecError {}
 
+impl Spec {
+    /// The sequence of a SciPy `Rotation.from_euler` string: three axis
+    /// letters, uppercase intrinsic (body), lowercase extrinsic (space), mixed
+    /// case refused, as SciPy does.
+    ///
+    /// ```
+    /// use kinematics_spec::Spec;
+    /// assert_eq!(Spec::from_scipy("ZYX").unwrap().to_string(), "body 3-2-1");
+    /// assert_eq!(Spec::from_scipy("xyz").unwrap().to_string(), "space 1-2-3");
+    /// assert!(Spec::from_scipy("Zyx").is_err());
+    /// ```
+    ///
+    /// # Errors
+    /// A string that is not three letters of one case, or that repeats an
+    /// axis twice in a row.
+    pub fn from_scipy(s: &str) -> Result<Spec, ParseSpecError> {
+        let frame = if s.len() == 3 && s.chars().all(|c| "XYZ".contains(c)) {
+            Frame::Body
+        } else if s.len() == 3 && s.chars().all(|c| "xyz".contains(c)) {
+            Frame::Space
+        } else {
+            return Err(whole(s, Problem::NotScipy { word: s.into() }));
+        };
+        letters(s, frame)
+    }
+
+    /// The sequence of a transforms3d axes string (`euler2mat(ai, aj, ak,
+    /// axes)`): `s` static axes (space), `r` rotating axes (body), then three
+    /// of `x`, `y`, `z` in order of application: `"sxyz"` is space 1-2-3,
+    /// `"rzyx"` body 3-2-1.
+    ///
+    /// ```
+    /// use kinematics_spec::Spec;
+    /// assert_eq!(Spec::from_transforms3d("rzyx").unwrap().to_string(), "body 3-2-1");
+    /// assert_eq!(Spec::from_transforms3d("sxyz").unwrap().to_string(), "space 1-2-3");
+    /// ```
+    ///
+    /// # Errors
+    /// A string that is not `s` or `r` and three axis letters, or that
+    /// repeats an axis twice in a row.
+    pub fn from_transforms3d(s: &str) -> Result<Spec, ParseSpecError> {
+        let frame = match s.as_bytes().first() {
+            Some(b's') => Frame::Space,
+            Some(b'r') => Frame::Body,
+            _ => return Err(whole(s, Problem::NotTransforms3d { word: s.into() })),
+        };
+        let axes = &s[1..];
+        if axes.len() != 3 || !axes.chars().all(|c| "xyz".contains(c)) {
+            return Err(whole(s, Problem::NotTransforms3d { word: s.into() }));
+        }
+        letters(axes, frame)
+    }
+}
+
+/// A problem with the whole of `s`.
+fn whole(s: &str, problem: Problem) -> ParseSpecError {
+    ParseSpecError {
+        problem,
+        range: 0..s.len(),
+    }
+}
+
+/// The spec of three axis letters (any case) in `frame`.
+fn letters(s: &str, frame: Frame) -> Result<Spec, ParseSpecError> {
+    let mut axes = [0u8; 3];
+    for (a, c) in axes.iter_mut().zip(s.chars()) {
+        *a = match c.to_ascii_lowercase() {
+            'x' => 1,
+            'y' => 2,
+            _ => 3,
+        };
+    }
+    Spec::new(axes, frame).map_err(|problem| whole(s, problem))
+}
+
 /// Reads the language of the [crate docs](crate): `"3-2-1 body"`,
 /// `"zyx, intrinsic"`, `"space 1-2-3"`, `"313 Body"`.
 impl FromStr for Spec {

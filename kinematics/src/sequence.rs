@@ -60,6 +60,93 @@ impl Sequence {
     pub const fn mirror(self) -> Sequence {
         Sequence::ALL[self.spec().mirror().index()]
     }
+
+    /// The sequence of a SciPy `Rotation.from_euler` string, by SciPy's case
+    /// rule: uppercase intrinsic (body), lowercase extrinsic (space), mixed
+    /// case refused. The angles go in the same order.
+    ///
+    /// ```
+    /// use kinematics::Sequence;
+    /// assert_eq!(Sequence::from_scipy("ZYX").unwrap(), Sequence::Body321);
+    /// assert_eq!(Sequence::from_scipy("xyz").unwrap(), Sequence::Space123);
+    /// // The crate's own language reads "ZYX" only with a frame, and says so.
+    /// let e = "ZYX".parse::<Sequence>().unwrap_err();
+    /// assert!(e.to_string().contains("use `Sequence::from_scipy(\"ZYX\")`"), "{e}");
+    /// ```
+    ///
+    /// # Errors
+    /// A string that is not three axis letters of one case, or that repeats
+    /// an axis twice in a row.
+    pub fn from_scipy(s: &str) -> Result<Sequence, ParseSequenceError> {
+        Spec::from_scipy(s)
+            .map(Sequence::from)
+            .map_err(|error| ParseSequenceError {
+                error,
+                input: s.into(),
+            })
+    }
+
+    /// The sequence of a transforms3d axes string: `s…` static axes (space),
+    /// `r…` rotating axes (body); `euler2mat(ai, aj, ak, axes="rzyx")` is
+    /// `Body321.body_to_base(&Vector3::new(ai, aj, ak))`.
+    ///
+    /// ```
+    /// use kinematics::Sequence;
+    /// assert_eq!(Sequence::from_transforms3d("rzyx").unwrap(), Sequence::Body321);
+    /// assert_eq!(Sequence::from_transforms3d("sxyz").unwrap(), Sequence::Space123);
+    /// assert!("rzyx".parse::<Sequence>().unwrap_err().to_string().contains("from_transforms3d"));
+    /// ```
+    ///
+    /// # Errors
+    /// A string that is not `s` or `r` and three axis letters, or that
+    /// repeats an axis twice in a row.
+    pub fn from_transforms3d(s: &str) -> Result<Sequence, ParseSequenceError> {
+        Spec::from_transforms3d(s)
+            .map(Sequence::from)
+            .map_err(|error| ParseSequenceError {
+                error,
+                input: s.into(),
+            })
+    }
+}
+
+/// glam's Euler orders: `EulerRot::ABC` is body A-B-C, `EulerRot::ABCEx`
+/// space A-B-C, the angles in the same order (`Mat3::from_euler(order, a, b,
+/// c)` is `body_to_base` of `(a, b, c)`). With the `glam` feature.
+#[cfg(feature = "glam")]
+impl From<glam::EulerRot> for Sequence {
+    fn from(order: glam::EulerRot) -> Sequence {
+        use glam::EulerRot as E;
+        let (axes, body) = match order {
+            E::ZYX => ("zyx", true),
+            E::ZXY => ("zxy", true),
+            E::YXZ => ("yxz", true),
+            E::YZX => ("yzx", true),
+            E::XYZ => ("xyz", true),
+            E::XZY => ("xzy", true),
+            E::ZYZ => ("zyz", true),
+            E::ZXZ => ("zxz", true),
+            E::YXY => ("yxy", true),
+            E::YZY => ("yzy", true),
+            E::XYX => ("xyx", true),
+            E::XZX => ("xzx", true),
+            E::ZYXEx => ("zyx", false),
+            E::ZXYEx => ("zxy", false),
+            E::YXZEx => ("yxz", false),
+            E::YZXEx => ("yzx", false),
+            E::XYZEx => ("xyz", false),
+            E::XZYEx => ("xzy", false),
+            E::ZYZEx => ("zyz", false),
+            E::ZXZEx => ("zxz", false),
+            E::YXYEx => ("yxy", false),
+            E::YZYEx => ("yzy", false),
+            E::XYXEx => ("xyx", false),
+            E::XZXEx => ("xzx", false),
+        };
+        let prefix = if body { 'r' } else { 's' };
+        let word = alloc::format!("{prefix}{axes}");
+        Sequence::from_transforms3d(&word).expect("glam's 24 orders are the 24 sequences")
+    }
 }
 
 /// The variant of a spec.
