@@ -64,9 +64,6 @@ pub fn derive(chain: &Chain) -> ChainKinematics {
         links,
         tool,
     } = &base;
-    let (steps, directions, tool) = (steps.clone(), directions.clone(), *tool);
-    let links = links.clone();
-    let axes: &[Axis] = axes;
     let zero = g.constant(0.0);
     // From each translation to the tool: `p − o` of a joint after `at` of them.
     let mut to_tool = vec![[zero; 3]; steps.len() + 1];
@@ -181,8 +178,8 @@ pub fn derive(chain: &Chain) -> ChainKinematics {
     ChainKinematics {
         chain: chain.clone(),
         graph: g,
-        tool,
-        links,
+        tool: *tool,
+        links: links.clone(),
         jacobian_base,
         jacobian_tool,
         jacobian_base_dot,
