@@ -135,6 +135,15 @@ mod tests {
                 syn::Item::Struct(s) => format!("struct {}", s.ident),
                 syn::Item::Impl(i) => format!("impl {}", i.trait_.is_some()),
                 syn::Item::Macro(m) => match &m.ident {
+                    // Hidden from a binary's documentation, which lists
+                    // private items.
+                    Some(name)
+                        if m.attrs
+                            .iter()
+                            .any(|a| quote!(#a).to_string() == "# [doc (hidden)]") =>
+                    {
+                        format!("hidden macro_rules {name}")
+                    }
                     Some(name) => format!("macro_rules {name}"),
                     None => format!("call {}", m.mac.path.get_ident().unwrap()),
                 },
@@ -147,7 +156,7 @@ mod tests {
         assert_eq!(
             names,
             [
-                format!("macro_rules {hint}"),
+                format!("hidden macro_rules {hint}"),
                 format!("call {hint}"),
                 "struct Plane".into(),
                 "impl false".into(),

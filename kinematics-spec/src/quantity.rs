@@ -223,7 +223,9 @@ const DESCRIPTORS: [Descriptor; 15] = [
         symbol: Some("[R]"),
         meaning: "body components = [R] · base components",
         summary: "Kamman's `[R]`, the base-to-body matrix: body components = `[R]` · base \
-                  components.",
+                  components. A plain `Matrix3`, as the reference writes it: nalgebra's \
+                  `Rotation3` is an active rotation, and the passive `[R]` is one only as its \
+                  inverse (`body_to_base(…).inverse()`, the same numbers).",
         example: None,
     },
     Descriptor {
@@ -235,7 +237,8 @@ const DESCRIPTORS: [Descriptor; 15] = [
         meaning: "base components = [R]ᵀ · body components",
         summary: "`[R]ᵀ`, the body-to-base rotation (the robotics texts' ᴺ_B R): base \
                   components = `[R]ᵀ` · body components; its columns are the body axes in base \
-                  components.",
+                  components. A `Rotation3`, nalgebra's active rotation, which composes with \
+                  `Isometry3` and `UnitQuaternion` (`*matrix()` gives the plain matrix).",
         example: None,
     },
     omega_map(Along::Body),

@@ -6,9 +6,9 @@
 //! over `on_each!` (one arm per entry of `Spec::ALL`).
 
 use crate::batch::Lanes;
-use crate::{NotARotation, RotationSequence, Sequence};
+use crate::{NotARotation, Orientation, RotationSequence, Sequence};
 use alloc::vec::Vec;
-use nalgebra::{Isometry3, Matrix3, RealField, Rotation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Matrix3, RealField, Rotation3, Vector3};
 
 kinematics_macros::__runtime!(on_each);
 
@@ -24,84 +24,99 @@ impl Sequence {
         on_each!(self, S => S::FORMULAS)
     }
 
-    /// The angles of a base-to-body matrix `[R]`; θ3 = 0 at gimbal lock.
-    pub fn angles_from_base_to_body<T: RealField + Copy>(self, r: &Matrix3<T>) -> Vector3<T> {
+    /// The angles of a base-to-body rotation `[R]`, any [`Orientation`]; θ3 = 0
+    /// at gimbal lock.
+    pub fn angles_from_base_to_body<R: Orientation + ?Sized>(self, r: &R) -> Vector3<R::Scalar> {
         on_each!(self, S => S.angles_from_base_to_body(r))
     }
 
-    /// The angles of a body-to-base rotation.
-    pub fn angles_from_body_to_base<T: RealField + Copy>(
+    /// The angles of a body-to-base rotation, any [`Orientation`].
+    pub fn angles_from_body_to_base<R: Orientation + ?Sized>(
         self,
-        rotation: &Rotation3<T>,
-    ) -> Vector3<T> {
+        rotation: &R,
+    ) -> Vector3<R::Scalar> {
         on_each!(self, S => S.angles_from_body_to_base(rotation))
     }
 
     /// The angles of `[R]`, or [`NotARotation`].
-    pub fn try_angles_from_base_to_body<T: RealField + Copy>(
+    ///
+    /// # Errors
+    /// [`NotARotation`], saying which check failed.
+    pub fn try_angles_from_base_to_body<R: Orientation + ?Sized>(
         self,
-        r: &Matrix3<T>,
-    ) -> Result<Vector3<T>, NotARotation> {
+        r: &R,
+    ) -> Result<Vector3<R::Scalar>, NotARotation> {
         on_each!(self, S => S.try_angles_from_base_to_body(r))
     }
 
-    /// The angles of a body-to-base unit quaternion.
-    pub fn angles_from_quaternion<T: RealField + Copy>(self, q: &UnitQuaternion<T>) -> Vector3<T> {
+    /// The angles of a body-to-base rotation, or [`NotARotation`].
+    ///
+    /// # Errors
+    /// [`NotARotation`], saying which check failed.
+    pub fn try_angles_from_body_to_base<R: Orientation + ?Sized>(
+        self,
+        rotation: &R,
+    ) -> Result<Vector3<R::Scalar>, NotARotation> {
+        on_each!(self, S => S.try_angles_from_body_to_base(rotation))
+    }
+
+    /// The angles of a body-to-base quaternion (any [`Orientation`]).
+    pub fn angles_from_quaternion<R: Orientation + ?Sized>(self, q: &R) -> Vector3<R::Scalar> {
         on_each!(self, S => S.angles_from_quaternion(q))
     }
 
     /// The angles of `[R]` nearest `previous`; see
     /// [`RotationSequence::angles_from_base_to_body_near`](crate::RotationSequence::angles_from_base_to_body_near).
-    pub fn angles_from_base_to_body_near<T: RealField + Copy>(
+    pub fn angles_from_base_to_body_near<R: Orientation + ?Sized>(
         self,
-        r: &Matrix3<T>,
-        previous: &Vector3<T>,
-    ) -> Vector3<T> {
+        r: &R,
+        previous: &Vector3<R::Scalar>,
+    ) -> Vector3<R::Scalar> {
         on_each!(self, S => S.angles_from_base_to_body_near(r, previous))
     }
 
     /// The angles of a body-to-base rotation nearest `previous`.
-    pub fn angles_from_body_to_base_near<T: RealField + Copy>(
+    pub fn angles_from_body_to_base_near<R: Orientation + ?Sized>(
         self,
-        rotation: &Rotation3<T>,
-        previous: &Vector3<T>,
-    ) -> Vector3<T> {
+        rotation: &R,
+        previous: &Vector3<R::Scalar>,
+    ) -> Vector3<R::Scalar> {
         on_each!(self, S => S.angles_from_body_to_base_near(rotation, previous))
     }
 
     /// The angles of a body-to-base unit quaternion nearest `previous`.
-    pub fn angles_from_quaternion_near<T: RealField + Copy>(
+    pub fn angles_from_quaternion_near<R: Orientation + ?Sized>(
         self,
-        q: &UnitQuaternion<T>,
-        previous: &Vector3<T>,
-    ) -> Vector3<T> {
+        q: &R,
+        previous: &Vector3<R::Scalar>,
+    ) -> Vector3<R::Scalar> {
         on_each!(self, S => S.angles_from_quaternion_near(q, previous))
     }
 
     /// The angles of a series of base-to-body matrices, each nearest the one before.
-    pub fn angles_from_base_to_body_series<T: RealField + Copy>(
+    pub fn angles_from_base_to_body_series<R: Orientation>(
         self,
-        rs: &[Matrix3<T>],
-        start: Option<&Vector3<T>>,
-    ) -> Vec<Vector3<T>> {
+        rs: &[R],
+        start: Option<&Vector3<R::Scalar>>,
+    ) -> Vec<Vector3<R::Scalar>> {
         on_each!(self, S => S.angles_from_base_to_body_series(rs, start))
     }
 
     /// The angles of a series of body-to-base rotations, each nearest the one before.
-    pub fn angles_from_body_to_base_series<T: RealField + Copy>(
+    pub fn angles_from_body_to_base_series<R: Orientation>(
         self,
-        rotations: &[Rotation3<T>],
-        start: Option<&Vector3<T>>,
-    ) -> Vec<Vector3<T>> {
+        rotations: &[R],
+        start: Option<&Vector3<R::Scalar>>,
+    ) -> Vec<Vector3<R::Scalar>> {
         on_each!(self, S => S.angles_from_body_to_base_series(rotations, start))
     }
 
     /// The angles of a series of body-to-base quaternions, each nearest the one before.
-    pub fn angles_from_quaternion_series<T: RealField + Copy>(
+    pub fn angles_from_quaternion_series<R: Orientation>(
         self,
-        qs: &[UnitQuaternion<T>],
-        start: Option<&Vector3<T>>,
-    ) -> Vec<Vector3<T>> {
+        qs: &[R],
+        start: Option<&Vector3<R::Scalar>>,
+    ) -> Vec<Vector3<R::Scalar>> {
         on_each!(self, S => S.angles_from_quaternion_series(qs, start))
     }
 

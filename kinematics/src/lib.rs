@@ -14,6 +14,8 @@ mod dynamic;
 mod error;
 mod euler;
 pub mod motion;
+mod orientation;
+pub mod prelude;
 pub mod propagate;
 pub mod quaternion;
 mod rotation_sequence;
@@ -31,12 +33,21 @@ pub use chain::{Joint, SerialChain, Twist};
 pub use error::{
     NotARotation, Singularity, gimbal_lock_threshold, rotation_tolerance, singularity_threshold,
 };
-/// The written language of sequences that [`Sequence::from_str`](core::str::FromStr)
-/// and `seq!` share (`"3-2-1 body"`, `"zyx, intrinsic"`): its grammar and
-/// messages.
-pub use kinematics_spec as spec;
+/// The written languages that the macros, the run-time types and the
+/// `kinematics-gen` tool share: sequences (`"3-2-1 body"`, `"zyx,
+/// intrinsic"`, read by [`Sequence::from_str`](core::str::FromStr) and
+/// `seq!`) and chains ([`spec::chain`], read by `chain!`), with their grammars
+/// and messages.
+///
+/// A module of this crate (the items of `kinematics-spec`, re-exported) so
+/// that its pages are part of this crate's documentation, and the links to
+/// it resolve in a build of this crate's documentation alone.
+pub mod spec {
+    pub use kinematics_spec::*;
+}
 pub use kinematics_spec::{Frame, SingularFactor};
 pub use nalgebra;
+pub use orientation::Orientation;
 pub use rotation_sequence::RotationSequence;
 pub use sequence::{ParseSequenceError, Sequence};
 
@@ -157,5 +168,6 @@ pub mod __private {
     pub use crate::batch::matrix_columns as chain_columns;
     pub use crate::error::singularity;
     pub use crate::euler::{angles_from_quaternion, atan2_half_open, lanes_atan2_half_open};
+    pub use crate::orientation::{angles_base_to_body, angles_body_to_base};
     pub use nalgebra;
 }

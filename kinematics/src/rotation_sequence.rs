@@ -2,9 +2,9 @@
 //! the sequence.
 
 use crate::batch::Lanes;
-use crate::{Frame, NotARotation, SingularFactor, Singularity};
+use crate::{Frame, NotARotation, Orientation, SingularFactor, Singularity};
 use alloc::vec::Vec;
-use nalgebra::{Isometry3, Matrix3, RealField, Rotation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Matrix3, RealField, Rotation3, Vector3};
 
 /// A `*_batch` method: the kernel over plain slices, in SIMD lanes.
 macro_rules! batch {
@@ -144,8 +144,9 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
     // forms (the macros above).
     kinematics_macros::__runtime!(declarations);
 
-    /// The angles of a base-to-body matrix `[R]` (reference 001, 2.66 and 2.74,
-    /// generated for each sequence), by `atan2` only: θ2 in [−π/2, π/2]
+    /// The angles of a base-to-body rotation `[R]` (reference 001, 2.66 and 2.74,
+    /// generated for each sequence), given as any [`Orientation`] (a matrix is
+    /// read by `atan2` only, a quaternion from its components): θ2 in [−π/2, π/2]
     /// (asymmetric sequences) or [0, π] (symmetric), θ1 and θ3 in (−π, π];
     /// θ3 = 0 at gimbal lock (see [`crate::gimbal_lock_threshold`]).
     ///
@@ -156,11 +157,11 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
     /// assert_eq!(back[2], 0.0);
     /// assert!((back[0] - 0.5).abs() < 1e-15); // θ1 − θ3 carries the rotation
     /// ```
-    fn angles_from_base_to_body<T>(&self, r: &Matrix3<T>) -> Vector3<T>
+    fn angles_from_base_to_body<R>(&self, r: &R) -> Vector3<R::Scalar>
     where
-        T: RealField + Copy;
+        R: Orientation + ?Sized;
     /// The angles of a body-to-base rotation `[R]ᵀ` (the robotics texts' ᴬ_B R),
-    /// with the ranges and gimbal-lock convention of `angles_from_base_to_body`.
+    /// given as any [`Orientation`], with the ranges and gimbal-lock convention of `angles_from_base_to_body`.
     ///
     /// ```
     /// use kinematics::{RotationSequence, sequences::Body323, nalgebra::{Rotation3, Vector3}};
@@ -170,11 +171,13 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
     ///     * Rotation3::from_axis_angle(&Vector3::z_axis(), -0.6);
     /// assert!((Body323.angles_from_body_to_base(&r) - Vector3::new(0.4, 0.5, -0.6)).norm() < 1e-15);
     /// ```
-    fn angles_from_body_to_base<T>(&self, rotation: &Rotation3<T>) -> Vector3<T>
+    fn angles_from_body_to_base<R>(&self, rotation: &R) -> Vector3<R::Scalar>
     where
-        T: RealField + Copy;
+        R: Orientation + ?Sized;
     /// The angles of `[R]`, or [`NotARotation`] if it is not a rotation within
-    /// [`crate::rotation_tolerance`] (or is a reflection, or not finite).
+    /// [`crate::rotation_tolerance`] (or is a reflection, or not finite). A
+    /// quaternion is checked through its matrix: a `UnitQuaternion` not of unit
+    /// norm fails, a `Quaternion` (normalised) fails only when zero or not finite.
     ///
     /// ```
     /// use kinematics::{RotationSequence, sequences::Body321, nalgebra::{Matrix3, Vector3}};
@@ -184,21 +187,43 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
     ///
     /// # Errors
     /// [`NotARotation`], saying which check failed.
-    fn try_angles_from_base_to_body<T>(&self, r: &Matrix3<T>) -> Result<Vector3<T>, NotARotation>
+    fn try_angles_from_base_to_body<R>(&self, r: &R) -> Result<Vector3<R::Scalar>, NotARotation>
     where
-        T: RealField + Copy;
-    /// The angles of a body-to-base unit quaternion, read from its components
+        R: Orientation + ?Sized;
+    /// The angles of a body-to-base rotation, or [`NotARotation`], as
+    /// [`try_angles_from_base_to_body`](Self::try_angles_from_base_to_body).
+    ///
+    /// ```
+    /// use kinematics::{RotationSequence, sequences::Body321, nalgebra::{Quaternion, UnitQuaternion}};
+    /// let unit = UnitQuaternion::new_unchecked(Quaternion::new(1.0, 0.0, 0.0, 0.0));
+    /// assert!(Body321.try_angles_from_body_to_base(&unit).is_ok());
+    /// let twice = UnitQuaternion::new_unchecked(Quaternion::new(2.0, 0.0, 0.0, 0.0));
+    /// assert!(Body321.try_angles_from_body_to_base(&twice).is_err());
+    /// ```
+    ///
+    /// # Errors
+    /// [`NotARotation`], saying which check failed.
+    fn try_angles_from_body_to_base<R>(
+        &self,
+        rotation: &R,
+    ) -> Result<Vector3<R::Scalar>, NotARotation>
+    where
+        R: Orientation + ?Sized;
+    /// The angles of a body-to-base quaternion, read from its components
     /// without forming the matrix (Bernardes & Viollet 2022), with the ranges
-    /// and gimbal-lock convention of `angles_from_base_to_body`.
+    /// and gimbal-lock convention of `angles_from_base_to_body`. It takes any
+    /// [`Orientation`] and is `angles_from_body_to_base` (a quaternion is
+    /// body-to-base in this crate); a `Quaternion` of any non-zero norm gives
+    /// the angles of its normalisation.
     ///
     /// ```
     /// use kinematics::{RotationSequence, sequences::Body313, nalgebra::Vector3};
     /// let a = Vector3::new(0.3, 2.0, -1.1);
     /// assert!((Body313.angles_from_quaternion(&Body313.quaternion(&a)) - a).norm() < 1e-14);
     /// ```
-    fn angles_from_quaternion<T>(&self, q: &UnitQuaternion<T>) -> Vector3<T>
+    fn angles_from_quaternion<R>(&self, q: &R) -> Vector3<R::Scalar>
     where
-        T: RealField + Copy;
+        R: Orientation + ?Sized;
     /// [`angles_from_base_to_body`](Self::angles_from_base_to_body) on SIMD
     /// lanes: eight (`f32`) or four (`f64`) matrices at once, branch-free.
     fn angles_from_base_to_body_lanes<T: Lanes>(&self, r: &Matrix3<T::Simd>) -> Vector3<T::Simd>;
@@ -258,9 +283,13 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
     /// let near = Body321.angles_from_base_to_body_near(&r, &Vector3::new(PI, 0.2, 0.3));
     /// assert!((near - Vector3::new(PI + 0.1, 0.2, 0.3)).norm() < 1e-14);
     /// ```
-    fn angles_from_base_to_body_near<T>(&self, r: &Matrix3<T>, previous: &Vector3<T>) -> Vector3<T>
+    fn angles_from_base_to_body_near<R>(
+        &self,
+        r: &R,
+        previous: &Vector3<R::Scalar>,
+    ) -> Vector3<R::Scalar>
     where
-        T: RealField + Copy,
+        R: Orientation + ?Sized,
     {
         let primary = self.angles_from_base_to_body(r);
         crate::continuous::nearest((*self).into(), &primary, previous)
@@ -268,13 +297,13 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
     /// `angles_from_body_to_base`, continued from `previous` as
     /// [`angles_from_base_to_body_near`](Self::angles_from_base_to_body_near)
     /// continues.
-    fn angles_from_body_to_base_near<T>(
+    fn angles_from_body_to_base_near<R>(
         &self,
-        rotation: &Rotation3<T>,
-        previous: &Vector3<T>,
-    ) -> Vector3<T>
+        rotation: &R,
+        previous: &Vector3<R::Scalar>,
+    ) -> Vector3<R::Scalar>
     where
-        T: RealField + Copy,
+        R: Orientation + ?Sized,
     {
         let primary = self.angles_from_body_to_base(rotation);
         crate::continuous::nearest((*self).into(), &primary, previous)
@@ -292,13 +321,13 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
     /// assert!((near - Vector3::new(0.3, -0.01, 0.2)).norm() < 1e-12);
     /// assert!(Body121.angles_from_quaternion(&q)[1] > 0.0);
     /// ```
-    fn angles_from_quaternion_near<T>(
+    fn angles_from_quaternion_near<R>(
         &self,
-        q: &UnitQuaternion<T>,
-        previous: &Vector3<T>,
-    ) -> Vector3<T>
+        q: &R,
+        previous: &Vector3<R::Scalar>,
+    ) -> Vector3<R::Scalar>
     where
-        T: RealField + Copy,
+        R: Orientation + ?Sized,
     {
         let primary = self.angles_from_quaternion(q);
         crate::continuous::nearest((*self).into(), &primary, previous)
@@ -307,13 +336,13 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
     /// the one before by
     /// [`angles_from_base_to_body_near`](Self::angles_from_base_to_body_near):
     /// the first from `start`, or without one the first's plain extraction.
-    fn angles_from_base_to_body_series<T>(
+    fn angles_from_base_to_body_series<R>(
         &self,
-        rs: &[Matrix3<T>],
-        start: Option<&Vector3<T>>,
-    ) -> Vec<Vector3<T>>
+        rs: &[R],
+        start: Option<&Vector3<R::Scalar>>,
+    ) -> Vec<Vector3<R::Scalar>>
     where
-        T: RealField + Copy,
+        R: Orientation,
     {
         crate::continuous::series((*self).into(), rs, start, |r| {
             self.angles_from_base_to_body(r)
@@ -322,13 +351,13 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
     /// The angles of a series of body-to-base rotations, each continued from
     /// the one before, as
     /// [`angles_from_base_to_body_series`](Self::angles_from_base_to_body_series).
-    fn angles_from_body_to_base_series<T>(
+    fn angles_from_body_to_base_series<R>(
         &self,
-        rotations: &[Rotation3<T>],
-        start: Option<&Vector3<T>>,
-    ) -> Vec<Vector3<T>>
+        rotations: &[R],
+        start: Option<&Vector3<R::Scalar>>,
+    ) -> Vec<Vector3<R::Scalar>>
     where
-        T: RealField + Copy,
+        R: Orientation,
     {
         crate::continuous::series((*self).into(), rotations, start, |r| {
             self.angles_from_body_to_base(r)
@@ -347,13 +376,13 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
     /// let angles = Body321.angles_from_quaternion_series(&qs, None);
     /// assert!((angles[300][0] - 6.0 * std::f64::consts::PI).abs() < 1e-12);
     /// ```
-    fn angles_from_quaternion_series<T>(
+    fn angles_from_quaternion_series<R>(
         &self,
-        qs: &[UnitQuaternion<T>],
-        start: Option<&Vector3<T>>,
-    ) -> Vec<Vector3<T>>
+        qs: &[R],
+        start: Option<&Vector3<R::Scalar>>,
+    ) -> Vec<Vector3<R::Scalar>>
     where
-        T: RealField + Copy,
+        R: Orientation,
     {
         crate::continuous::series((*self).into(), qs, start, |q| {
             self.angles_from_quaternion(q)

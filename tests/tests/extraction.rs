@@ -285,3 +285,134 @@ fn glam_rotations_come_back_as_their_angles() {
         assert!((got - want).norm() < 1e-6, "{s}: {got:?} vs {want:?}");
     }
 }
+
+/// Every extraction takes every form of a rotation: a `Matrix3`, a 3×3 view
+/// of a 4×4 homogeneous transform, a `Rotation3`, a `UnitQuaternion` and a
+/// `Quaternion` of another norm, each in either direction. Every result
+/// rebuilds the independently composed matrix, the matrix forms agree with
+/// each other to the bit, and so do the quaternion forms scaled by a power
+/// of two (the formulas read ratios of the components).
+#[test]
+fn every_extraction_takes_every_form_of_a_rotation() {
+    use kinematics::Orientation;
+    use kinematics::nalgebra::{Matrix4, Quaternion};
+
+    /// All the extractions of `s` for a rotation given body-to-base
+    /// (`to_base`) and base-to-body (`to_body`), both of one form.
+    fn all<R: Orientation<Scalar = f64>>(
+        s: Sequence,
+        to_base: &R,
+        to_body: &R,
+        near: &Vector3<f64>,
+    ) -> Vec<(&'static str, Vector3<f64>)> {
+        vec![
+            ("base_to_body", s.angles_from_base_to_body(to_body)),
+            ("body_to_base", s.angles_from_body_to_base(to_base)),
+            ("quaternion", s.angles_from_quaternion(to_base)),
+            (
+                "try base_to_body",
+                s.try_angles_from_base_to_body(to_body).unwrap(),
+            ),
+            (
+                "try body_to_base",
+                s.try_angles_from_body_to_base(to_base).unwrap(),
+            ),
+            (
+                "base_to_body_near",
+                s.angles_from_base_to_body_near(to_body, near),
+            ),
+            (
+                "body_to_base_near",
+                s.angles_from_body_to_base_near(to_base, near),
+            ),
+            (
+                "quaternion_near",
+                s.angles_from_quaternion_near(to_base, near),
+            ),
+            (
+                "base_to_body_series",
+                s.angles_from_base_to_body_series(std::slice::from_ref(to_body), Some(near))[0],
+            ),
+            (
+                "body_to_base_series",
+                s.angles_from_body_to_base_series(std::slice::from_ref(to_base), Some(near))[0],
+            ),
+            (
+                "quaternion_series",
+                s.angles_from_quaternion_series(std::slice::from_ref(to_base), Some(near))[0],
+            ),
+        ]
+    }
+
+    let mut rng = Rng(27);
+    for s in Sequence::ALL {
+        for _ in 0..50 {
+            let a = random_angles(s, &mut rng);
+            let rotation = s.body_to_base(&a);
+            let matrix: Matrix3<f64> = *rotation.matrix();
+            let mut pose = Matrix4::identity();
+            pose.fixed_view_mut::<3, 3>(0, 0).copy_from(&matrix);
+            let mut pose_t = Matrix4::identity();
+            pose_t
+                .fixed_view_mut::<3, 3>(0, 0)
+                .copy_from(&matrix.transpose());
+            let q = s.quaternion(&a);
+            let scaled = q.into_inner() * 4.0;
+            let matrix_forms = [
+                all(s, &matrix, &matrix.transpose(), &a),
+                all(
+                    s,
+                    &pose.fixed_view::<3, 3>(0, 0),
+                    &pose_t.fixed_view::<3, 3>(0, 0),
+                    &a,
+                ),
+                all(s, &rotation, &rotation.inverse(), &a),
+            ];
+            let quaternion_forms = [
+                all(s, &q, &q.inverse(), &a),
+                all(s, &scaled, &scaled.conjugate(), &a),
+            ];
+            for forms in [&matrix_forms[..], &quaternion_forms[..]] {
+                for form in forms {
+                    for ((name, got), (_, first)) in form.iter().zip(&forms[0]) {
+                        assert_eq!(got, first, "{s} {name}: the forms differ");
+                        let e = rebuild_error(s, got, &matrix.transpose());
+                        assert!(e < 1e-14, "{s} {name} {a:?}: {got:?} rebuilds to {e:e}");
+                    }
+                }
+            }
+        }
+    }
+    // The checked forms refuse what each form can hold that is no rotation.
+    let s = Sequence::Body321;
+    let twice = UnitQuaternion::new_unchecked(Quaternion::new(2.0, 0.0, 0.0, 0.0));
+    assert!(s.try_angles_from_body_to_base(&twice).is_err());
+    assert!(
+        s.try_angles_from_base_to_body(&Quaternion::new(0.0, 0.0, 0.0, 0.0))
+            .is_err()
+    );
+    assert!(
+        s.try_angles_from_body_to_base(&Quaternion::new(2.0, 0.0, 0.0, 0.0))
+            .is_ok()
+    );
+    let reflection = Rotation3::from_matrix_unchecked(-Matrix3::<f64>::identity());
+    let err = s.try_angles_from_body_to_base(&reflection).unwrap_err();
+    assert!(err.determinant() < 0.0, "{err}");
+}
+
+/// The static types take the same forms through the trait, so code generic
+/// over the sequence can pass any of them.
+#[test]
+fn generic_code_passes_any_form() {
+    use kinematics::RotationSequence;
+    use kinematics::sequences::Space313;
+    fn pitch<S: RotationSequence, R: kinematics::Orientation<Scalar = f64>>(s: S, r: &R) -> f64 {
+        s.angles_from_body_to_base(r)[1]
+    }
+    let a = Vector3::new(0.3, 1.1, -0.4);
+    let q = Space313.quaternion(&a);
+    let r = Space313.body_to_base(&a);
+    assert!((pitch(Space313, &q) - 1.1).abs() < 1e-15);
+    assert!((pitch(Space313, &r) - 1.1).abs() < 1e-15);
+    assert!((pitch(Space313, r.matrix()) - 1.1).abs() < 1e-15);
+}

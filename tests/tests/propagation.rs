@@ -219,3 +219,70 @@ fn bad_omega_is_an_error_not_a_hang() {
         q
     );
 }
+
+/// An `f32` propagation reports its time and step in `f32`, and the named
+/// constructors build what `new` builds, with the errors where their names
+/// say.
+#[test]
+fn f32_propagation_reports_f32_times_and_tolerances_are_named() {
+    let fast = |_t: f32| Vector3::new(50.0f32, 0.0, 0.0);
+    let few = Tolerance::absolute(1e-5f32)
+        .with_relative(1e-5)
+        .with_max_steps(3);
+    assert_eq!((few.absolute, few.relative, few.max_steps), (1e-5, 1e-5, 3));
+    let err = propagate::quaternion_adaptive(
+        &UnitQuaternion::identity(),
+        fast,
+        Along::Body,
+        0.0f32,
+        10.0,
+        &few,
+    )
+    .unwrap_err();
+    let time: f32 = err.time();
+    assert!(time > 0.0 && time < 10.0, "{err}");
+    assert_eq!(err.reason(), &Reason::TooManySteps);
+    // A floor above the step the tolerance needs: the step is reported in f32.
+    let floored = Tolerance::absolute(1e-7f32).with_min_step(0.5);
+    let err = propagate::quaternion_adaptive(
+        &UnitQuaternion::identity(),
+        fast,
+        Along::Body,
+        0.0f32,
+        10.0,
+        &floored,
+    )
+    .unwrap_err();
+    match err.reason() {
+        Reason::StepTooSmall { step } => {
+            let step: f32 = *step;
+            assert!(step > 0.0 && step < 0.5, "{err}");
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(err.to_string().contains("below the floor"), "{err}");
+    // The names put each number where it belongs.
+    let t = Tolerance::absolute(1e-12)
+        .with_relative(1e-9)
+        .with_absolute(1e-11)
+        .with_initial_step(0.5)
+        .with_min_step(1e-6);
+    assert_eq!((t.absolute, t.relative), (1e-11, 1e-9));
+    assert_eq!((t.initial_step, t.min_step), (0.5, 1e-6));
+    assert_eq!(
+        Tolerance::absolute(1e-9).with_relative(1e-6),
+        Tolerance::new(1e-9, 1e-6)
+    );
+    // Absolute control alone propagates: the exact turn about x.
+    let omega = Vector3::new(0.3, 0.0, 0.0);
+    let q = propagate::quaternion_adaptive(
+        &UnitQuaternion::identity(),
+        |_t| omega,
+        Along::Body,
+        0.0,
+        2.0,
+        &Tolerance::absolute(1e-12),
+    )
+    .unwrap();
+    assert!(q.angle_to(&UnitQuaternion::from_scaled_axis(omega * 2.0)) < 1e-10);
+}

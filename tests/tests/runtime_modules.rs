@@ -12,13 +12,14 @@ use std::path::Path;
 /// bottom, the run-time `Sequence` as a value below the trait and the
 /// generated types, the chains' trait on the rotation sequences' (its analytic
 /// Jacobian runs through their rate maps), the dispatch and the propagators
-/// on top.
-const LAYERS: [&str; 15] = [
+/// on top, and the prelude, which names items of all of them, last.
+const LAYERS: [&str; 17] = [
     "error",
     "sin_cos",
     "batch::x86",
     "batch",
     "euler",
+    "orientation",
     "quaternion",
     "motion",
     "sequence",
@@ -29,6 +30,7 @@ const LAYERS: [&str; 15] = [
     "dynamic",
     "propagate::adaptive",
     "propagate",
+    "prelude",
 ];
 
 /// The runtime crate's module sources.

@@ -59,10 +59,6 @@ const E: [f64; 7] = [
     -1.0 / 40.0,
 ];
 
-fn f64_of<T: RealField + Copy>(x: T) -> f64 {
-    nalgebra::try_convert::<T, f64>(x).unwrap_or(f64::NAN)
-}
-
 /// Integrates `y' = f(t, y)` from `(t0, y0)` to `t1` within `tolerance`,
 /// calling `project` on every accepted state (the quaternion propagator
 /// renormalises there).
@@ -73,7 +69,7 @@ pub(super) fn integrate<T, const N: usize>(
     t0: T,
     t1: T,
     tolerance: &Tolerance<T>,
-) -> Result<SVector<T, N>, PropagationError>
+) -> Result<SVector<T, N>, PropagationError<T>>
 where
     T: RealField + Copy,
 {
@@ -87,7 +83,7 @@ where
     } else {
         T::one()
     };
-    let fail = |t: T, reason: Reason| Err(PropagationError::new(f64_of(t), reason));
+    let fail = |t: T, reason: Reason<T>| Err(PropagationError::new(t, reason));
     let (mut t, mut y) = (t0, y0);
     let mut k0 = match f(t, &y) {
         Ok(k) => k,
@@ -159,9 +155,7 @@ where
         if h.abs() < tolerance.min_step && (t1 - t) * direction > tolerance.min_step {
             let reason = match last_singularity {
                 Some(s) => Reason::Singular(s),
-                None => Reason::StepTooSmall {
-                    step: f64_of(h.abs()),
-                },
+                None => Reason::StepTooSmall { step: h.abs() },
             };
             return fail(t, reason);
         }

@@ -31,7 +31,7 @@
 //! let mut angles = vec![start];
 //! for k in 0..300 {
 //!     let t = 0.01 * k as f64;
-//!     q = propagate::quaternion_adaptive(&q, omega, Along::Body, t, t + 0.01, &Tolerance::new(1e-12, 1e-12))
+//!     q = propagate::quaternion_adaptive(&q, omega, Along::Body, t, t + 0.01, &Tolerance::absolute(1e-12).with_relative(1e-12))
 //!         .unwrap();
 //!     let previous = *angles.last().unwrap();
 //!     angles.push(Body321.angles_from_quaternion_near(&q, &previous));
@@ -192,8 +192,16 @@ where
 
 /// The tolerance and limits of the error-controlled propagators.
 ///
-/// `#[non_exhaustive]`: limits may be added. Build it with
-/// [`Tolerance::new`] and set fields on the value.
+/// `#[non_exhaustive]`: limits may be added. Build it by name,
+/// [`Tolerance::absolute`] and then `with_relative` and the other `with_`
+/// methods, so that the two errors cannot be swapped unseen:
+///
+/// ```
+/// use kinematics::propagate::Tolerance;
+/// let t = Tolerance::absolute(1e-12).with_relative(1e-9).with_max_steps(10_000);
+/// assert_eq!((t.absolute, t.relative, t.max_steps), (1e-12, 1e-9, 10_000));
+/// assert_eq!(Tolerance::absolute(1e-12).with_relative(1e-9), Tolerance::new(1e-12, 1e-9));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub struct Tolerance<T> {
@@ -212,7 +220,9 @@ pub struct Tolerance<T> {
 
 impl<T: RealField + Copy> Tolerance<T> {
     /// `absolute` and `relative` error per step, with a step floor of 1e-12,
-    /// a first step of 0.01 and at most a million steps.
+    /// a first step of 0.01 and at most a million steps. The two errors are
+    /// positional; [`absolute`](Self::absolute) and
+    /// [`with_relative`](Self::with_relative) name them.
     pub fn new(absolute: T, relative: T) -> Self {
         Tolerance {
             absolute,
@@ -222,12 +232,55 @@ impl<T: RealField + Copy> Tolerance<T> {
             max_steps: 1_000_000,
         }
     }
+
+    /// An absolute error per step and no relative one, with the limits of
+    /// [`new`](Self::new). The absolute error must be positive: a purely
+    /// relative control has no scale for a component passing through zero,
+    /// so there is no `relative` constructor.
+    pub fn absolute(absolute: T) -> Self {
+        Self::new(absolute, T::zero())
+    }
+
+    /// The same, allowing also `relative` error per step relative to each
+    /// component's magnitude.
+    #[must_use]
+    pub fn with_relative(self, relative: T) -> Self {
+        Tolerance { relative, ..self }
+    }
+
+    /// The same with another absolute error per step.
+    #[must_use]
+    pub fn with_absolute(self, absolute: T) -> Self {
+        Tolerance { absolute, ..self }
+    }
+
+    /// The same with another step floor, in the unit of `t`.
+    #[must_use]
+    pub fn with_min_step(self, min_step: T) -> Self {
+        Tolerance { min_step, ..self }
+    }
+
+    /// The same with another first step, in the unit of `t`.
+    #[must_use]
+    pub fn with_initial_step(self, initial_step: T) -> Self {
+        Tolerance {
+            initial_step,
+            ..self
+        }
+    }
+
+    /// The same with another limit on the number of steps.
+    #[must_use]
+    pub fn with_max_steps(self, max_steps: usize) -> Self {
+        Tolerance { max_steps, ..self }
+    }
 }
 
-/// Why an error-controlled propagation stopped before `t1`.
+/// Why an error-controlled propagation stopped before `t1`; `T` is the
+/// scalar of the propagation (`f64` unless it ran in `f32`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
-pub enum Reason {
+pub enum Reason<T = f64> {
     /// The path reached the rate maps' singularity threshold (gimbal lock):
     /// the step shrank below the floor with the rate map still singular.
     Singular(Singularity),
@@ -235,8 +288,8 @@ pub enum Reason {
     /// [`Tolerance::min_step`]: the solution changes too fast there (near a
     /// singularity, or ω is not smooth).
     StepTooSmall {
-        /// The step it needed.
-        step: f64,
+        /// The step it needed, in the unit of `t`.
+        step: T,
     },
     /// [`Tolerance::max_steps`] steps did not reach `t1`.
     TooManySteps,
@@ -246,35 +299,38 @@ pub enum Reason {
 }
 
 /// An error-controlled propagation could not meet its tolerance: when, and
-/// why.
+/// why. Times and steps are in the propagation's scalar `T`, so an `f32`
+/// propagation reports `f32` times.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PropagationError {
-    time: f64,
-    reason: Reason,
+pub struct PropagationError<T = f64> {
+    time: T,
+    reason: Reason<T>,
 }
 
-impl PropagationError {
-    fn new(time: f64, reason: Reason) -> Self {
+impl<T: Copy> PropagationError<T> {
+    fn new(time: T, reason: Reason<T>) -> Self {
         PropagationError { time, reason }
     }
 
     /// The time the propagation had reached, in the unit of `t`.
-    pub fn time(&self) -> f64 {
+    pub fn time(&self) -> T {
         self.time
     }
 
     /// Why it stopped there.
-    pub fn reason(&self) -> &Reason {
+    pub fn reason(&self) -> &Reason<T> {
         &self.reason
     }
 }
 
-impl fmt::Display for PropagationError {
+impl<T: RealField + Copy> fmt::Display for PropagationError<T> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "propagation stopped at t = {}: ", self.time)?;
+        let f64_of = |x: T| nalgebra::try_convert::<T, f64>(x).unwrap_or(f64::NAN);
+        write!(f, "propagation stopped at t = {}: ", f64_of(self.time))?;
         match &self.reason {
             Reason::Singular(s) => write!(f, "the path reached the singularity ({s})"),
             Reason::StepTooSmall { step } => {
+                let step = f64_of(*step);
                 write!(f, "the tolerance needs a step of {step:e}, below the floor")
             }
             Reason::TooManySteps => write!(f, "the step limit was reached"),
@@ -283,7 +339,7 @@ impl fmt::Display for PropagationError {
     }
 }
 
-impl core::error::Error for PropagationError {}
+impl<T: RealField + Copy> core::error::Error for PropagationError<T> {}
 
 /// The angles at `t1`, from the angles at `t0`, integrating
 /// `θ̇ = rates_from_omega_*(θ, ω(t))` with the Dormand–Prince 5(4) pair
@@ -295,7 +351,7 @@ impl core::error::Error for PropagationError {}
 /// use kinematics::{nalgebra::Vector3, sequences::Body321};
 /// let end = propagate::angles_adaptive(
 ///     &Body321, &Vector3::new(0.0, 0.0, -3f64.to_radians()), |_t| Vector3::new(0.0, 1.0, 0.0),
-///     Along::Body, 0.0, 2.0, &Tolerance::new(1e-10, 1e-10),
+///     Along::Body, 0.0, 2.0, &Tolerance::absolute(1e-10).with_relative(1e-10),
 /// ).unwrap();
 /// // Body pitch rate 1 rad/s with a 3° roll: the nose passes within 3° of the vertical.
 /// assert!(end[1] < std::f64::consts::FRAC_PI_2);
@@ -321,7 +377,7 @@ pub fn angles_adaptive<S, T, F>(
     t0: T,
     t1: T,
     tolerance: &Tolerance<T>,
-) -> Result<Vector3<T>, PropagationError>
+) -> Result<Vector3<T>, PropagationError<T>>
 where
     S: AngleRates,
     T: RealField + Copy,
@@ -347,7 +403,7 @@ where
 /// use kinematics::nalgebra::{UnitQuaternion, Vector3};
 /// let q = propagate::quaternion_adaptive(
 ///     &UnitQuaternion::identity(), |_t| Vector3::new(0.0, 0.0, 0.5), Along::Base, 0.0, 2.0,
-///     &Tolerance::new(1e-12, 1e-12),
+///     &Tolerance::absolute(1e-12).with_relative(1e-12),
 /// ).unwrap();
 /// let exact = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 1.0);
 /// assert!(q.angle_to(&exact) < 1e-11);
@@ -363,7 +419,7 @@ pub fn quaternion_adaptive<T, F>(
     t0: T,
     t1: T,
     tolerance: &Tolerance<T>,
-) -> Result<UnitQuaternion<T>, PropagationError>
+) -> Result<UnitQuaternion<T>, PropagationError<T>>
 where
     T: RealField + Copy,
     F: Fn(T) -> Vector3<T>,

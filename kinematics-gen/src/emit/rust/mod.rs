@@ -66,7 +66,8 @@ pub(crate) fn item(head: &ItemHead, k: &Kinematics) -> TokenStream {
     // A macro cannot know whether it stands where an item or an expression
     // goes. As items, the first two expand to nothing; as an expression
     // (`let s = seq!(A = 3-2-1, body)`) rustc stops at the hint's name,
-    // spanned on the user's type name, instead of at `struct`.
+    // spanned on the user's type name, instead of at `struct`. Hidden, so that
+    // a binary's documentation (which shows private items) does not list it.
     let hint = Ident::new(
         "seq_with_a_name_declares_a_type_drop_the_name_to_get_a_value",
         name.span(),
@@ -75,6 +76,7 @@ pub(crate) fn item(head: &ItemHead, k: &Kinematics) -> TokenStream {
     // block: rustdoc shows a macro-generated string literal with every
     // non-ASCII character escaped (`\u{3b8}`), and a block with no value.
     quote! {
+        #[doc(hidden)]
         macro_rules! #hint { () => {} }
         #hint! {}
         #(#attrs)*

@@ -92,8 +92,11 @@ pub fn methods(k: &Kinematics) -> TokenStream {
     let f_name = k.sequence.singular_factor().name();
     let recipe_text = text::recipe(k);
     let extract_doc = format!(
-        "The angles of a base-to-body matrix `[R]` (Kamman's convention, the inverse of \
-         `base_to_body`), read with `atan2` only (reference 001, 2.66 and 2.74, for every \
+        "The angles of a base-to-body rotation `[R]` (Kamman's convention, the inverse of \
+         `base_to_body`), given as any [`Orientation`](::kinematics::Orientation): a \
+         `Matrix3` or `Rotation3`, or a quaternion of the base-to-body rotation (read from \
+         its components, as `angles_from_quaternion` reads its conjugate). A matrix is read \
+         with `atan2` only (reference 001, 2.66 and 2.74, for every \
          sequence):\n\n```text\n{recipe_text}```\n\n\
          Ranges: {range}; θ1 and θ3 in (−π, π]. θ2 comes from atan2 of an entry against \
          F = {f_name} rebuilt as a hypot, never from asin or acos of an entry, so it stays \
@@ -108,7 +111,21 @@ pub fn methods(k: &Kinematics) -> TokenStream {
     quote! {
         #[doc = #extract_doc]
         #[must_use]
-        pub fn angles_from_base_to_body<T>(&self, r: &#na::Matrix3<T>) -> #na::Vector3<T> where #bound {
+        pub fn angles_from_base_to_body<R>(&self, r: &R) -> #na::Vector3<R::Scalar>
+        where
+            R: ::kinematics::Orientation + ?::core::marker::Sized,
+        {
+            ::kinematics::__private::angles_base_to_body(
+                ::kinematics::Sequence::#variant.spec(),
+                r,
+                |m| self.angles_from_matrix(m),
+            )
+        }
+
+        /// The matrix formulas of `angles_from_base_to_body`.
+        #[doc(hidden)]
+        #[inline]
+        fn angles_from_matrix<T>(&self, r: &#na::Matrix3<T>) -> #na::Vector3<T> where #bound {
             let zero = #na::zero::<T>();
             let y3: T = #y3;
             let x3: T = #x3;
@@ -163,38 +180,74 @@ pub fn methods(k: &Kinematics) -> TokenStream {
             #na::Vector3::new(::kinematics::__private::lanes_atan2_half_open::<T>(y1, x1), theta2, theta3)
         }
 
-        /// The angles of a body-to-base rotation `[R]ᵀ` (the robotics texts' ᴬ_B R):
-        /// `angles_from_base_to_body` of its transpose, with the same ranges and
+        /// The angles of a body-to-base rotation `[R]ᵀ` (the robotics texts' ᴬ_B R),
+        /// as any [`Orientation`](::kinematics::Orientation): a matrix or `Rotation3` by
+        /// `angles_from_base_to_body` of its transpose, a quaternion from its components
+        /// (Bernardes & Viollet 2022, as SciPy does), with the same ranges and
         /// gimbal-lock convention.
         #[must_use]
-        pub fn angles_from_body_to_base<T>(&self, rotation: &#na::Rotation3<T>) -> #na::Vector3<T> where #bound {
-            self.angles_from_base_to_body(&rotation.matrix().transpose())
+        pub fn angles_from_body_to_base<R>(&self, rotation: &R) -> #na::Vector3<R::Scalar>
+        where
+            R: ::kinematics::Orientation + ?::core::marker::Sized,
+        {
+            ::kinematics::__private::angles_body_to_base(
+                ::kinematics::Sequence::#variant.spec(),
+                rotation,
+                |m| self.angles_from_matrix(m),
+            )
         }
 
-        /// `angles_from_base_to_body`, for a matrix that is checked to be a rotation
+        /// `angles_from_base_to_body`, for a rotation that is checked to be one
         /// first.
         ///
         /// # Errors
         ///
-        /// [`NotARotation`](::kinematics::NotARotation) when an entry is not finite,
-        /// when `[R][R]ᵀ` differs from the identity by more than
-        /// [`rotation_tolerance`](::kinematics::rotation_tolerance) in any entry, or when
-        /// the determinant is not positive (a reflection).
-        pub fn try_angles_from_base_to_body<T>(
+        /// [`NotARotation`](::kinematics::NotARotation) when an entry of its matrix is
+        /// not finite (a zero quaternion), when `[R][R]ᵀ` differs from the identity by
+        /// more than [`rotation_tolerance`](::kinematics::rotation_tolerance) in any
+        /// entry (a `UnitQuaternion` that is not of unit norm), or when the determinant
+        /// is not positive (a reflection).
+        pub fn try_angles_from_base_to_body<R>(
             &self,
-            r: &#na::Matrix3<T>,
-        ) -> ::core::result::Result<#na::Vector3<T>, ::kinematics::NotARotation> where #bound {
-            ::kinematics::NotARotation::check(r)?;
+            r: &R,
+        ) -> ::core::result::Result<#na::Vector3<R::Scalar>, ::kinematics::NotARotation>
+        where
+            R: ::kinematics::Orientation + ?::core::marker::Sized,
+        {
+            ::kinematics::NotARotation::check(&::kinematics::Orientation::rotation_matrix(r))?;
             ::core::result::Result::Ok(self.angles_from_base_to_body(r))
         }
 
-        /// The angles of a body-to-base rotation given as a unit quaternion, read
+        /// `angles_from_body_to_base`, for a rotation that is checked to be one first,
+        /// as `try_angles_from_base_to_body` checks.
+        ///
+        /// # Errors
+        ///
+        /// [`NotARotation`](::kinematics::NotARotation), as `try_angles_from_base_to_body`.
+        pub fn try_angles_from_body_to_base<R>(
+            &self,
+            rotation: &R,
+        ) -> ::core::result::Result<#na::Vector3<R::Scalar>, ::kinematics::NotARotation>
+        where
+            R: ::kinematics::Orientation + ?::core::marker::Sized,
+        {
+            ::kinematics::NotARotation::check(&::kinematics::Orientation::rotation_matrix(rotation))?;
+            ::core::result::Result::Ok(self.angles_from_body_to_base(rotation))
+        }
+
+        /// The angles of a body-to-base rotation given as a quaternion, read
         /// directly from its components (Bernardes & Viollet 2022, as SciPy does),
-        /// without forming the matrix. Ranges and the gimbal-lock convention are those
-        /// of `angles_from_base_to_body`; `q` and `−q` give the same angles.
+        /// without forming the matrix; a `Quaternion` of any non-zero norm gives the
+        /// angles of its normalisation. The same as `angles_from_body_to_base`, which
+        /// takes the same inputs (a quaternion is body-to-base in this crate). Ranges
+        /// and the gimbal-lock convention are those of `angles_from_base_to_body`; `q`
+        /// and `−q` give the same angles.
         #[must_use]
-        pub fn angles_from_quaternion<T>(&self, q: &#na::UnitQuaternion<T>) -> #na::Vector3<T> where #bound {
-            ::kinematics::__private::angles_from_quaternion(::kinematics::Sequence::#variant.spec(), q)
+        pub fn angles_from_quaternion<R>(&self, q: &R) -> #na::Vector3<R::Scalar>
+        where
+            R: ::kinematics::Orientation + ?::core::marker::Sized,
+        {
+            self.angles_from_body_to_base(q)
         }
 
         /// Whether the rate maps are singular at these angles: whether the singular
@@ -222,7 +275,10 @@ pub fn forwards() -> TokenStream {
     let bound = bound();
     quote! {
         #[inline]
-        fn angles_from_base_to_body<T>(&self, r: &#na::Matrix3<T>) -> #na::Vector3<T> where #bound {
+        fn angles_from_base_to_body<R>(&self, r: &R) -> #na::Vector3<R::Scalar>
+        where
+            R: ::kinematics::Orientation + ?::core::marker::Sized,
+        {
             Self::angles_from_base_to_body(self, r)
         }
         // Always inlined: see the inherent method.
@@ -234,18 +290,37 @@ pub fn forwards() -> TokenStream {
             Self::angles_from_base_to_body_lanes::<T>(self, r)
         }
         #[inline]
-        fn angles_from_body_to_base<T>(&self, rotation: &#na::Rotation3<T>) -> #na::Vector3<T> where #bound {
+        fn angles_from_body_to_base<R>(&self, rotation: &R) -> #na::Vector3<R::Scalar>
+        where
+            R: ::kinematics::Orientation + ?::core::marker::Sized,
+        {
             Self::angles_from_body_to_base(self, rotation)
         }
         #[inline]
-        fn try_angles_from_base_to_body<T>(
+        fn try_angles_from_base_to_body<R>(
             &self,
-            r: &#na::Matrix3<T>,
-        ) -> ::core::result::Result<#na::Vector3<T>, ::kinematics::NotARotation> where #bound {
+            r: &R,
+        ) -> ::core::result::Result<#na::Vector3<R::Scalar>, ::kinematics::NotARotation>
+        where
+            R: ::kinematics::Orientation + ?::core::marker::Sized,
+        {
             Self::try_angles_from_base_to_body(self, r)
         }
         #[inline]
-        fn angles_from_quaternion<T>(&self, q: &#na::UnitQuaternion<T>) -> #na::Vector3<T> where #bound {
+        fn try_angles_from_body_to_base<R>(
+            &self,
+            rotation: &R,
+        ) -> ::core::result::Result<#na::Vector3<R::Scalar>, ::kinematics::NotARotation>
+        where
+            R: ::kinematics::Orientation + ?::core::marker::Sized,
+        {
+            Self::try_angles_from_body_to_base(self, rotation)
+        }
+        #[inline]
+        fn angles_from_quaternion<R>(&self, q: &R) -> #na::Vector3<R::Scalar>
+        where
+            R: ::kinematics::Orientation + ?::core::marker::Sized,
+        {
             Self::angles_from_quaternion(self, q)
         }
         #[inline]
