@@ -1,8 +1,9 @@
 """Times the package against SciPy and a NumPy closed form, in one run.
 
-    python bench/bench.py            # 10^3 and 10^6 orientations, body 3-2-1
+    python bench/bench.py            # 1, 10, 10^3 and 10^6 orientations, body 3-2-1
 
-For each size: ns per orientation, best of several repeats, for
+First µs per call at 1 and 10 orientations against SciPy, NumPy and a
+pure-Python ``math`` closed form. Then for each size: ns per orientation, best of several repeats, for
 SciPy's ``Rotation.from_euler(...).as_matrix()``, ``as_euler``, ``as_quat``,
 the body 3-2-1 matrix written with NumPy array operations, and this
 package's ``body_to_base``, ``angles_from_body_to_base`` and ``quaternion``
@@ -12,9 +13,11 @@ new array alone; then the speed-ups. The threshold row times sizes around ``PARA
 thread and with all, to show where splitting pays.
 """
 
+import math
 import os
 import platform
 import time
+import timeit
 
 import numpy as np
 from scipy.spatial.transform import Rotation
@@ -57,9 +60,54 @@ def threads(count):
         os.environ["KINEMATICS_THREADS"] = str(count)
 
 
+def math_matrix(a):
+    """The body 3-2-1 body-to-base matrix in pure Python, one orientation."""
+    s1, s2, s3 = math.sin(a[0]), math.sin(a[1]), math.sin(a[2])
+    c1, c2, c3 = math.cos(a[0]), math.cos(a[1]), math.cos(a[2])
+    return (
+        (c1 * c2, c1 * s2 * s3 - s1 * c3, c1 * s2 * c3 + s1 * s3),
+        (s1 * c2, s1 * s2 * s3 + c1 * c3, s1 * s2 * c3 - c1 * s3),
+        (-s2, c2 * s3, c2 * c3),
+    )
+
+
+def math_omega_body(a, d):
+    """ω along body axes for body 3-2-1 in pure Python, one orientation."""
+    s2, c2 = math.sin(a[1]), math.cos(a[1])
+    s3, c3 = math.sin(a[2]), math.cos(a[2])
+    return (d[2] - s2 * d[0], c2 * s3 * d[0] + c3 * d[1], c2 * c3 * d[0] - s3 * d[1])
+
+
+def per_call(rng):
+    """µs per call at 1 and 10 orientations: where a simulation stepping one
+    orientation at a time spends its time."""
+    print("\nper call, µs (best of 7 x 20 000 calls)")
+    for n in (1, 10):
+        a = rng.uniform(-1, 1, (n, 3)) if n > 1 else rng.uniform(-1, 1, 3)
+        d = rng.uniform(-1, 1, a.shape)
+        out_m, out_v = np.empty(a.shape[:-1] + (3, 3)), np.empty(a.shape)
+        rows = {
+            "kinematics body_to_base": lambda: S.body_to_base(a),
+            "kinematics body_to_base, out=": lambda: S.body_to_base(a, out=out_m),
+            "kinematics omega_body": lambda: S.omega_body(a, d),
+            "kinematics omega_body, out=": lambda: S.omega_body(a, d, out=out_v),
+            "scipy from_euler + as_matrix": lambda: Rotation.from_euler("ZYX", a).as_matrix(),
+            "numpy np.sin of the angles": lambda: np.sin(a),
+            "numpy closed form (matrix)": lambda: numpy_matrix(a.reshape(-1, 3)),
+        }
+        if n == 1:
+            rows["pure Python math, matrix"] = lambda: math_matrix(a)
+            rows["pure Python math, omega_body"] = lambda: math_omega_body(a, d)
+        print(f"  {n} orientation{'s' if n > 1 else ''}")
+        for label, f in rows.items():
+            t = min(timeit.repeat(f, number=20_000, repeat=7)) / 20_000 * 1e6
+            print(f"    {label:<44} {t:8.2f}")
+
+
 def main():
     print(f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores, numpy {np.__version__}")
     rng = np.random.default_rng(1)
+    per_call(rng)
     for n in (1_000, 1_000_000):
         repeats = 20 if n <= 1_000 else 5
         a = rng.uniform(-np.pi, np.pi, (n, 3))

@@ -1,10 +1,14 @@
 //! The compiled core of the `kinematics` Python package: a thin layer over
 //! the runtime crate's batch kernels, in the manner of polars and
-//! pydantic-core. The Python side (`python/kinematics/__init__.py`) checks
-//! dtypes and shapes, broadcasts, and hands this module flat C-contiguous
-//! arrays of one float dtype; this module reads them in place as vectors and
-//! matrices, runs the SIMD kernels with the GIL released (split over
-//! threads for large arrays) and reports the first singular row's index.
+//! pydantic-core. One call, `Sequence._call`, takes the user's arrays as
+//! they are: when every input is already a C-contiguous float32 or float64
+//! array of the right core shape and one batch shape (and `out`, if given,
+//! matches and does not overlap them), it reads them in place, allocates or
+//! fills the output, runs the SIMD kernels with the GIL released (split over
+//! threads for large arrays) and raises the package's exceptions itself, so
+//! one orientation costs about a microsecond. Anything else (lists, other
+//! dtypes, broadcasting, strides, aliasing) returns `None`, and the Python
+//! side (`python/kinematics/__init__.py`) converts and calls again.
 //!
 //! The quantities and their shapes come from the runtime's descriptor table
 //! (`kinematics::spec::Quantity`, exported to Python as `QUANTITIES`): this
@@ -20,8 +24,10 @@ use bytemuck::Pod;
 use kinematics::Sequence as Spec;
 use kinematics::batch::Lanes;
 use kinematics::nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion, Vector3};
-use numpy::{Element, PyReadonlyArray1, PyReadwriteArray1};
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use numpy::{
+    Element, PyArrayDyn, PyArrayMethods, PyReadonlyArray1, PyReadwriteArray1, PyUntypedArrayMethods,
+};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
@@ -30,6 +36,10 @@ use pyo3::types::PyTuple;
 /// split): at 4 000 rows 29 against 55, at 8 000 28 against 30, at 16 000 29
 /// against 26, at 128 000 28 against 21; the split pays from about 10 000.
 const PARALLEL_ROWS: usize = 16_384;
+
+/// Below this many output scalars a call keeps the GIL: releasing and
+/// retaking it costs about as much as a hundred rows of a kernel.
+const DETACHED_SCALARS: usize = 1024;
 
 /// A rotation sequence, in the Rust grammar (`"3-2-1 body"`).
 #[pyclass(module = "kinematics._kinematics", name = "Sequence", frozen, eq, hash)]
@@ -73,6 +83,33 @@ impl Kernel {
         }
     }
 
+    /// The core dimensions of each input, in order.
+    fn input_dims(self) -> Vec<&'static [usize]> {
+        match self {
+            Kernel::Quantity(q) => vec![&[3]; q.inputs().len()],
+            Kernel::AnglesFromBaseToBody | Kernel::AnglesFromBodyToBase => vec![&[3, 3]],
+            Kernel::AnglesFromQuaternion => vec![&[4]],
+        }
+    }
+
+    /// The core dimensions of the output.
+    fn output_dims(self) -> &'static [usize] {
+        match self {
+            Kernel::Quantity(q) => q.shape().dims(),
+            _ => &[3],
+        }
+    }
+
+    /// Whether the first input is angles (converted from degrees when asked).
+    fn takes_angles(self) -> bool {
+        matches!(self, Kernel::Quantity(_))
+    }
+
+    /// Whether the output is angles (converted to degrees when asked).
+    fn gives_angles(self) -> bool {
+        !self.takes_angles()
+    }
+
     /// Scalars per row of the output.
     fn output(self) -> usize {
         match self {
@@ -98,32 +135,70 @@ fn vectors_mut<T: Lanes + Pod>(x: &mut [T]) -> &mut [Vector3<T>] {
 /// row-major, as NumPy reads them); where a block holds a singular row, the
 /// scalar form row by row decides exactly as a single call does, and with
 /// `nan` writes NaN rows there and goes on.
+/// Why a call stopped at a row: the rate map is singular there, or the
+/// quaternion there is zero, or (when checked) the matrix there is not a
+/// rotation.
+#[derive(Clone, Debug, PartialEq)]
+enum Stop {
+    Singular(usize),
+    ZeroQuaternion(usize),
+    NotARotation(usize, String),
+}
+
+impl Stop {
+    fn row(&self) -> usize {
+        match self {
+            Stop::Singular(i) | Stop::ZeroQuaternion(i) | Stop::NotARotation(i, _) => *i,
+        }
+    }
+
+    fn shifted(self, by: usize) -> Stop {
+        match self {
+            Stop::Singular(i) => Stop::Singular(i + by),
+            Stop::ZeroQuaternion(i) => Stop::ZeroQuaternion(i + by),
+            Stop::NotARotation(i, why) => Stop::NotARotation(i + by, why),
+        }
+    }
+}
+
 fn compute<T: Lanes + Pod>(
     s: Spec,
     k: Kernel,
     inputs: &[&[T]],
     out: &mut [T],
     nan: bool,
-) -> Option<usize> {
+    check: bool,
+) -> Result<(), Stop> {
     let v = |i: usize| vectors(inputs[i]);
     match k {
         Kernel::Quantity(q) => {
             let vs: Vec<&[Vector3<T>]> = (0..inputs.len()).map(v).collect();
             if s.__rows(q, &vs, out).is_ok() {
-                return None;
+                return Ok(());
             }
             let width = q.shape().size();
             for (i, o) in out.chunks_exact_mut(width).enumerate() {
                 let row: Vec<Vector3<T>> = vs.iter().map(|x| x[i]).collect();
                 if s.__row(q, &row, o).is_err() {
                     if !nan {
-                        return Some(i);
+                        return Err(Stop::Singular(i));
                     }
                     o.fill(T::zero() / T::zero());
                 }
             }
         }
         // A NumPy [R] read column-major is [R]ᵀ, and the other way round.
+        Kernel::AnglesFromBaseToBody | Kernel::AnglesFromBodyToBase if check => {
+            let ms: &[Matrix3<T>] = bytemuck::cast_slice(inputs[0]);
+            if let Some((i, e)) = ms
+                .iter()
+                .enumerate()
+                .find_map(|(i, m)| kinematics::NotARotation::check(m).err().map(|e| (i, e)))
+            {
+                return Err(Stop::NotARotation(i, e.to_string()));
+            }
+            return compute(s, k, inputs, out, nan, false);
+        }
         Kernel::AnglesFromBaseToBody => s.angles_from_body_to_base_batch(
             bytemuck::cast_slice::<T, Rotation3<T>>(inputs[0]),
             vectors_mut(out),
@@ -133,13 +208,20 @@ fn compute<T: Lanes + Pod>(
             vectors_mut(out),
         ),
         Kernel::AnglesFromQuaternion => {
-            for (o, q) in vectors_mut(out).iter_mut().zip(inputs[0].chunks_exact(4)) {
-                let q = UnitQuaternion::new_unchecked(Quaternion::new(q[3], q[0], q[1], q[2]));
-                *o = s.angles_from_quaternion(&q);
+            for (i, (o, q)) in vectors_mut(out)
+                .iter_mut()
+                .zip(inputs[0].chunks_exact(4))
+                .enumerate()
+            {
+                let q = Quaternion::new(q[3], q[0], q[1], q[2]);
+                if q.norm_squared() == T::zero() {
+                    return Err(Stop::ZeroQuaternion(i));
+                }
+                *o = s.angles_from_quaternion(&UnitQuaternion::new_unchecked(q));
             }
         }
     }
-    None
+    Ok(())
 }
 
 /// [`compute`] over row ranges on scoped threads when there are enough rows.
@@ -149,7 +231,8 @@ fn compute_rows<T: Lanes + Pod + Send + Sync>(
     inputs: &[&[T]],
     out: &mut [T],
     nan: bool,
-) -> Option<usize> {
+    check: bool,
+) -> Result<(), Stop> {
     let (sizes, width) = (q.inputs(), q.output());
     let rows = out.len() / width;
     // KINEMATICS_PARALLEL_ROWS moves the threshold and KINEMATICS_THREADS
@@ -161,15 +244,17 @@ fn compute_rows<T: Lanes + Pod + Send + Sync>(
             .ok()
             .and_then(|t| t.parse::<usize>().ok())
     };
-    if rows < setting("KINEMATICS_PARALLEL_ROWS").unwrap_or(PARALLEL_ROWS) {
-        return compute(s, q, inputs, out, nan);
+    // Reading the environment costs more than a small call's kernel, and no
+    // threshold below a thousand rows pays.
+    if rows < 1024 || rows < setting("KINEMATICS_PARALLEL_ROWS").unwrap_or(PARALLEL_ROWS) {
+        return compute(s, q, inputs, out, nan, check);
     }
     static AVAILABLE: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
     let threads = setting("KINEMATICS_THREADS").unwrap_or_else(|| {
         *AVAILABLE.get_or_init(|| std::thread::available_parallelism().map_or(1, usize::from))
     });
     if threads < 2 {
-        return compute(s, q, inputs, out, nan);
+        return compute(s, q, inputs, out, nan, check);
     }
     let per = rows.div_ceil(threads);
     std::thread::scope(|scope| {
@@ -184,49 +269,132 @@ fn compute_rows<T: Lanes + Pod + Send + Sync>(
                     .zip(&sizes)
                     .map(|(x, k)| &x[first * k..last * k])
                     .collect();
-                scope.spawn(move || compute(s, q, &part, chunk, nan).map(|i| first + i))
+                scope.spawn(move || {
+                    compute(s, q, &part, chunk, nan, check).map_err(|e| e.shifted(first))
+                })
             })
             .collect();
-        handles
+        let stops = handles
             .into_iter()
-            .filter_map(|h| h.join().expect("a kernel thread panicked"))
-            .min()
+            .filter_map(|h| h.join().expect("a kernel thread panicked").err());
+        stops.min_by_key(Stop::row).map_or(Ok(()), Err)
     })
 }
 
-/// Runs one dtype: borrows the flat arrays, checks their lengths against
-/// `rows`, releases the GIL for the kernels.
-fn run<T: Lanes + Pod + Element + Send + Sync>(
-    py: Python<'_>,
-    s: Spec,
-    q: Kernel,
-    inputs: &[Bound<'_, PyAny>],
-    out: &Bound<'_, PyAny>,
+/// The options of one call, as the Python methods take them.
+#[derive(Clone, Copy)]
+struct Options {
+    degrees: bool,
     nan: bool,
-) -> PyResult<Option<usize>> {
-    let arrays = inputs
-        .iter()
-        .map(|x| x.extract::<PyReadonlyArray1<T>>())
-        .collect::<PyResult<Vec<_>>>()?;
-    let mut out = out.extract::<PyReadwriteArray1<T>>()?;
-    let width = q.output();
-    let out_slice = out
-        .as_slice_mut()
-        .map_err(|e| PyValueError::new_err(e.to_string()))?;
-    let rows = out_slice.len() / width;
-    let mut slices = Vec::with_capacity(arrays.len());
-    for (a, k) in arrays.iter().zip(q.inputs()) {
-        let x = a
-            .as_slice()
-            .map_err(|e| PyValueError::new_err(e.to_string()))?;
-        if x.len() != rows * k || out_slice.len() != rows * width {
-            return Err(PyValueError::new_err(
-                "input and output lengths do not match",
-            ));
+    check: bool,
+}
+
+/// The fast path for one dtype: `None` when an input or `out` is not as
+/// [`Sequence::_call`] needs it.
+fn call<'py, T: Lanes + Pod + Element + Send + Sync>(
+    py: Python<'py>,
+    s: Spec,
+    k: Kernel,
+    inputs: &Bound<'py, PyTuple>,
+    out: Option<&Bound<'py, PyAny>>,
+    options: Options,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let mut arrays = Vec::with_capacity(inputs.len());
+    for x in inputs.iter() {
+        match x.cast_exact::<PyArrayDyn<T>>() {
+            Ok(a) => arrays.push(a.clone()),
+            Err(_) => return Ok(None),
         }
-        slices.push(x);
     }
-    Ok(py.detach(|| compute_rows(s, q, &slices, out_slice, nan)))
+    let cores = k.input_dims();
+    let first = arrays[0].shape();
+    let batch = &first[..first.len().saturating_sub(cores[0].len())];
+    for (a, core) in arrays.iter().zip(&cores) {
+        let shape = a.shape();
+        let fits = shape.len() >= core.len()
+            && shape[shape.len() - core.len()..] == **core
+            && shape[..shape.len() - core.len()] == *batch
+            && a.is_c_contiguous();
+        if !fits {
+            return Ok(None);
+        }
+    }
+    let shape: Vec<usize> = batch.iter().chain(k.output_dims()).copied().collect();
+    let out = match out {
+        // SAFETY: uninitialised, as `np.empty`; every element is written
+        // below before the array is returned, and on an error it is dropped
+        // unread.
+        None => unsafe { PyArrayDyn::<T>::new(py, shape.as_slice(), false) },
+        Some(o) => match o.cast_exact::<PyArrayDyn<T>>() {
+            Ok(o) if o.shape() == shape.as_slice() && o.is_c_contiguous() => o.clone(),
+            _ => return Ok(None),
+        },
+    };
+    let readonly: Vec<_> = match arrays.iter().map(|a| a.try_readonly()).collect() {
+        Ok(r) => r,
+        Err(_) => return Ok(None),
+    };
+    // An `out` overlapping an input cannot be borrowed beside it: the Python
+    // side copies that input and calls again.
+    let Ok(mut writable) = out.try_readwrite() else {
+        return Ok(None);
+    };
+    let mut slices: Vec<&[T]> = readonly
+        .iter()
+        .map(|a| a.as_slice().expect("checked C-contiguous"))
+        .collect();
+    let radians: Vec<T>;
+    if options.degrees && k.takes_angles() {
+        let per_degree = T::pi() / nalgebra::convert::<f64, T>(180.0);
+        radians = slices[0].iter().map(|&x| x * per_degree).collect();
+        slices[0] = &radians;
+    }
+    let o = writable.as_slice_mut().expect("checked C-contiguous");
+    // Releasing the GIL costs more than a few rows' kernels.
+    let stopped = if o.len() < DETACHED_SCALARS {
+        compute_rows(s, k, &slices, o, options.nan, options.check)
+    } else {
+        py.detach(|| compute_rows(s, k, &slices, o, options.nan, options.check))
+    };
+    if let Err(stop) = stopped {
+        return Err(raise(py, s, batch, stop));
+    }
+    if options.degrees && k.gives_angles() {
+        let per_radian = nalgebra::convert::<f64, T>(180.0) / T::pi();
+        o.iter_mut().for_each(|x| *x *= per_radian);
+    }
+    drop(writable);
+    Ok(Some(out.into_any()))
+}
+
+/// The package's exception for a stopped call, with the row's index into the
+/// batch shape.
+fn raise(py: Python<'_>, s: Spec, batch: &[usize], stop: Stop) -> PyErr {
+    let mut rest = stop.row();
+    let mut index = vec![0; batch.len()];
+    for (i, n) in index.iter_mut().zip(batch).rev() {
+        *i = rest % n;
+        rest /= n;
+    }
+    let made = (|| -> PyResult<PyErr> {
+        let index = PyTuple::new(py, index)?;
+        let package = py.import("kinematics")?;
+        Ok(match stop {
+            Stop::Singular(_) => PyErr::from_value(package.getattr("Singularity")?.call1((
+                s.name(),
+                index,
+                s.singularity(),
+            ))?),
+            Stop::NotARotation(_, why) => {
+                PyErr::from_value(package.getattr("NotARotation")?.call1((index, why))?)
+            }
+            Stop::ZeroQuaternion(_) => PyValueError::new_err(format!(
+                "quaternion at index {} has zero norm",
+                index.repr()?
+            )),
+        })
+    })();
+    made.unwrap_or_else(|e| e)
 }
 
 #[pymethods]
@@ -288,33 +456,149 @@ impl Sequence {
         self.0.name()
     }
 
-    /// Computes `quantity` for flat C-contiguous rows of one float dtype into
-    /// `out`; returns the first singular row, or `None`.
-    #[pyo3(signature = (quantity, inputs, out, nan))]
-    fn _compute(
+    /// Computes `kernel` for `inputs` (a tuple of arrays) into `out` (or a
+    /// new array): the result, or `None` when an input or `out` is not
+    /// already a C-contiguous array of one float dtype, of the kernel's core
+    /// shape and one batch shape, with `out` apart from the inputs. Raises
+    /// `Singularity`, `NotARotation` or `ValueError` at the first row that
+    /// stops the call.
+    #[pyo3(signature = (kernel, inputs, out, degrees, nan, check))]
+    #[allow(clippy::too_many_arguments)]
+    fn _call<'py>(
         &self,
-        py: Python<'_>,
-        quantity: &str,
-        inputs: Vec<Bound<'_, PyAny>>,
-        out: Bound<'_, PyAny>,
+        py: Python<'py>,
+        kernel: &str,
+        inputs: &Bound<'py, PyTuple>,
+        out: Option<Bound<'py, PyAny>>,
+        degrees: bool,
         nan: bool,
-    ) -> PyResult<Option<usize>> {
-        let q = Kernel::parse(quantity)?;
-        if inputs.len() != q.inputs().len() {
+        check: bool,
+    ) -> PyResult<Option<Bound<'py, PyAny>>> {
+        let k = Kernel::parse(kernel)?;
+        if inputs.len() != k.inputs().len() {
             return Err(PyValueError::new_err(format!(
-                "{quantity} takes {} inputs",
-                q.inputs().len()
+                "{kernel} takes {} inputs",
+                k.inputs().len()
             )));
         }
-        if out.extract::<PyReadwriteArray1<f64>>().is_ok() {
-            run::<f64>(py, self.0, q, &inputs, &out, nan)
-        } else if out.extract::<PyReadwriteArray1<f32>>().is_ok() {
-            run::<f32>(py, self.0, q, &inputs, &out, nan)
+        let options = Options {
+            degrees,
+            nan,
+            check,
+        };
+        let dtype = inputs.get_item(0)?;
+        if dtype.cast_exact::<PyArrayDyn<f32>>().is_ok() {
+            call::<f32>(py, self.0, k, inputs, out.as_ref(), options)
         } else {
-            Err(PyTypeError::new_err(
-                "out must be a float32 or float64 array",
-            ))
+            call::<f64>(py, self.0, k, inputs, out.as_ref(), options)
         }
+    }
+
+    /// The factor the rate maps divide by: `"cos θ2"` or `"sin θ2"`.
+    #[getter(SINGULAR_FACTOR)]
+    fn singular_factor(&self) -> &'static str {
+        self.0.singular_factor().name()
+    }
+
+    /// The sequence of the same axes reversed, in the other frame: the same
+    /// rotation for the angles reversed.
+    fn mirror(&self) -> Sequence {
+        Sequence(self.0.mirror())
+    }
+
+    /// The extractions continued from the previous angles, float64 rows:
+    /// `previous` holds a triple per row (`_near`), or is `None` or one
+    /// triple to start a series (`series`), each row then continued from the
+    /// one before.
+    #[pyo3(signature = (kernel, rotations, previous, series, out))]
+    fn _continued(
+        &self,
+        kernel: &str,
+        rotations: PyReadonlyArray1<'_, f64>,
+        previous: Option<PyReadonlyArray1<'_, f64>>,
+        series: bool,
+        mut out: PyReadwriteArray1<'_, f64>,
+    ) -> PyResult<()> {
+        let k = Kernel::parse(kernel)?;
+        let width = k.inputs()[0];
+        let rotations = rotations
+            .as_slice()
+            .map_err(|e| PyValueError::new_err(e.to_string()))?;
+        let out = vectors_mut(
+            out.as_slice_mut()
+                .map_err(|e| PyValueError::new_err(e.to_string()))?,
+        );
+        let previous: Option<Vec<Vector3<f64>>> = match &previous {
+            Some(p) => Some(
+                vectors(
+                    p.as_slice()
+                        .map_err(|e| PyValueError::new_err(e.to_string()))?,
+                )
+                .to_vec(),
+            ),
+            None => None,
+        };
+        let rows = out.len();
+        let wanted = if series {
+            usize::from(previous.is_some())
+        } else {
+            rows
+        };
+        if rotations.len() != rows * width || previous.as_ref().map_or(0, Vec::len) != wanted {
+            return Err(PyValueError::new_err(
+                "input and output lengths do not match",
+            ));
+        }
+        let s = self.0;
+        // A NumPy [R] read column-major is [R]ᵀ, and the other way round.
+        let extract = |row: &[f64], near: Option<&Vector3<f64>>| -> PyResult<Vector3<f64>> {
+            let m = || Matrix3::from_column_slice(row);
+            Ok(match (k, near) {
+                (Kernel::AnglesFromBaseToBody, Some(p)) => s.angles_from_body_to_base_near(&m(), p),
+                (Kernel::AnglesFromBaseToBody, None) => s.angles_from_body_to_base(&m()),
+                (Kernel::AnglesFromBodyToBase, Some(p)) => s.angles_from_base_to_body_near(&m(), p),
+                (Kernel::AnglesFromBodyToBase, None) => s.angles_from_base_to_body(&m()),
+                (Kernel::AnglesFromQuaternion, near) => {
+                    let q = Quaternion::new(row[3], row[0], row[1], row[2]);
+                    if q.norm_squared() == 0.0 {
+                        return Err(PyValueError::new_err("a quaternion has zero norm"));
+                    }
+                    match near {
+                        Some(p) => s.angles_from_quaternion_near(&q, p),
+                        None => s.angles_from_quaternion(&q),
+                    }
+                }
+                (Kernel::Quantity(_), _) => {
+                    return Err(PyValueError::new_err(format!(
+                        "{kernel} is not an extraction"
+                    )));
+                }
+            })
+        };
+        let mut before = if series {
+            previous.as_ref().map(|p| p[0])
+        } else {
+            None
+        };
+        for (i, (o, row)) in out
+            .iter_mut()
+            .zip(rotations.chunks_exact(width))
+            .enumerate()
+        {
+            let near = if series {
+                before.as_ref()
+            } else {
+                previous.as_ref().map(|p| &p[i])
+            };
+            *o = extract(row, near)?;
+            before = Some(*o);
+        }
+        Ok(())
+    }
+
+    /// For pickling: the sequence is its name.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (&'static str,))> {
+        Ok((py.get_type::<Sequence>().into_any(), (self.0.name(),)))
     }
 
     /// Whether the rate maps are singular at each row of flat angles: the

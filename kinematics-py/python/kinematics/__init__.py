@@ -20,16 +20,24 @@ Conventions (those of the Rust crate):
 Arrays of angles, rates and ω have shape ``(..., 3)``, matrices
 ``(..., 3, 3)``, quaternions ``(..., 4)``; the leading dimensions broadcast
 as in NumPy's ufuncs. float64 and float32 are computed in their own
-precision (float32 mixed with float64 gives float64); integers and booleans
-are converted to float64, float16 to float32; complex, object and other
-dtypes raise ``TypeError``. Results are new arrays unless ``out=`` is given.
+precision (float32 mixed with float64 gives float64), in either byte order
+(a big-endian ``>f8`` array from FITS or HDF5 is converted); integers and
+booleans are converted to float64, float16 to float32, object arrays of
+numbers to float64; complex and other dtypes raise ``TypeError``, and so do
+masked arrays (a kernel cannot carry a mask: pass ``a.filled(np.nan)`` or the
+unmasked rows). Results are new arrays unless ``out=`` is given; ``out`` may
+be one of the inputs (``s.omega_body(w, w, out=w)``), which is then read
+before it is written.
+
+Every object pickles (by its name), so sequences cross
+``multiprocessing``, ``concurrent.futures`` and Dask's or Ray's schedulers.
 """
 
 import numpy as _np
 
 from . import _kinematics
 
-__all__ = ["Sequence", "SEQUENCES", "Singularity"]
+__all__ = ["Sequence", "SEQUENCES", "Singularity", "NotARotation"]
 
 
 class Singularity(ValueError):
@@ -49,16 +57,49 @@ class Singularity(ValueError):
         )
 
 
+class NotARotation(ValueError):
+    """A matrix given to an extraction with ``check=True`` is not a rotation:
+    an entry is not finite, ``R Rᵀ`` differs from the identity by more than
+    ``√ε`` in an entry, or the determinant is not positive.
+
+    ``index`` is the first offending row (a tuple into the batch shape) and
+    ``reason`` the check that failed, in the Rust crate's words.
+    """
+
+    def __init__(self, index, reason):
+        self.index = index
+        self.reason = reason
+        super().__init__(f"the matrix at index {index} is {reason}")
+
+
 def _float(x, what):
-    """``x`` as an array of float32 or float64, as NumPy's ufuncs convert."""
+    """``x`` as an array of native float32 or float64, as NumPy's ufuncs
+    convert (and byte-swapped floats and object arrays of numbers too)."""
+    if isinstance(x, _np.ma.MaskedArray):
+        raise TypeError(
+            f"{what} is a masked array, and the kernels cannot carry its mask; "
+            "pass a.filled(np.nan) for NaN rows, or only the unmasked rows"
+        )
     a = _np.asarray(x)
-    kind = a.dtype.kind
-    if a.dtype in (_np.float32, _np.float64):
+    dtype = a.dtype
+    if dtype == _np.float32 or dtype == _np.float64:
         return a
-    if kind in "biu":
+    if dtype.kind == "f" and dtype.itemsize in (4, 8):
+        return a.astype(dtype.newbyteorder("="))
+    if dtype.kind in "biu":
         return a.astype(_np.float64)
-    if a.dtype == _np.float16:
+    if dtype == _np.float16:
         return a.astype(_np.float32)
+    if dtype.kind == "O":
+        try:
+            b = a.astype(_np.float64)
+        except (TypeError, ValueError):
+            pass
+        else:
+            # float() also reads strings and complex numbers with a zero
+            # imaginary part; only real numbers are numbers here.
+            if all(isinstance(v, (int, float, _np.integer, _np.floating)) for v in a.flat):
+                return b
     raise TypeError(f"{what} must be real numbers; got an array of dtype {a.dtype}")
 
 
@@ -102,12 +143,17 @@ class Sequence:
     __slots__ = ("_core",)
 
     def __init__(self, spec):
-        if isinstance(spec, _kinematics.Sequence):
+        if isinstance(spec, Sequence):
+            self._core = spec._core
+        elif isinstance(spec, _kinematics.Sequence):
             self._core = spec
         elif isinstance(spec, str):
             self._core = _kinematics.Sequence(spec)
         else:
             raise TypeError(f"a sequence is given as a string such as '3-2-1 body'; got {type(spec).__name__}")
+
+    def __reduce__(self):
+        return (Sequence, (self.NAME,))
 
     @classmethod
     def from_scipy(cls, seq):
@@ -127,6 +173,44 @@ class Sequence:
         doc="Where the rate maps are singular: 'cos θ2 = 0' or 'sin θ2 = 0'.",
     )
     FORMULAS = property(lambda self: self._core.FORMULAS, doc="Every formula, as a textbook table.")
+    SINGULAR_FACTOR = property(
+        lambda self: self._core.SINGULAR_FACTOR,
+        doc="The factor the rate maps divide by: 'cos θ2' or 'sin θ2'.",
+    )
+
+    def mirror(self):
+        """The sequence of the reversed axes in the other frame: the same
+        rotation for the reversed angles (body 3-2-1 is space 1-2-3).
+
+        >>> Sequence("3-2-1 body").mirror().NAME
+        'space 1-2-3'
+        """
+        return Sequence(self._core.mirror())
+
+    def singular_factor(self, angles, *, degrees=False):
+        """The value of ``SINGULAR_FACTOR`` (cos θ2 or sin θ2) at each row of
+        angles, shape (...): the rate maps are singular where its magnitude
+        is below √ε (``is_singular``)."""
+        a = _float(angles, "angles")
+        if a.ndim < 1 or a.shape[-1] != 3:
+            raise ValueError(f"angles must have shape (..., 3); got {a.shape}")
+        theta2 = _np.deg2rad(a[..., 1]) if degrees else a[..., 1]
+        return _np.sin(theta2) if self.SINGULAR_FACTOR == "sin θ2" else _np.cos(theta2)
+
+    def convert(self, angles, to, *, degrees=False):
+        """The angles of sequence ``to`` that give the orientation of
+        ``angles`` of this one, through the closed-form quaternion, with the
+        ranges of ``to``'s ``angles_from_quaternion``: the usual way to leave a
+        sequence near its singularity for one regular there.
+
+        >>> import numpy as np
+        >>> b = Sequence("3-2-1 body").convert([0.3, 1.5, -0.2], Sequence("3-1-3 body"))
+        >>> bool(Sequence("3-1-3 body").is_singular(b))
+        False
+        """
+        to = Sequence(to)
+        q = self.quaternion(angles, degrees=degrees)
+        return to.angles_from_quaternion(q, degrees=degrees)
 
     def __repr__(self):
         return repr(self._core)
@@ -140,7 +224,10 @@ class Sequence:
     def __hash__(self):
         return hash(self._core)
 
-    def _apply(self, quantity, args, *, degrees=False, out=None, singular="raise", angles_out=False):
+    def _apply(self, quantity, args, *, degrees=False, out=None, singular="raise", check=False):
+        """The general path: converts, checks and broadcasts the inputs as
+        NumPy's ufuncs do, copies an input that ``out`` overlaps, then runs
+        the kernel (``_core._call``, which takes such arrays directly)."""
         if singular not in ("raise", "nan"):
             raise ValueError(f"singular must be 'raise' or 'nan'; got {singular!r}")
         core_in, core_out = _SHAPES[quantity]
@@ -156,54 +243,113 @@ class Sequence:
         except ValueError:
             shapes = ", ".join(f"{n} {a.shape}" for n, a in zip(names, arrays))
             raise ValueError(f"the inputs do not broadcast together: {shapes}") from None
-        flat = []
-        for k, (a, core) in enumerate(zip(arrays, core_in)):
-            a = _np.broadcast_to(a, batch + core).astype(dtype, copy=False)
-            if degrees and k == 0 and names[0] == "angles":
-                a = _np.deg2rad(a)
-            flat.append(_np.ascontiguousarray(a).reshape(-1))
         shape = batch + core_out
-        if out is None:
-            out = _np.empty(shape, dtype=dtype)
-        else:
-            if not isinstance(out, _np.ndarray):
+        if out is not None:
+            if not isinstance(out, _np.ndarray) or isinstance(out, _np.ma.MaskedArray):
                 raise TypeError("out must be a NumPy array")
             if out.shape != shape or out.dtype != dtype:
                 raise ValueError(f"out must have shape {shape} and dtype {dtype}; got {out.shape} and {out.dtype}")
             if not out.flags.c_contiguous or not out.flags.writeable:
                 raise ValueError("out must be C-contiguous and writeable")
-        if out.size:
-            first = self._core._compute(quantity, flat, out.reshape(-1), singular == "nan")
-            if first is not None:
-                index = tuple(int(i) for i in _np.unravel_index(first, batch)) if batch else ()
-                raise Singularity(self.NAME, index, self.SINGULARITY)
-        if degrees and angles_out:
-            _np.rad2deg(out, out=out)
-        return out
+        ready = []
+        for a, core in zip(arrays, core_in):
+            a = _np.ascontiguousarray(_np.broadcast_to(a, batch + core).astype(dtype, copy=False))
+            if out is not None and _np.may_share_memory(a, out):
+                a = a.copy()
+            ready.append(a)
+        result = self._core._call(quantity, tuple(ready), out, degrees, singular == "nan", check)
+        if result is None:
+            raise AssertionError(f"{quantity}: the kernel refused prepared arrays")
+        return result
 
-    def angles_from_base_to_body(self, matrix, *, degrees=False, out=None):
+    def angles_from_base_to_body(self, matrix, *, degrees=False, out=None, check=False):
         """The angles of ``[R]`` by ``atan2`` only: θ2 in [−π/2, π/2] (three
         different axes) or [0, π] (first axis = last), θ1 and θ3 in (−π, π];
-        at gimbal lock θ3 = 0."""
-        return self._apply("angles_from_base_to_body", (matrix,), degrees=degrees, out=out, angles_out=True)
+        at gimbal lock θ3 = 0. With ``check=True`` a matrix that is not a
+        rotation raises :class:`NotARotation` with its row's index."""
+        r = self._core._call("angles_from_base_to_body", (matrix,), out, degrees, False, check)
+        if r is None:
+            r = self._apply("angles_from_base_to_body", (matrix,), degrees=degrees, out=out, check=check)
+        return r
 
-    def angles_from_body_to_base(self, matrix, *, degrees=False, out=None):
-        """The angles of ``[R]ᵀ`` (SciPy's ``as_matrix()``), with the ranges of ``angles_from_base_to_body``."""
-        return self._apply("angles_from_body_to_base", (matrix,), degrees=degrees, out=out, angles_out=True)
+    def angles_from_body_to_base(self, matrix, *, degrees=False, out=None, check=False):
+        """The angles of ``[R]ᵀ`` (SciPy's ``as_matrix()``), with the ranges of
+        ``angles_from_base_to_body``, and its ``check``."""
+        r = self._core._call("angles_from_body_to_base", (matrix,), out, degrees, False, check)
+        if r is None:
+            r = self._apply("angles_from_body_to_base", (matrix,), degrees=degrees, out=out, check=check)
+        return r
 
     def angles_from_quaternion(self, quaternion, *, degrees=False, scalar_first=False, out=None):
         """The angles of a body-to-base quaternion (any non-zero norm), with the
-        ranges of ``angles_from_base_to_body``; ``q`` and ``-q`` agree."""
+        ranges of ``angles_from_base_to_body``; ``q`` and ``-q`` agree. A zero
+        quaternion raises ``ValueError`` with its row's index."""
+        if not scalar_first:
+            r = self._core._call("angles_from_quaternion", (quaternion,), out, degrees, False, False)
+            if r is not None:
+                return r
         q = _float(quaternion, "quaternion")
         if q.ndim < 1 or q.shape[-1] != 4:
             raise ValueError(f"quaternion must have shape (..., 4); got {q.shape}")
         if scalar_first:
             q = _np.roll(q, -1, axis=-1)
-        norms = _np.linalg.norm(q, axis=-1)
-        if _np.any(norms == 0):
-            bad = tuple(int(i) for i in _np.argwhere(norms == 0)[0])
-            raise ValueError(f"quaternion at index {bad} has zero norm")
-        return self._apply("angles_from_quaternion", (q,), degrees=degrees, out=out, angles_out=True)
+        return self._apply("angles_from_quaternion", (q,), degrees=degrees, out=out)
+
+    def _continued(self, kernel, rotations, previous, series, degrees):
+        core = _SHAPES[kernel][0][0]
+        name = _NAMES[kernel][0]
+        r = _float(rotations, name).astype(_np.float64, copy=False)
+        if r.ndim < len(core) or r.shape[r.ndim - len(core):] != core:
+            want = ", ".join(str(n) for n in core)
+            raise ValueError(f"{name} must have shape (..., {want}); got {r.shape}")
+        batch = r.shape[: r.ndim - len(core)]
+        if series and len(batch) != 1:
+            raise ValueError(f"a series is a sequence of rotations along the first axis; got {name} of shape {r.shape}")
+        if previous is not None:
+            p = _float(previous, "previous").astype(_np.float64, copy=False)
+            if degrees:
+                p = _np.deg2rad(p)
+            want = (3,) if series else batch + (3,)
+            try:
+                p = _np.broadcast_to(p, want)
+            except ValueError:
+                raise ValueError(f"previous must have shape {want}; got {p.shape}") from None
+            p = _np.ascontiguousarray(p).reshape(-1)
+        else:
+            p = None
+        out = _np.empty(batch + (3,))
+        self._core._continued(kernel, _np.ascontiguousarray(r).reshape(-1), p, series, out.reshape(-1))
+        return _np.rad2deg(out) if degrees else out
+
+    def angles_from_base_to_body_near(self, matrix, previous, *, degrees=False):
+        """The angles of ``[R]`` nearest ``previous`` (row by row, broadcast):
+        of every triple giving the rotation (both θ2 branches, every 2π shift,
+        at gimbal lock every split of θ1 ± θ3), the closest, not wrapped."""
+        return self._continued("angles_from_base_to_body", matrix, previous, False, degrees)
+
+    def angles_from_body_to_base_near(self, matrix, previous, *, degrees=False):
+        """``angles_from_body_to_base`` nearest ``previous``, as ``angles_from_base_to_body_near``."""
+        return self._continued("angles_from_body_to_base", matrix, previous, False, degrees)
+
+    def angles_from_quaternion_near(self, quaternion, previous, *, degrees=False):
+        """``angles_from_quaternion`` (scalar last) nearest ``previous``, as
+        ``angles_from_base_to_body_near``."""
+        return self._continued("angles_from_quaternion", quaternion, previous, False, degrees)
+
+    def angles_from_base_to_body_series(self, matrices, start=None, *, degrees=False):
+        """The angles of a series of ``[R]`` (shape (n, 3, 3)), each nearest
+        the one before; the first nearest ``start``, or without one the
+        first's plain extraction: a trajectory read without jumps."""
+        return self._continued("angles_from_base_to_body", matrices, start, True, degrees)
+
+    def angles_from_body_to_base_series(self, matrices, start=None, *, degrees=False):
+        """``angles_from_body_to_base`` along a series, as ``angles_from_base_to_body_series``."""
+        return self._continued("angles_from_body_to_base", matrices, start, True, degrees)
+
+    def angles_from_quaternion_series(self, quaternions, start=None, *, degrees=False):
+        """``angles_from_quaternion`` (scalar last) along a series, as
+        ``angles_from_base_to_body_series``."""
+        return self._continued("angles_from_quaternion", quaternions, start, True, degrees)
 
     def is_singular(self, angles, *, degrees=False):
         """Whether the rate maps are singular at each row of angles: the test
@@ -233,13 +379,19 @@ def _quantity_method(name, inputs, dims, fallible, meaning):
     if tuple(dims) == _QUATERNION:
         source = (
             f"def {name}(self, {params}, *, degrees=False, scalar_first=False, out=None):\n"
-            f"    q = self._apply({name!r}, {args}, degrees=degrees)\n"
+            f"    q = self._core._call({name!r}, {args}, None, degrees, False, False)\n"
+            "    if q is None:\n"
+            f"        q = self._apply({name!r}, {args}, degrees=degrees)\n"
             "    return _scalar_order(q, scalar_first, out)\n"
         )
         extra = "; ``(x, y, z, w)``, or ``(w, x, y, z)`` with ``scalar_first=True``"
     elif fallible:
         source = (
             f"def {name}(self, {params}, *, degrees=False, out=None, singular='raise'):\n"
+            "    if singular == 'raise' or singular == 'nan':\n"
+            f"        r = self._core._call({name!r}, {args}, out, degrees, singular == 'nan', False)\n"
+            "        if r is not None:\n"
+            "            return r\n"
             f"    return self._apply({name!r}, {args}, degrees=degrees, out=out, singular=singular)\n"
         )
         extra = (
@@ -249,7 +401,8 @@ def _quantity_method(name, inputs, dims, fallible, meaning):
     else:
         source = (
             f"def {name}(self, {params}, *, degrees=False, out=None):\n"
-            f"    return self._apply({name!r}, {args}, degrees=degrees, out=out)\n"
+            f"    r = self._core._call({name!r}, {args}, out, degrees, False, False)\n"
+            f"    return self._apply({name!r}, {args}, degrees=degrees, out=out) if r is None else r\n"
         )
         extra = ""
     scope = {"_scalar_order": _scalar_order}
