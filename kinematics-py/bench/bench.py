@@ -3,7 +3,10 @@
     python bench/bench.py            # 1, 10, 10^3 and 10^6 orientations, body 3-2-1
 
 First µs per call at 1 and 10 orientations against SciPy, NumPy and a
-pure-Python ``math`` closed form. Then for each size: ns per orientation, best of several repeats, for
+pure-Python ``math`` closed form; then the Panda's ``Chain.jacobian_base``
+over 10^5 configurations and one call against the Robotics Toolbox's and
+Pinocchio's per-call loops (skipped where they are not installed). Then for
+each size: ns per orientation, best of several repeats, for
 SciPy's ``Rotation.from_euler(...).as_matrix()``, ``as_euler``, ``as_quat``,
 the body 3-2-1 matrix written with NumPy array operations, and this
 package's ``body_to_base``, ``angles_from_body_to_base`` and ``quaternion``
@@ -16,6 +19,7 @@ thread and with all, to show where splitting pays.
 import math
 import os
 import platform
+import sys
 import time
 import timeit
 
@@ -104,10 +108,80 @@ def per_call(rng):
             print(f"    {label:<44} {t:8.2f}")
 
 
+def chains(rng):
+    """The Panda's jacobian_base over 10^5 configurations, and one call,
+    against Pinocchio's and rtb's per-call Python loops (where installed)."""
+    try:
+        import roboticstoolbox as rtb
+    except ImportError:
+        print("\nchains: roboticstoolbox is not installed, skipped")
+        return
+    panda = rtb.models.DH.Panda()
+    rows = [
+        dict(theta=L.theta, d=L.d, a=L.a, alpha=L.alpha, offset=L.offset, joint="P" if L.isprismatic else "R")
+        for L in panda.links
+    ]
+    chain = kinematics.Chain.from_dh(rows, modified=True, base=panda.base.A, tool=panda.tool.A)
+    n = 100_000
+    q = rng.uniform(-2, 2, (n, 7))
+    one = q[0].copy()
+    assert np.allclose(chain.jacobian_base(q[:5]), [panda.jacob0(x) for x in q[:5]], atol=1e-12)
+    rows = {
+        "kinematics jacobian_base, 10^5 at once": best(lambda: chain.jacobian_base(q), n, 5),
+        "kinematics tool_to_base, 10^5 at once": best(lambda: chain.tool_to_base(q), n, 5),
+    }
+    m = 2_000
+    rows["rtb jacob0, per-call loop"] = best(lambda: [panda.jacob0(x) for x in q[:m]], m, 3)
+    rows["rtb fkine, per-call loop"] = best(lambda: [panda.fkine(x) for x in q[:m]], m, 3)
+    try:
+        import pinocchio as pin
+    except ImportError:
+        pin = None
+    if pin is not None:
+        # The URDF the test suite writes from rtb's rows (with joint limits,
+        # which Pinocchio's reader requires).
+        sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests"))
+        from test_chains import urdf_of
+
+        model = pin.buildModelFromXML(urdf_of(panda))
+        data = model.createData()
+        frame = model.getFrameId("tool", pin.BODY)
+
+        def pin_jacobian(x):
+            pin.computeJointJacobians(model, data, x)
+            pin.updateFramePlacements(model, data)
+            return pin.getFrameJacobian(model, data, frame, pin.LOCAL_WORLD_ALIGNED)
+
+        def pin_fk(x):
+            pin.forwardKinematics(model, data, x)
+            pin.updateFramePlacements(model, data)
+            return data.oMf[frame]
+
+        qp = np.zeros((m, model.nq))
+        qp[:, :7] = q[:m]
+        rows["pinocchio frame Jacobian, per-call loop"] = best(lambda: [pin_jacobian(x) for x in qp], m, 5)
+        rows["pinocchio oMf, per-call loop"] = best(lambda: [pin_fk(x) for x in qp], m, 5)
+    per = {
+        "kinematics jacobian_base, one call": lambda: chain.jacobian_base(one),
+        "kinematics tool_to_base, one call": lambda: chain.tool_to_base(one),
+    }
+    print("\nPanda (7 joints), ns per configuration")
+    for label, v in rows.items():
+        print(f"  {label:<46} {v:9.1f}")
+    for label, f in per.items():
+        t = min(timeit.repeat(f, number=20_000, repeat=7)) / 20_000 * 1e9
+        print(f"  {label:<46} {t:9.1f}")
+    ours = rows["kinematics jacobian_base, 10^5 at once"]
+    print(f"  speed-up, jacobian_base vs rtb jacob0 loop    {rows['rtb jacob0, per-call loop'] / ours:8.1f}x")
+    if pin is not None:
+        print(f"  speed-up, jacobian_base vs pinocchio loop     {rows['pinocchio frame Jacobian, per-call loop'] / ours:8.1f}x")
+
+
 def main():
     print(f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores, numpy {np.__version__}")
     rng = np.random.default_rng(1)
     per_call(rng)
+    chains(rng)
     for n in (1_000, 1_000_000):
         repeats = 20 if n <= 1_000 else 5
         a = rng.uniform(-np.pi, np.pi, (n, 3))

@@ -629,10 +629,241 @@ impl Sequence {
     }
 }
 
+/// A serial chain built at run time (`kinematics::Chain`), in the Rust
+/// chain language or from DH rows or a URDF file.
+#[pyclass(module = "kinematics._kinematics", name = "Chain", frozen)]
+struct Chain(kinematics::Chain);
+
+/// What `Chain(...)` takes: the chain language and the named lengths.
+type ChainArgs = (String, Vec<(String, f64)>);
+
+fn chain_error(e: kinematics::ChainError) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+fn chain_quantity(name: &str) -> PyResult<kinematics::ChainQuantity> {
+    use kinematics::ChainQuantity as Q;
+    Ok(match name {
+        "tool_to_base" => Q::ToolToBase,
+        "jacobian_base" => Q::JacobianBase,
+        "jacobian_tool" => Q::JacobianTool,
+        "jacobian_base_dot" => Q::JacobianBaseDot,
+        "tool_velocity" => Q::ToolVelocity,
+        "tool_acceleration" => Q::ToolAcceleration,
+        "link_to_base" => Q::LinkToBase,
+        "singular_factors" => Q::SingularFactors,
+        other => {
+            return Err(PyValueError::new_err(format!(
+                "no chain quantity named {other:?}"
+            )));
+        }
+    })
+}
+
+impl Chain {
+    /// The output's core dimensions.
+    fn core(&self, q: kinematics::ChainQuantity) -> Vec<usize> {
+        use kinematics::ChainQuantity as Q;
+        let n = self.0.dof();
+        match q {
+            Q::ToolToBase => vec![4, 4],
+            Q::JacobianBase | Q::JacobianTool | Q::JacobianBaseDot => vec![6, n],
+            Q::ToolVelocity | Q::ToolAcceleration => vec![6],
+            Q::LinkToBase => vec![n, 4, 4],
+            _ => vec![self.0.singular_conditions().len()],
+        }
+    }
+}
+
+#[pymethods]
+impl Chain {
+    #[new]
+    #[pyo3(signature = (spec, dimensions = None))]
+    fn new(spec: &str, dimensions: Option<Vec<(String, f64)>>) -> PyResult<Self> {
+        let dimensions = dimensions.unwrap_or_default();
+        let named: Vec<(&str, f64)> = dimensions.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+        kinematics::Chain::new(spec, &named)
+            .map(Chain)
+            .map_err(chain_error)
+    }
+
+    /// Rows of `(theta, d, a, alpha, offset, prismatic)`; `base` and `tool`
+    /// 4×4 nested lists.
+    #[staticmethod]
+    #[pyo3(signature = (rows, modified, base, tool))]
+    fn from_dh(
+        rows: Vec<(f64, f64, f64, f64, f64, bool)>,
+        modified: bool,
+        base: Option<[[f64; 4]; 4]>,
+        tool: Option<[[f64; 4]; 4]>,
+    ) -> PyResult<Self> {
+        let rows: Vec<kinematics::DhRow> = rows
+            .into_iter()
+            .map(
+                |(theta, d, a, alpha, offset, prismatic)| kinematics::DhRow {
+                    theta,
+                    d,
+                    a,
+                    alpha,
+                    offset,
+                    joint: if prismatic {
+                        kinematics::Joint::Prismatic
+                    } else {
+                        kinematics::Joint::Revolute
+                    },
+                },
+            )
+            .collect();
+        let matrix = |m: [[f64; 4]; 4]| nalgebra::Matrix4::from_fn(|i, j| m[i][j]);
+        let (base, tool) = (base.map(matrix), tool.map(matrix));
+        kinematics::Chain::from_dh(&rows, modified, base.as_ref(), tool.as_ref())
+            .map(Chain)
+            .map_err(chain_error)
+    }
+
+    #[staticmethod]
+    fn from_urdf_file(path: std::path::PathBuf, base: &str, tip: &str) -> PyResult<Self> {
+        kinematics::Chain::from_urdf_file(path, base, tip)
+            .map(Chain)
+            .map_err(chain_error)
+    }
+
+    #[staticmethod]
+    fn from_urdf(xml: &str, base: &str, tip: &str) -> PyResult<Self> {
+        kinematics::Chain::from_urdf(xml, base, tip)
+            .map(Chain)
+            .map_err(chain_error)
+    }
+
+    #[getter]
+    fn dof(&self) -> usize {
+        self.0.dof()
+    }
+
+    /// `"R"` or `"P"` per joint.
+    #[getter]
+    fn joints(&self) -> Vec<&'static str> {
+        self.0
+            .joints()
+            .iter()
+            .map(|j| match j {
+                kinematics::Joint::Revolute => "R",
+                kinematics::Joint::Prismatic => "P",
+            })
+            .collect()
+    }
+
+    #[getter(FORMULAS)]
+    fn formulas(&self) -> &str {
+        self.0.formulas()
+    }
+
+    #[getter(CHAIN)]
+    fn chain(&self) -> String {
+        self.0.spec().to_string()
+    }
+
+    #[getter(SINGULAR_FACTORS)]
+    fn singular_conditions(&self) -> Vec<String> {
+        self.0.singular_conditions().to_vec()
+    }
+
+    fn __repr__(&self) -> String {
+        format!("Chain({:?})", self.0.spec().to_string())
+    }
+
+    /// For pickling: the chain language it was built from, and its lengths.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, ChainArgs)> {
+        let dims = self
+            .0
+            .dimensions()
+            .into_iter()
+            .map(|(n, v)| (n.to_owned(), v))
+            .collect();
+        Ok((
+            py.get_type::<Chain>().into_any(),
+            (self.0.source().to_owned(), dims),
+        ))
+    }
+
+    /// `quantity` of every row of `inputs` (C-contiguous float64 arrays of
+    /// shape (..., dof), one batch shape), into a new array of shape
+    /// (..., *core); `None` when the inputs are not so, for the Python side to
+    /// convert and call again.
+    fn _call<'py>(
+        &self,
+        py: Python<'py>,
+        quantity: &str,
+        inputs: &Bound<'py, PyTuple>,
+    ) -> PyResult<Option<Bound<'py, PyAny>>> {
+        let q = chain_quantity(quantity)?;
+        if inputs.len() != q.inputs() {
+            return Err(PyValueError::new_err(format!(
+                "{quantity} takes {} arrays",
+                q.inputs()
+            )));
+        }
+        let mut arrays = Vec::with_capacity(3);
+        for x in inputs.iter() {
+            match x.cast_exact::<PyArrayDyn<f64>>() {
+                Ok(a) => arrays.push(a.clone()),
+                Err(_) => return Ok(None),
+            }
+        }
+        let n = self.0.dof();
+        let shape = arrays[0].shape().to_vec();
+        let fits = |a: &Bound<'py, PyArrayDyn<f64>>| {
+            a.shape() == shape.as_slice() && a.is_c_contiguous() && shape.last() == Some(&n)
+        };
+        if !arrays.iter().all(fits) {
+            return Ok(None);
+        }
+        let batch = &shape[..shape.len() - 1];
+        let out_shape: Vec<usize> = batch.iter().copied().chain(self.core(q)).collect();
+        // SAFETY: uninitialised, as `np.empty`; `batch` writes every element.
+        let out = unsafe { PyArrayDyn::<f64>::new(py, out_shape.as_slice(), false) };
+        let readonly: Vec<_> = arrays.iter().map(|a| a.readonly()).collect();
+        let slices: Vec<&[f64]> = readonly
+            .iter()
+            .map(|a| a.as_slice().expect("checked C-contiguous"))
+            .collect();
+        let mut writable = out.readwrite();
+        let o = writable.as_slice_mut().expect("new and C-contiguous");
+        let (qd, qdd) = (
+            slices.get(1).copied().unwrap_or(&[]),
+            slices.get(2).copied().unwrap_or(&[]),
+        );
+        let small = o.len() < DETACHED_SCALARS;
+        let (chain, first) = (&self.0, slices[0]);
+        let mut run = move || chain.batch(q, first, qd, qdd, o);
+        let done = if small { run() } else { py.detach(run) };
+        done.map_err(chain_error)?;
+        drop(writable);
+        Ok(Some(out.into_any()))
+    }
+
+    /// Whether each row of flat `q` is singular: the first condition that
+    /// holds, or `None`.
+    fn _singular(&self, q: PyReadonlyArray1<'_, f64>) -> PyResult<Vec<Option<String>>> {
+        let q = q
+            .as_slice()
+            .map_err(|e| PyValueError::new_err(e.to_string()))?;
+        q.chunks(self.0.dof().max(1))
+            .map(|row| {
+                self.0
+                    .is_singular(row)
+                    .map(|c| c.map(str::to_owned))
+                    .map_err(chain_error)
+            })
+            .collect()
+    }
+}
+
 /// The compiled core of the `kinematics` package.
 #[pymodule]
 fn _kinematics(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Sequence>()?;
+    m.add_class::<Chain>()?;
     let all: Vec<Sequence> = Spec::ALL.into_iter().map(Sequence).collect();
     m.add("SEQUENCES", PyTuple::new(m.py(), all)?)?;
     m.add("PARALLEL_ROWS", PARALLEL_ROWS)?;

@@ -10,6 +10,7 @@
 """
 
 import concurrent.futures
+import os
 import pickle
 
 import numpy as np
@@ -82,7 +83,10 @@ def test_sequences_pickle_through_a_process_pool():
 
 
 def test_the_kernels_run_over_a_dask_array():
-    da = pytest.importorskip("dask.array")
+    if os.environ.get("KINEMATICS_REQUIRE_TOOLS"):
+        import dask.array as da
+    else:
+        da = pytest.importorskip("dask.array")
     s = Sequence("3-2-1 body")
     a = RNG.uniform(-1, 1, (10_000, 3))
     chunked = da.from_array(a, chunks=(2_500, 3))

@@ -1,6 +1,7 @@
 //! The generated chain kernels, scalar f64, on 4096 random configurations:
 //! the Panda (7 joints, modified DH with its hand) and the PUMA 560, each
-//! method alone, and the batch forms against the scalar loop. Pinocchio's
+//! method alone, and the batch forms against the scalar loop; then the
+//! run-time `Chain` of the same text (one call, the batch, and building it). Pinocchio's
 //! C++ on the same robots is timed by `bench/pinocchio/run.sh` in the same
 //! session (it needs the `pin` wheel, which the crates never depend on).
 
@@ -48,7 +49,7 @@ fn over<T>(b: &mut criterion::Bencher, mut f: impl FnMut(usize) -> T) {
 }
 
 macro_rules! robot {
-    ($c:ident, $name:literal, $robot:expr, $n:literal) => {{
+    ($c:ident, $name:literal, $robot:expr, $name_text:expr, $n:literal) => {{
         let robot = $robot;
         let q = table::<$n>(0x2545_f491_4f6c_dd1d);
         let qd = table::<$n>(0x9e37_79b9_7f4a_7c15);
@@ -119,13 +120,56 @@ macro_rules! robot {
                 robot.jacobian_base_columns(black_box(inputs), out);
             })
         });
+        // The run-time `Chain` of the same text, side by side.
+        let dynamic: kinematics::Chain = $name_text.parse().unwrap();
+        let flat: Vec<f64> = q.iter().flat_map(|x| x.iter().copied()).collect();
+        g.bench_function("runtime tool_to_base", |b| {
+            over(b, |i| dynamic.tool_to_base(&flat[i * $n..(i + 1) * $n]))
+        });
+        g.bench_function("runtime jacobian_base", |b| {
+            over(b, |i| dynamic.jacobian_base(&flat[i * $n..(i + 1) * $n]))
+        });
+        for (label, quantity) in [
+            ("tool_to_base", kinematics::ChainQuantity::ToolToBase),
+            ("jacobian_base", kinematics::ChainQuantity::JacobianBase),
+        ] {
+            let mut out = vec![0.0; TABLE * dynamic.width(quantity)];
+            g.bench_function(format!("runtime {label} batch 4096"), |b| {
+                b.iter(|| {
+                    dynamic
+                        .batch(quantity, black_box(&flat), &[], &[], &mut out)
+                        .unwrap()
+                })
+            });
+            // Below the threading threshold: one thread, as the `chain!` batch runs.
+            let (q1, out1) = (
+                &flat[..4095 * $n],
+                &mut out[..4095 * dynamic.width(quantity)],
+            );
+            g.bench_function(format!("runtime {label} batch 4095, one thread"), |b| {
+                b.iter(|| {
+                    dynamic
+                        .batch(quantity, black_box(q1), &[], &[], out1)
+                        .unwrap()
+                })
+            });
+        }
+        g.bench_function("runtime Chain build", |b| {
+            b.iter(|| black_box($name_text).parse::<kinematics::Chain>().unwrap())
+        });
         g.finish();
     }};
 }
 
+const PANDA: &str = "MDH(theta=q1, d=0.333) MDH(alpha=-90°, theta=q2) MDH(alpha=90°, theta=q3, d=0.316) \
+     MDH(alpha=90°, a=0.0825, theta=q4) MDH(alpha=-90°, a=-0.0825, theta=q5, d=0.384) \
+     MDH(alpha=90°, theta=q6) MDH(alpha=90°, a=0.088, theta=q7) Tz(0.107) Rz(-45°) Tz(0.1034)";
+const PUMA: &str = "MDH(theta=q1) MDH(alpha=-90°, theta=q2) MDH(a=0.4318, theta=q3, d=0.15005) \
+     MDH(alpha=-90°, a=0.0203, theta=q4, d=0.4318) MDH(alpha=90°, theta=q5) MDH(alpha=-90°, theta=q6)";
+
 fn chains(c: &mut Criterion) {
-    robot!(c, "panda", Panda, 7);
-    robot!(c, "puma560", Puma560, 6);
+    robot!(c, "panda", Panda, PANDA, 7);
+    robot!(c, "puma560", Puma560, PUMA, 6);
 }
 
 criterion_group!(benches, chains);

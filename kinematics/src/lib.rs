@@ -11,8 +11,12 @@ pub mod batch;
 pub mod chain;
 pub mod continuous;
 mod dynamic;
+#[cfg(feature = "chains")]
+mod dynamic_chain;
 mod error;
 mod euler;
+#[cfg(feature = "chains")]
+mod interpreter;
 pub mod motion;
 mod orientation;
 pub mod prelude;
@@ -30,6 +34,8 @@ pub mod sin_cos;
 pub mod references {}
 
 pub use chain::{Joint, SerialChain, Twist};
+#[cfg(feature = "chains")]
+pub use dynamic_chain::{Chain, ChainError, ChainQuantity, DhRow};
 pub use error::{
     NotARotation, Singularity, gimbal_lock_threshold, rotation_tolerance, singularity_threshold,
 };

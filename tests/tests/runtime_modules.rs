@@ -13,9 +13,10 @@ use std::path::Path;
 /// generated types, the chains' trait on the rotation sequences' (its analytic
 /// Jacobian runs through their rate maps), the dispatch and the propagators
 /// on top, and the prelude, which names items of all of them, last.
-const LAYERS: [&str; 17] = [
+const LAYERS: [&str; 19] = [
     "error",
     "sin_cos",
+    "interpreter",
     "batch::x86",
     "batch",
     "euler",
@@ -28,6 +29,7 @@ const LAYERS: [&str; 17] = [
     "chain",
     "sequences",
     "dynamic",
+    "dynamic_chain",
     "propagate::adaptive",
     "propagate",
     "prelude",

@@ -53,6 +53,34 @@ pub struct ChainKinematics {
     pub singular: super::singular::Singular,
 }
 
+/// A Jacobian's columns one after the other, six values each: the order
+/// every printer reads them.
+pub fn columns(cols: &[[Id; 6]]) -> Vec<Id> {
+    cols.iter().flatten().copied().collect()
+}
+
+impl ChainKinematics {
+    /// Each factor of det J as its condition, `"wrist: −S5 = 0"` (empty
+    /// where det J does not factor): the text of `SINGULAR_FACTORS`.
+    pub fn singular_conditions(&self) -> Vec<String> {
+        let super::singular::Singular::Factors(factors) = &self.singular else {
+            return Vec::new();
+        };
+        factors
+            .iter()
+            .map(|f| {
+                let value = super::expr::Infix {
+                    graph: &self.graph,
+                    id: f.value,
+                    dims: self.chain.dimensions(),
+                    latex: false,
+                };
+                format!("{}: {value} = 0", f.name)
+            })
+            .collect()
+    }
+}
+
 /// Derives everything `chain!` provides for `chain`.
 pub fn derive(chain: &Chain) -> ChainKinematics {
     let mut g = Graph::default();

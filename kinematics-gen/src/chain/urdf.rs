@@ -42,8 +42,8 @@ fn numbers(
 }
 
 /// An angle in the chain language: exact degrees where it is a multiple of
-/// 15° to 1e-12 rad.
-fn angle(x: f64) -> String {
+/// 15° to 1e-12 rad (the run-time chain's DH rows are written with it too).
+pub fn angle(x: f64) -> String {
     let degrees = x.to_degrees();
     let fifteens = (degrees / 15.0).round();
     if (x - (fifteens * 15.0).to_radians()).abs() < 1e-12 {

@@ -24,6 +24,16 @@ pub struct Pose {
     pub origin: Vec3,
 }
 
+impl Pose {
+    /// Its twelve values, in the order every printer reads them: the
+    /// rotation row by row, then the origin.
+    pub fn roots(&self) -> Vec<Id> {
+        let mut v: Vec<Id> = self.rotation.iter().flatten().copied().collect();
+        v.extend(self.origin);
+        v
+    }
+}
+
 /// A rotation waiting to be multiplied in: about `axis`, by the sum of
 /// `joints` and `constant`.
 pub(crate) struct Pending {

@@ -37,7 +37,7 @@ import numpy as _np
 
 from . import _kinematics
 
-__all__ = ["Sequence", "SEQUENCES", "Singularity", "NotARotation"]
+__all__ = ["Sequence", "SEQUENCES", "Singularity", "NotARotation", "Chain"]
 
 
 class Singularity(ValueError):
@@ -433,3 +433,5 @@ del _name, _inputs, _dims, _fallible, _meaning
 
 SEQUENCES = tuple(Sequence(s) for s in _kinematics.SEQUENCES)
 """All 24 sequences: body 1-2-3 … then space … 3-2-3."""
+
+from ._chains import Chain  # noqa: E402  (it reads _float from this module)

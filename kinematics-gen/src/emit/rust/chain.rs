@@ -8,7 +8,7 @@
 //! it runs on nalgebra's SIMD lanes) except where nalgebra's pose types need
 //! `RealField`; every path is absolute, through `::kinematics::__private`.
 
-use crate::chain::derive::ChainKinematics;
+use crate::chain::derive::{ChainKinematics, columns};
 use crate::chain::expr::{Id, Sym};
 use crate::chain::input::ChainInput;
 use crate::chain::program::{self, Op, Operand, Program, Target};
@@ -116,12 +116,6 @@ fn statements(k: &ChainKinematics, roots: &[Id]) -> (Vec<TokenStream>, Vec<Token
     (out, outputs)
 }
 
-fn pose_roots(p: &Pose) -> Vec<Id> {
-    let mut v: Vec<Id> = p.rotation.iter().flatten().copied().collect();
-    v.extend(p.origin);
-    v
-}
-
 /// A `Pose`'s twelve operands as an `Isometry3<T>`.
 fn isometry(outs: &[TokenStream]) -> TokenStream {
     let na = nalgebra();
@@ -134,10 +128,6 @@ fn isometry(outs: &[TokenStream]) -> TokenStream {
             ),
         )
     }
-}
-
-fn columns(cols: &[[Id; 6]]) -> Vec<Id> {
-    cols.iter().flatten().copied().collect()
 }
 
 /// A 6×n matrix from its operands, column by column.
@@ -184,7 +174,7 @@ fn methods(k: &ChainKinematics) -> Vec<Method> {
             inputs: 1,
             real: true,
             ret: quote!(#na::Isometry3<T>),
-            roots: pose_roots(&k.tool),
+            roots: k.tool.roots(),
             build: |o, _| isometry(o),
         },
         Method {
@@ -195,7 +185,7 @@ fn methods(k: &ChainKinematics) -> Vec<Method> {
             inputs: 1,
             real: false,
             ret: quote!(#na::Matrix4<T>),
-            roots: pose_roots(&k.tool),
+            roots: k.tool.roots(),
             build: |o, _| {
                 let na = nalgebra();
                 let (r, p) = (&o[..9], &o[9..]);
@@ -660,18 +650,7 @@ fn singular_methods(k: &ChainKinematics) -> TokenStream {
     let na = nalgebra();
     let n = Literal::usize_unsuffixed(k.chain.dof());
     let count = Literal::usize_unsuffixed(factors.len());
-    let conditions: Vec<String> = factors
-        .iter()
-        .map(|f| {
-            let value = crate::chain::expr::Infix {
-                graph: &k.graph,
-                id: f.value,
-                dims: k.chain.dimensions(),
-                latex: false,
-            };
-            format!("{}: {value} = 0", f.name)
-        })
-        .collect();
+    let conditions = k.singular_conditions();
     let roots: Vec<Id> = factors.iter().map(|f| f.value).collect();
     let (stmts, outs) = statements(k, &roots);
     // The chain's size: its constant lengths and its named ones.
@@ -741,7 +720,7 @@ fn singular_methods(k: &ChainKinematics) -> TokenStream {
 fn link_method(k: &ChainKinematics) -> TokenStream {
     let na = nalgebra();
     let n = Literal::usize_unsuffixed(k.chain.dof());
-    let roots: Vec<Id> = k.links.iter().flat_map(pose_roots).collect();
+    let roots: Vec<Id> = k.links.iter().flat_map(Pose::roots).collect();
     let (stmts, outs) = statements(k, &roots);
     let stmts = &stmts;
     let poses = outs.chunks(12).map(isometry);
