@@ -521,6 +521,10 @@ impl Sequence {
     ) -> PyResult<()> {
         let k = Kernel::parse(kernel)?;
         let width = k.inputs()[0];
+        let thirds = |n: usize| n.is_multiple_of(3);
+        if !thirds(out.len()) || !previous.as_ref().is_none_or(|p| thirds(p.len())) {
+            return Err(PyValueError::new_err("previous and out must hold triples"));
+        }
         let rotations = rotations
             .as_slice()
             .map_err(|e| PyValueError::new_err(e.to_string()))?;
@@ -594,6 +598,34 @@ impl Sequence {
             before = Some(*o);
         }
         Ok(())
+    }
+
+    /// The sequence of a transforms3d axes string (`"rzyx"`, `"sxyz"`).
+    #[staticmethod]
+    fn from_transforms3d(axes: &str) -> PyResult<Self> {
+        kinematics::Sequence::from_transforms3d(axes)
+            .map(Sequence)
+            .map_err(|e| PyValueError::new_err(e.to_string()))
+    }
+
+    /// The angles at each of `times` from `angles` at `times[0]`, by the
+    /// error-controlled propagator, interval by interval; `omega(t)` is a
+    /// Python callable.
+    #[pyo3(signature = (angles, omega, along, times, tolerance))]
+    fn _angles_adaptive(
+        &self,
+        py: Python<'_>,
+        angles: [f64; 3],
+        omega: Bound<'_, PyAny>,
+        along: &str,
+        times: Vec<f64>,
+        tolerance: (f64, f64, f64, f64, usize),
+    ) -> PyResult<Vec<[f64; 3]>> {
+        let (along, tolerance) = (parse_along(along)?, tolerance_of(tolerance));
+        let states = over_intervals(py, &omega, &times, Vector3::from(angles), |w, s, t0, t1| {
+            kinematics::propagate::angles_adaptive(&self.0, s, w, along, t0, t1, &tolerance)
+        })?;
+        Ok(states.into_iter().map(Into::into).collect())
     }
 
     /// For pickling: the sequence is its name.
@@ -822,7 +854,13 @@ impl Chain {
         let out_shape: Vec<usize> = batch.iter().copied().chain(self.core(q)).collect();
         // SAFETY: uninitialised, as `np.empty`; `batch` writes every element.
         let out = unsafe { PyArrayDyn::<f64>::new(py, out_shape.as_slice(), false) };
-        let readonly: Vec<_> = arrays.iter().map(|a| a.readonly()).collect();
+        let readonly = arrays
+            .iter()
+            .map(|a| a.try_readonly())
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|_| {
+                PyValueError::new_err("an input array is being written by another call")
+            })?;
         let slices: Vec<&[f64]> = readonly
             .iter()
             .map(|a| a.as_slice().expect("checked C-contiguous"))
@@ -859,11 +897,131 @@ impl Chain {
     }
 }
 
+fn parse_along(along: &str) -> PyResult<kinematics::propagate::Along> {
+    match along {
+        "body" => Ok(kinematics::propagate::Along::Body),
+        "base" => Ok(kinematics::propagate::Along::Base),
+        other => Err(PyValueError::new_err(format!(
+            "along must be 'body' or 'base'; got {other:?}"
+        ))),
+    }
+}
+
+/// `(absolute, relative, min_step, initial_step, max_steps)` as the Rust
+/// tolerance, by name.
+fn tolerance_of(t: (f64, f64, f64, f64, usize)) -> kinematics::propagate::Tolerance<f64> {
+    kinematics::propagate::Tolerance::absolute(t.0)
+        .with_relative(t.1)
+        .with_min_step(t.2)
+        .with_initial_step(t.3)
+        .with_max_steps(t.4)
+}
+
+/// ω(t) from the Python callable; a Python error is kept in `failed` (and
+/// the propagation fed NaN, so that it stops at once).
+fn call_omega(
+    omega: &Bound<'_, PyAny>,
+    t: f64,
+    failed: &std::cell::RefCell<Option<PyErr>>,
+) -> Vector3<f64> {
+    let value = omega.call1((t,)).and_then(|w| {
+        let w: Vec<f64> = w.extract()?;
+        <[f64; 3]>::try_from(w).map_err(|w| {
+            PyValueError::new_err(format!("omega(t) must return 3 numbers; got {}", w.len()))
+        })
+    });
+    match value {
+        Ok(w) => Vector3::from(w),
+        Err(e) => {
+            failed.borrow_mut().get_or_insert(e);
+            Vector3::repeat(f64::NAN)
+        }
+    }
+}
+
+/// The package's `PropagationError` for the Rust one.
+fn propagation_error(py: Python<'_>, e: &kinematics::propagate::PropagationError) -> PyErr {
+    use kinematics::propagate::Reason;
+    let reason = match e.reason() {
+        Reason::Singular(_) => "singular",
+        Reason::StepTooSmall { .. } => "step too small",
+        Reason::TooManySteps => "too many steps",
+        _ => "not finite",
+    };
+    let made = py
+        .import("kinematics")
+        .and_then(|k| k.getattr("PropagationError"))
+        .and_then(|c| c.call1((e.time(), reason, e.to_string())));
+    match made {
+        Ok(exception) => PyErr::from_value(exception),
+        Err(err) => err,
+    }
+}
+
+/// The body-to-base quaternion (scalar last) at each of `times` from `q` at
+/// `times[0]`, by the error-controlled propagator.
+#[pyfunction]
+#[pyo3(signature = (q, omega, along, times, tolerance))]
+fn _quaternion_adaptive(
+    py: Python<'_>,
+    q: [f64; 4],
+    omega: Bound<'_, PyAny>,
+    along: &str,
+    times: Vec<f64>,
+    tolerance: (f64, f64, f64, f64, usize),
+) -> PyResult<Vec<[f64; 4]>> {
+    let (along, tolerance) = (parse_along(along)?, tolerance_of(tolerance));
+    let raw = Quaternion::new(q[3], q[0], q[1], q[2]);
+    if raw.norm().partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+        return Err(PyValueError::new_err("the quaternion has zero norm"));
+    }
+    let start = UnitQuaternion::from_quaternion(raw);
+    let states = over_intervals(py, &omega, &times, start, |w, s, t0, t1| {
+        kinematics::propagate::quaternion_adaptive(s, w, along, t0, t1, &tolerance)
+    })?;
+    Ok(states
+        .iter()
+        .map(|s| {
+            let c = s.quaternion().coords;
+            [c[0], c[1], c[2], c[3]]
+        })
+        .collect())
+}
+
+/// A propagator's state at each of `times` from `start` at `times[0]`, one
+/// `step` per interval, with `omega(t)` the Python callable; its own errors
+/// come back as they are, the propagator's as `PropagationError`.
+fn over_intervals<S: Copy>(
+    py: Python<'_>,
+    omega: &Bound<'_, PyAny>,
+    times: &[f64],
+    start: S,
+    step: impl Fn(
+        &dyn Fn(f64) -> Vector3<f64>,
+        &S,
+        f64,
+        f64,
+    ) -> Result<S, kinematics::propagate::PropagationError>,
+) -> PyResult<Vec<S>> {
+    let failed = std::cell::RefCell::new(None);
+    let omega = |t: f64| call_omega(omega, t, &failed);
+    let mut states = vec![start];
+    for w in times.windows(2) {
+        let next = step(&omega, states.last().expect("the start"), w[0], w[1]);
+        if let Some(e) = failed.borrow_mut().take() {
+            return Err(e);
+        }
+        states.push(next.map_err(|e| propagation_error(py, &e))?);
+    }
+    Ok(states)
+}
+
 /// The compiled core of the `kinematics` package.
 #[pymodule]
 fn _kinematics(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Sequence>()?;
     m.add_class::<Chain>()?;
+    m.add_function(wrap_pyfunction!(_quaternion_adaptive, m)?)?;
     let all: Vec<Sequence> = Spec::ALL.into_iter().map(Sequence).collect();
     m.add("SEQUENCES", PyTuple::new(m.py(), all)?)?;
     m.add("PARALLEL_ROWS", PARALLEL_ROWS)?;

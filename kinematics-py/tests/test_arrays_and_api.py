@@ -217,3 +217,63 @@ def test_continued_extraction_follows_the_path():
         s.angles_from_quaternion_series(np.zeros((2, 2, 4)) + [0, 0, 0, 1])
     with pytest.raises(ValueError, match="zero norm"):
         s.angles_from_quaternion_near(np.zeros(4), np.zeros(3))
+
+
+def test_adaptive_propagation_meets_the_exact_turn():
+    from kinematics import PropagationError, quaternion_adaptive
+
+    s = Sequence("3-2-1 body")
+    w = np.array([0.0, 0.0, 0.5])  # a steady yaw rate along body z, no pitch or roll
+    times = np.linspace(0.0, 2.0, 11)
+    t, angles = s.angles_adaptive([0.1, 0.0, 0.0], lambda _t: w, times)
+    assert np.array_equal(t, times) and angles.shape == (11, 3)
+    np.testing.assert_allclose(angles[:, 0], 0.1 + 0.5 * times, atol=1e-9)
+    # Along base axes from a tilted start: against the quaternion propagator
+    # and the exact rotation exp(ω t / 2) ⊗ q0.
+    a0 = np.array([0.3, -0.4, 0.2])
+    wb = np.array([0.2, -0.1, 0.3])
+    _, angles = s.angles_adaptive(a0, lambda _t: wb, times, along="base", absolute=1e-12, relative=1e-12)
+    q0 = s.quaternion(a0)
+    _, qs = quaternion_adaptive(q0, lambda _t: wb, times, along="base", absolute=1e-12, relative=1e-12)
+    exact = (Rotation.from_rotvec(times[:, None] * wb) * Rotation.from_quat(q0)).as_matrix()
+    np.testing.assert_allclose(s.body_to_base(angles), exact, atol=1e-9)
+    np.testing.assert_allclose(Rotation.from_quat(qs).as_matrix(), exact, atol=1e-10)
+    _, first = quaternion_adaptive(np.roll(q0, 1), lambda _t: wb, times, along="base", scalar_first=True)
+    np.testing.assert_allclose(np.roll(first, -1, axis=-1), qs, atol=1e-9)
+    np.testing.assert_allclose(
+        s.angles_adaptive(np.rad2deg(a0), lambda _t: wb, times, along="base", degrees=True)[1], np.rad2deg(angles), atol=1e-6
+    )
+    # Pitching up to end at gimbal lock: the Rust error, with the time reached
+    # (a path that only crosses the singularity is carried through it).
+    with pytest.raises(PropagationError, match="singularity") as e:
+        s.angles_adaptive([0.0, 0.0, 0.0], lambda _t: [0.0, 1.0, 0.0], [0.0, 1.0, np.pi / 2])
+    assert e.value.reason == "singular" and abs(e.value.time - np.pi / 2) < 1e-6
+    _, crossing = s.angles_adaptive([0.0, 0.0, -1e-3], lambda _t: [0.0, 1.0, 0.0], [0.0, 2.0])
+    exact_end = s.body_to_base([0.0, 0.0, -1e-3]) @ Rotation.from_rotvec([0.0, 2.0, 0.0]).as_matrix()
+    np.testing.assert_allclose(s.body_to_base(crossing[1]), exact_end, atol=1e-8)
+    # ω's own errors come through as they are.
+    def broken(_t):
+        raise KeyError("sensor dropout")
+
+    with pytest.raises(KeyError, match="sensor dropout"):
+        s.angles_adaptive([0.0, 0.0, 0.0], broken, [0.0, 1.0])
+    with pytest.raises(ValueError, match="3 numbers"):
+        s.angles_adaptive([0.0, 0.0, 0.0], lambda _t: [1.0, 2.0], [0.0, 1.0])
+    with pytest.raises(ValueError, match="along must be"):
+        s.angles_adaptive([0.0, 0.0, 0.0], lambda _t: w, [0.0, 1.0], along="inertial")
+    with pytest.raises(ValueError, match="absolute must be positive"):
+        s.angles_adaptive([0.0, 0.0, 0.0], lambda _t: w, [0.0, 1.0], absolute=0.0)
+
+
+def test_transform_and_the_transforms3d_spelling():
+    s = Sequence.from_transforms3d("rzyx")
+    assert s == Sequence("3-2-1 body") and Sequence.from_transforms3d("sxyz") == Sequence("1-2-3 space")
+    with pytest.raises(ValueError, match="transforms3d|axes"):
+        Sequence.from_transforms3d("rzzx")
+    a = RNG.uniform(-1, 1, (5, 3))
+    o = RNG.uniform(-1, 1, (5, 3))
+    t = s.transform(a, o)
+    p = np.array([0.3, -0.2, 0.5])
+    np.testing.assert_allclose(t[:, :3, :3] @ p + o, (t @ np.append(p, 1.0))[:, :3], atol=1e-15)
+    np.testing.assert_array_equal(t[:, :3, :3], s.body_to_base(a))
+    np.testing.assert_array_equal(t[:, 3], np.broadcast_to([0.0, 0.0, 0.0, 1.0], (5, 4)))

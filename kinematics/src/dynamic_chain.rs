@@ -39,8 +39,11 @@ pub enum ChainError {
     /// The URDF could not be read, or has no path from the base to the tip:
     /// what is wrong, naming the joint or link.
     Urdf(String),
-    /// A base or tool transform is not a rigid transform.
+    /// A base or tool transform's rotation block is not a rotation.
     NotRigid(NotARotation),
+    /// A base or tool transform is not homogeneous: an entry is not finite,
+    /// or its last row is not `(0, 0, 0, 1)`.
+    NotHomogeneous(String),
     /// A joint vector has the wrong length.
     Length {
         /// What the slice holds (`"q"`, `"qd"`, `"qdd"`, `"out"`).
@@ -68,6 +71,10 @@ impl fmt::Display for ChainError {
             }
             ChainError::Urdf(why) => write!(f, "{why}"),
             ChainError::NotRigid(e) => write!(f, "a base or tool transform is {e}"),
+            ChainError::NotHomogeneous(m) => write!(
+                f,
+                "a base or tool transform must be finite and end in the row (0, 0, 0, 1); got {m}"
+            ),
             ChainError::Length {
                 what,
                 expected,
@@ -195,16 +202,14 @@ fn offset(x: f64, text: impl Fn(f64) -> String) -> String {
 /// A rigid transform in the chain language: `Tx Ty Tz Rz Ry Rx`, the
 /// rotation by its body 3-2-1 angles.
 fn rigid(m: &Matrix4<f64>) -> Result<String, ChainError> {
+    let bottom = [m[(3, 0)], m[(3, 1)], m[(3, 2)], m[(3, 3)]];
+    if bottom != [0.0, 0.0, 0.0, 1.0] || !m.iter().all(|x| x.is_finite()) {
+        return Err(ChainError::NotHomogeneous(format!("{m}")));
+    }
     let r: Matrix3<f64> = m.fixed_view::<3, 3>(0, 0).into_owned();
     let angles = crate::sequences::Body321
         .try_angles_from_body_to_base(&r)
         .map_err(ChainError::NotRigid)?;
-    let bottom = [m[(3, 0)], m[(3, 1)], m[(3, 2)], m[(3, 3)]];
-    if bottom != [0.0, 0.0, 0.0, 1.0] || !m.iter().all(|x| x.is_finite()) {
-        return Err(ChainError::Urdf(format!(
-            "a base or tool transform must end in the row (0, 0, 0, 1) and be finite; got {m}"
-        )));
-    }
     let mut text = String::new();
     for (axis, x) in ["x", "y", "z"]
         .iter()
@@ -266,8 +271,9 @@ impl Chain {
     /// multiples of 15° (to 1e-12 rad) are read as exact degrees.
     ///
     /// # Errors
-    /// [`ChainError::NotRigid`] for a base or tool that is not a rigid
-    /// transform; [`ChainError::Parse`] for non-finite parameters.
+    /// [`ChainError::NotHomogeneous`] or [`ChainError::NotRigid`] for a base
+    /// or tool that is not a rigid transform; [`ChainError::Parse`] for
+    /// non-finite parameters or no rows.
     pub fn from_dh(
         rows: &[DhRow],
         modified: bool,
@@ -613,7 +619,7 @@ impl Chain {
     /// `dof` values per configuration (those `quantity` does not read may be
     /// empty), `out` one row of [`width`](Self::width) values, written in
     /// the row-major order of the quantity's array (a 4×4 pose row by row, a
-    /// Jacobian 6 rows of n). Eight rows run at once, on
+    /// Jacobian 6 rows of n). Sixteen rows run at once, on
     /// the machine's threads from 16 384 rows; each row's values are those of
     /// the single-configuration method to the bit.
     ///
@@ -665,7 +671,13 @@ impl Chain {
         let Some(code) = self.code(quantity) else {
             return Ok(());
         };
-        let inputs = [q, qd, qdd];
+        // The slices it does not read are not sliced.
+        let unused: &[f64] = &[];
+        let inputs = [
+            q,
+            if quantity.inputs() > 1 { qd } else { unused },
+            if quantity.inputs() > 2 { qdd } else { unused },
+        ];
         let threads = threads(rows);
         if threads < 2 {
             self.rows(quantity, code, inputs, 0, out);

@@ -18,8 +18,12 @@ use nalgebra::{Matrix, Matrix3, Quaternion, RealField, Rotation3, U3, UnitQuater
 /// transform), [`Rotation3`], [`UnitQuaternion`] or [`Quaternion`].
 ///
 /// The extraction formulas of a quaternion are homogeneous (they read ratios
-/// of its components through `atan2`), so a `Quaternion` of any non-zero
-/// norm gives the angles of its normalisation, without normalising first.
+/// of its components through `atan2`), so a `Quaternion` gives the angles of
+/// its normalisation without normalising first, for any norm where the
+/// products of two components stay finite and normal: about 1e-150 to 1e150
+/// in `f64`, 1e-18 to 1e18 in `f32`. Outside that range, and for the zero
+/// quaternion or NaN components, the plain extraction returns meaningless
+/// (finite) angles; the `try_` forms refuse the zero and non-finite ones.
 ///
 /// ```
 /// use kinematics::{RotationSequence, sequences::Body321};

@@ -255,6 +255,11 @@ fn a_base_and_a_tool_compose_as_rtb_composes_them() {
     sheared[(0, 1)] = 0.5;
     let e = Chain::from_dh(&rows, false, Some(&sheared), None).unwrap_err();
     assert!(matches!(e, ChainError::NotRigid(_)), "{e}");
+    let mut projective = Matrix4::identity();
+    projective[(3, 0)] = 0.5;
+    let e = Chain::from_dh(&rows, false, None, Some(&projective)).unwrap_err();
+    assert!(matches!(e, ChainError::NotHomogeneous(_)), "{e}");
+    assert!(e.to_string().contains("(0, 0, 0, 1)"), "{e}");
 }
 
 #[test]
@@ -442,4 +447,21 @@ fn bad_input_is_an_error_that_says_what() {
             && arm.singular_factors(&[0.0, 0.0]).unwrap().is_empty()
     );
     assert_eq!(arm.is_singular(&[0.0, 0.0]).unwrap(), None);
+    // A slice the quantity does not read is ignored, whatever its length.
+    let mut two = vec![0.0; 32];
+    arm.batch(
+        ChainQuantity::ToolToBase,
+        &[0.1, 0.2, 0.3, 0.4],
+        &[1.0],
+        &[],
+        &mut two,
+    )
+    .unwrap();
+    assert_eq!(
+        two[16..],
+        arm.tool_to_base_matrix(&[0.3, 0.4])
+            .unwrap()
+            .transpose()
+            .as_slice()[..]
+    );
 }

@@ -37,7 +37,15 @@ import numpy as _np
 
 from . import _kinematics
 
-__all__ = ["Sequence", "SEQUENCES", "Singularity", "NotARotation", "Chain"]
+__all__ = [
+    "Sequence",
+    "SEQUENCES",
+    "Singularity",
+    "NotARotation",
+    "PropagationError",
+    "Chain",
+    "quaternion_adaptive",
+]
 
 
 class Singularity(ValueError):
@@ -70,6 +78,57 @@ class NotARotation(ValueError):
         self.index = index
         self.reason = reason
         super().__init__(f"the matrix at index {index} is {reason}")
+
+
+class PropagationError(ValueError):
+    """An error-controlled propagation could not meet its tolerance.
+
+    ``time`` is the time it had reached and ``reason`` why it stopped there:
+    ``"singular"`` (the path reached the rate maps' singularity),
+    ``"step too small"``, ``"too many steps"`` or ``"not finite"``.
+    """
+
+    def __init__(self, time, reason, message):
+        self.time = time
+        self.reason = reason
+        super().__init__(message)
+
+
+def _tolerance(absolute, relative, min_step, initial_step, max_steps):
+    if not (absolute > 0):
+        raise ValueError(f"absolute must be positive (a purely relative tolerance has no scale at zero); got {absolute!r}")
+    return (float(absolute), float(relative), float(min_step), float(initial_step), int(max_steps))
+
+
+def _times(times):
+    t = _np.asarray(times, dtype=_np.float64)
+    if t.ndim != 1 or t.size < 1 or not _np.isfinite(t).all():
+        raise ValueError(f"times must be a 1-D array of finite times, the start first; got shape {t.shape}")
+    return t
+
+
+def quaternion_adaptive(
+    q, omega, times, *, along="body", absolute=1e-10, relative=1e-10, min_step=1e-12,
+    initial_step=0.01, max_steps=1_000_000, scalar_first=False,
+):
+    """The body-to-base quaternion at each of ``times``, from ``q`` at
+    ``times[0]``, integrating ``q̇ = ½ q ⊗ (0, ω_body)`` (or ``½ (0, ω_base) ⊗
+    q``) with the Dormand–Prince 5(4) pair to the tolerance, renormalised
+    after each step; ``omega(t)`` returns ω along ``along`` axes. Returns
+    ``(times, quaternions)``, shapes ``(n,)`` and ``(n, 4)``. Never singular;
+    raises :class:`PropagationError` when the tolerance cannot be met."""
+    t = _times(times)
+    q = _np.asarray(q, dtype=_np.float64)
+    if q.shape != (4,):
+        raise ValueError(f"q must have shape (4,); got {q.shape}")
+    if scalar_first:
+        q = _np.roll(q, -1)
+    out = _np.array(
+        _kinematics._quaternion_adaptive(
+            q.tolist(), omega, along, t.tolist(), _tolerance(absolute, relative, min_step, initial_step, max_steps)
+        )
+    )
+    return t, (_np.roll(out, 1, axis=-1) if scalar_first else out)
 
 
 def _float(x, what):
@@ -186,6 +245,57 @@ class Sequence:
         'space 1-2-3'
         """
         return Sequence(self._core.mirror())
+
+    @classmethod
+    def from_transforms3d(cls, axes):
+        """The sequence of a transforms3d axes string: ``r`` (rotating axes,
+        body) or ``s`` (static, space) and the three axes, ``"rzyx"`` or
+        ``"sxyz"``.
+
+        >>> Sequence.from_transforms3d("rzyx").NAME, Sequence.from_transforms3d("sxyz").NAME
+        ('body 3-2-1', 'space 1-2-3')
+        """
+        return cls(_kinematics.Sequence.from_transforms3d(axes))
+
+    def transform(self, angles, origin, *, degrees=False):
+        """The body-to-base rigid transform, 4×4 homogeneous: rotation
+        ``body_to_base``, translation ``origin`` (the body origin in base
+        components); shape (..., 4, 4)."""
+        r = self.body_to_base(angles, degrees=degrees)
+        o = _float(origin, "origin")
+        if o.ndim < 1 or o.shape[-1] != 3:
+            raise ValueError(f"origin must have shape (..., 3); got {o.shape}")
+        batch = _np.broadcast_shapes(r.shape[:-2], o.shape[:-1])
+        out = _np.zeros(batch + (4, 4), dtype=_np.result_type(r, o))
+        out[..., :3, :3] = r
+        out[..., :3, 3] = o
+        out[..., 3, 3] = 1.0
+        return out
+
+    def angles_adaptive(
+        self, angles, omega, times, *, along="body", absolute=1e-10, relative=1e-10, min_step=1e-12,
+        initial_step=0.01, max_steps=1_000_000, degrees=False,
+    ):
+        """The angles at each of ``times``, from ``angles`` at ``times[0]``,
+        integrating ``θ̇ = rates_from_omega_*(θ, ω(t))`` with the
+        Dormand–Prince 5(4) pair until every step meets the tolerance;
+        ``omega(t)`` returns ω along ``along`` (``"body"`` or ``"base"``) axes,
+        in rad per unit time. The angles are continuous, not wrapped. Returns
+        ``(times, angles)``, shapes ``(n,)`` and ``(n, 3)``. Raises
+        :class:`PropagationError` (with ``time`` and ``reason``) where the path
+        reaches the singularity or the tolerance cannot be met."""
+        t = _times(times)
+        a = _np.asarray(angles, dtype=_np.float64)
+        if a.shape != (3,):
+            raise ValueError(f"angles must have shape (3,); got {a.shape}")
+        if degrees:
+            a = _np.deg2rad(a)
+        out = _np.array(
+            self._core._angles_adaptive(
+                a.tolist(), omega, along, t.tolist(), _tolerance(absolute, relative, min_step, initial_step, max_steps)
+            )
+        )
+        return t, (_np.rad2deg(out) if degrees else out)
 
     def singular_factor(self, angles, *, degrees=False):
         """The value of ``SINGULAR_FACTOR`` (cos θ2 or sin θ2) at each row of

@@ -194,13 +194,17 @@ class Chain:
         sequence's closed-form rate map; raises ``kinematics.Singularity`` where
         the tool's angles are singular (``singular="nan"`` for NaN there).
         Shape (..., 6, dof)."""
-        from . import Sequence
+        from . import Sequence, Singularity
 
         s = Sequence(sequence)
         j = self.jacobian_base(q)
         angles = self.tool_angles(q, s)
         w = _np.swapaxes(j[..., 3:, :], -1, -2)  # (..., dof, 3)
-        rates = s.rates_from_omega_base(angles[..., None, :], w, singular=singular)
+        try:
+            rates = s.rates_from_omega_base(angles[..., None, :], w, singular=singular)
+        except Singularity as e:
+            # The index into q's batch shape, without the column axis.
+            raise Singularity(e.sequence, e.index[:-1], e.condition) from None
         out = j.copy()
         out[..., 3:, :] = _np.swapaxes(rates, -1, -2)
         return out
