@@ -188,12 +188,14 @@ def main():
         a[:, 1] /= 2
         r = Rotation.from_euler("ZYX", a)
         m = r.as_matrix()
+        quat = r.as_quat()
         assert np.allclose(S.body_to_base(a), m, atol=1e-12)
         rows = {
             "scipy from_euler + as_matrix": best(lambda: Rotation.from_euler("ZYX", a).as_matrix(), n, repeats),
             "scipy from_matrix + as_euler": best(lambda: Rotation.from_matrix(m).as_euler("ZYX"), n, repeats),
             "scipy as_euler (rotation given)": best(lambda: r.as_euler("ZYX"), n, repeats),
             "scipy from_euler + as_quat": best(lambda: Rotation.from_euler("ZYX", a).as_quat(), n, repeats),
+            "scipy from_quat + as_euler": best(lambda: Rotation.from_quat(quat).as_euler("ZYX"), n, repeats),
             "numpy closed form (matrix)": best(lambda: numpy_matrix(a), n, repeats),
         }
         out_m, out_v = np.empty((n, 3, 3)), np.empty((n, 3))
@@ -206,6 +208,7 @@ def main():
                 lambda: S.angles_from_body_to_base(m, out=out_v), n, repeats
             )
             rows[f"kinematics quaternion{label}"] = best(lambda: S.quaternion(a), n, repeats)
+            rows[f"kinematics angles_from_quaternion{label}"] = best(lambda: S.angles_from_quaternion(quat), n, repeats)
         threads(None)
         rows["numpy: a new (n, 3, 3) array, filled"] = best(lambda: np.empty((n, 3, 3)).fill(0.0), n, repeats)
         print(f"\n{n} orientations, ns each")
@@ -219,6 +222,7 @@ def main():
         print(f"    angles_from_body_to_base, out= vs as_euler {rows['scipy as_euler (rotation given)'] / rows['kinematics angles_from_body_to_base, out=']:7.1f}x")
         print(f"    angles_from_body_to_base vs from_matrix+as_euler {rows['scipy from_matrix + as_euler'] / rows['kinematics angles_from_body_to_base']:7.1f}x")
         print(f"    quaternion vs from_euler+as_quat          {rows['scipy from_euler + as_quat'] / rows['kinematics quaternion']:7.1f}x")
+        print(f"    angles_from_quaternion vs from_quat+as_euler {rows['scipy from_quat + as_euler'] / rows['kinematics angles_from_quaternion']:7.1f}x")
     print(f"\nsplitting over threads (PARALLEL_ROWS = {_kinematics.PARALLEL_ROWS}), ns each: rows, 1 thread, split")
     for n in (1_000, 4_000, 8_000, 16_000, 32_000, 128_000):
         a = rng.uniform(-1, 1, (n, 3))

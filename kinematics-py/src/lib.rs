@@ -207,18 +207,14 @@ fn compute<T: Lanes + Pod>(
             bytemuck::cast_slice::<T, Matrix3<T>>(inputs[0]),
             vectors_mut(out),
         ),
+        // A NumPy (x, y, z, w) row is nalgebra's quaternion layout; the
+        // formulas read ratios, so any non-zero norm is read as is.
         Kernel::AnglesFromQuaternion => {
-            for (i, (o, q)) in vectors_mut(out)
-                .iter_mut()
-                .zip(inputs[0].chunks_exact(4))
-                .enumerate()
-            {
-                let q = Quaternion::new(q[3], q[0], q[1], q[2]);
-                if q.norm_squared() == T::zero() {
-                    return Err(Stop::ZeroQuaternion(i));
-                }
-                *o = s.angles_from_quaternion(&UnitQuaternion::new_unchecked(q));
+            let qs: &[UnitQuaternion<T>] = bytemuck::cast_slice(inputs[0]);
+            if let Some(i) = qs.iter().position(|q| q.norm_squared() == T::zero()) {
+                return Err(Stop::ZeroQuaternion(i));
             }
+            s.angles_from_quaternion_batch(qs, vectors_mut(out));
         }
     }
     Ok(())

@@ -293,6 +293,16 @@ impl<T: Lanes, const R: usize, const C: usize> Gather for SMatrix<T, R, C> {
     }
 }
 
+/// A quaternion's components `(x, y, z, w)`, component by component.
+impl<T: Lanes> Gather for nalgebra::UnitQuaternion<T> {
+    type Scalar = T;
+    type Simd = nalgebra::Vector4<T::Simd>;
+    #[inline]
+    fn gather(xs: &[Self]) -> Self::Simd {
+        nalgebra::Vector4::from_fn(|k, _| T::gather(|l| xs[l].quaternion().coords[k]))
+    }
+}
+
 impl<T: Lanes> Gather for Rotation3<T> {
     type Scalar = T;
     type Simd = Rotation3<T::Simd>;

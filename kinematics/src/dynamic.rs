@@ -8,7 +8,7 @@
 use crate::batch::Lanes;
 use crate::{NotARotation, Orientation, RotationSequence, Sequence};
 use alloc::vec::Vec;
-use nalgebra::{Isometry3, Matrix3, RealField, Rotation3, Vector3};
+use nalgebra::{Isometry3, Matrix3, RealField, Rotation3, UnitQuaternion, Vector3};
 
 kinematics_macros::__runtime!(on_each);
 
@@ -142,6 +142,18 @@ impl Sequence {
         out: &mut [Vector3<T>],
     ) {
         on_each!(self, S => S.angles_from_body_to_base_batch(rotations, out))
+    }
+
+    /// The angles of every body-to-base unit quaternion, in SIMD lanes.
+    ///
+    /// # Panics
+    /// If `qs` and `out` differ in length.
+    pub fn angles_from_quaternion_batch<T: Lanes>(
+        self,
+        qs: &[UnitQuaternion<T>],
+        out: &mut [Vector3<T>],
+    ) {
+        on_each!(self, S => S.angles_from_quaternion_batch(qs, out))
     }
 
     /// Whether the rate maps are singular at these angles.

@@ -22,7 +22,7 @@
 use crate::batch::Lanes;
 use crate::{Frame, gimbal_lock_threshold};
 use kinematics_spec::Spec;
-use nalgebra::{RealField, SimdPartialOrd, SimdValue, UnitQuaternion, Vector3};
+use nalgebra::{RealField, SimdComplexField, SimdPartialOrd, SimdValue, UnitQuaternion, Vector3};
 
 /// `atan2(y, x)` in (−π, π]. atan2 returns −π, the same direction as π,
 /// for `y = −0` and for a negative `y` too small to move the result off −π
@@ -134,6 +134,93 @@ pub fn angles_from_quaternion<T: RealField + Copy>(
     let (theta1, theta3) = match frame {
         Frame::Body => (alpha, gamma),
         Frame::Space => (gamma, alpha),
+    };
+    Vector3::new(wrap(theta1), beta, wrap(theta3))
+}
+
+/// [`angles_from_quaternion`] on SIMD lanes: `q` is the components
+/// `(x, y, z, w)` of [`Lanes::LANES`] body-to-base quaternions, each lane
+/// read by the same formulas, the sign, gimbal-lock and wrapping branches
+/// chosen lane by lane. Within a few ULPs of the scalar function (`wide`'s
+/// `atan2` and a square root for the magnitudes, where the scalar function
+/// calls libm's `atan2` and `hypot`), with the same ranges.
+#[doc(hidden)]
+pub fn lanes_angles_from_quaternion<T: Lanes>(
+    spec: Spec,
+    q: &nalgebra::Vector4<T::Simd>,
+) -> Vector3<T::Simd> {
+    let splat = <T::Simd as SimdValue>::splat;
+    let (zero, two) = (splat(T::zero()), splat(T::one() + T::one()));
+    let frame = spec.frame();
+    let order = match frame {
+        Frame::Body => spec,
+        Frame::Space => spec.mirror(),
+    };
+    let [i, j, k] = order.axes().map(usize::from);
+    // The sign of the first non-zero of (w, x, y, z), as the scalar form.
+    let (x, y, z, w) = (q[0], q[1], q[2], q[3]);
+    let leading = w.select(
+        w.simd_ne(zero),
+        x.select(x.simd_ne(zero), y.select(y.simd_ne(zero), z)),
+    );
+    let negative = leading.simd_lt(zero);
+    let coords = q.map(|c| (-c).select(negative, c));
+    let w = coords[3];
+    let comp = |axis: usize| coords[axis - 1];
+    let eps = splat(if order.parity() > 0 {
+        T::one()
+    } else {
+        -T::one()
+    });
+    let symmetric = order.is_symmetric();
+    let (sum, diff) = if symmetric {
+        let l = 6 - i - j;
+        ((w, comp(i)), (comp(j), eps * comp(l)))
+    } else {
+        (
+            (w + comp(j), comp(i) + eps * comp(k)),
+            (w - comp(j), eps * comp(k) - comp(i)),
+        )
+    };
+    let magnitude = |(a, b): (T::Simd, T::Simd)| (a * a + b * b).simd_sqrt();
+    let (m_sum, m_diff) = (magnitude(sum), magnitude(diff));
+    let h_sum = lanes_atan2_half_open::<T>(sum.1, sum.0);
+    let h_diff = lanes_atan2_half_open::<T>(diff.1, diff.0);
+    let half_beta = two * T::lanes_atan2(m_diff, m_sum);
+    let beta = if symmetric {
+        half_beta
+    } else {
+        splat(T::frac_pi_2()) - half_beta
+    };
+    let f = two * m_sum * m_diff / (m_sum * m_sum + m_diff * m_diff);
+    let free = f.simd_gt(splat(gimbal_lock_threshold::<T>()));
+    let (alpha, gamma) = if symmetric {
+        (h_sum + h_diff, h_sum - h_diff)
+    } else {
+        (h_sum - h_diff, eps * (h_sum + h_diff))
+    };
+    // At lock only the combination with the larger magnitude is defined.
+    let sum_known = m_sum.simd_ge(m_diff);
+    let (locked_alpha, locked_gamma) = match (frame, symmetric) {
+        (Frame::Body, true) => ((two * h_sum).select(sum_known, two * h_diff), zero),
+        (Frame::Body, false) => ((two * h_sum).select(sum_known, -two * h_diff), zero),
+        (Frame::Space, true) => (zero, (two * h_sum).select(sum_known, -two * h_diff)),
+        (Frame::Space, false) => (
+            zero,
+            (two * eps * h_sum).select(sum_known, two * eps * h_diff),
+        ),
+    };
+    let alpha = alpha.select(free, locked_alpha);
+    let gamma = gamma.select(free, locked_gamma);
+    let (theta1, theta3) = match frame {
+        Frame::Body => (alpha, gamma),
+        Frame::Space => (gamma, alpha),
+    };
+    let (pi, two_pi) = (splat(T::pi()), splat(T::two_pi()));
+    let wrap = |x: T::Simd| {
+        let high = x - two_pi;
+        let low = x + two_pi;
+        high.select(x.simd_gt(pi), low.select(x.simd_le(-pi), x))
     };
     Vector3::new(wrap(theta1), beta, wrap(theta3))
 }

@@ -4,7 +4,7 @@
 use crate::batch::Lanes;
 use crate::{Frame, NotARotation, Orientation, SingularFactor, Singularity};
 use alloc::vec::Vec;
-use nalgebra::{Isometry3, Matrix3, RealField, Rotation3, Vector3};
+use nalgebra::{Isometry3, Matrix3, RealField, Rotation3, UnitQuaternion, Vector3};
 
 /// A `*_batch` method: the kernel over plain slices, in SIMD lanes.
 macro_rules! batch {
@@ -266,6 +266,35 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
             out,
             |[r]| self.angles_from_base_to_body_lanes::<T>(&r.matrix().transpose()),
             |[r]| self.angles_from_body_to_base(r),
+        );
+    }
+    /// [`angles_from_quaternion`](Self::angles_from_quaternion) of every
+    /// body-to-base unit quaternion, in SIMD lanes (`atan2` and the square
+    /// root on lanes, the branches chosen lane by lane); within a few ULPs
+    /// of the scalar method, with the same ranges.
+    ///
+    /// ```
+    /// use kinematics::{RotationSequence, sequences::Space313, nalgebra::Vector3};
+    /// let angles: Vec<Vector3<f64>> = (0..10).map(|i| Vector3::new(0.3 * i as f64 - 1.0, 0.7, -0.3)).collect();
+    /// let qs: Vec<_> = angles.iter().map(|a| Space313.quaternion(a)).collect();
+    /// let mut out = vec![Vector3::zeros(); qs.len()];
+    /// Space313.angles_from_quaternion_batch(&qs, &mut out);
+    /// assert!(out.iter().zip(&angles).all(|(o, a)| (o - a).norm() < 1e-14));
+    /// ```
+    ///
+    /// # Panics
+    /// If `qs` and `out` differ in length.
+    fn angles_from_quaternion_batch<T: Lanes>(
+        &self,
+        qs: &[UnitQuaternion<T>],
+        out: &mut [Vector3<T>],
+    ) {
+        let spec = Into::<crate::Sequence>::into(*self).spec();
+        crate::batch::run(
+            [qs],
+            out,
+            |[q]| crate::euler::lanes_angles_from_quaternion::<T>(spec, q),
+            |[q]| self.angles_from_quaternion(q),
         );
     }
     /// `angles_from_base_to_body`, continued from `previous`: of all the

@@ -342,11 +342,32 @@ fn batched_extraction_matches_the_scalar_one() {
         let mut from_rotation = vec![Vector3::zeros(); rs.len()];
         s.angles_from_base_to_body_batch(&rs, &mut from_r);
         s.angles_from_body_to_base_batch(&rotations, &mut from_rotation);
+        // Quaternions, every other one negated (the same rotation): the
+        // lanes read the sign lane by lane.
+        let qs: Vec<UnitQuaternion<T>> = angles
+            .iter()
+            .enumerate()
+            .map(|(i, a)| {
+                let q = s.quaternion(a);
+                if i % 2 == 1 {
+                    UnitQuaternion::new_unchecked(-q.into_inner())
+                } else {
+                    q
+                }
+            })
+            .collect();
+        let mut from_q = vec![Vector3::zeros(); qs.len()];
+        s.angles_from_quaternion_batch(&qs, &mut from_q);
         let symmetric = s.axes()[0] == s.axes()[2];
         let mut worst = T::zero();
         for i in 0..rs.len() {
             let scalar = s.angles_from_base_to_body(&rs[i]);
-            for got in [from_r[i], from_rotation[i]] {
+            let scalar_q = s.angles_from_quaternion(&qs[i]);
+            for (got, scalar) in [
+                (from_r[i], scalar),
+                (from_rotation[i], scalar),
+                (from_q[i], scalar_q),
+            ] {
                 assert!(
                     got[0] > -pi && got[0] <= pi && got[2] > -pi && got[2] <= pi,
                     "{s} {got:?}"
