@@ -13,7 +13,7 @@ use core::fmt;
 use core::str::FromStr;
 use kinematics_gen::chain::derive::{ChainKinematics, columns, derive};
 use kinematics_gen::chain::singular::Singular;
-use kinematics_gen::chain::urdf;
+use kinematics_gen::chain::urdf::{self, angle};
 use kinematics_gen::chain::walk::Pose;
 use kinematics_spec::chain::{Chain as Spec, Motion, ParseChainError};
 use nalgebra::{
@@ -180,12 +180,6 @@ pub struct Chain {
     velocity: Code,
     acceleration: Code,
     singular: Option<Factors>,
-}
-
-/// An angle in the chain language: exact degrees where it is a multiple of
-/// 15° (to 1e-12 rad), as the URDF reader writes them.
-fn angle(x: f64) -> String {
-    urdf::angle(x)
 }
 
 /// `+ x` or `- |x|` after a joint variable, nothing for 0.
