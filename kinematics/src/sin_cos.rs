@@ -65,13 +65,19 @@
 //!
 //! At `opt-level = 0` each of `wide`'s operations is a function call, and a
 //! `#[inline]` function is compiled in the crate that calls it: one
-//! [`sin_cos_f64x4`] took 2.7 µs in a debug build against 25 ns in release.
-//! With debug assertions on, [`sin_cos_f64x4`] and [`sin_cos_f32x8`] are
-//! therefore not inlined, so that a user who optimises dependencies in the
-//! dev profile (`[profile.dev.package."*"] opt-level = 2`) runs them as
-//! compiled here (94 ns, the whole `base_to_body` 0.34 µs instead of 1.9).
-//! The code, and so every bit of the results, is the same in every profile.
-//!
+//! [`sin_cos_f64x4`] took 2.7 µs in a debug build against 25 ns in release,
+//! and a body 3-2-1 `base_to_body` 4.3 µs. Where debug assertions are on
+//! (the `dev` and `test` profiles), [`packed`] and [`lanes`] therefore
+//! evaluate each angle with the `scalar` module's forms: the same operations
+//! of the same algorithm on one `f64` or `f32` at a time, with the same choice
+//! of fused or separate multiply-adds as `wide`'s for the target, so every
+//! result is the same to the bit as the vector form's (a unit test compares
+//! the two forms over every path of both widths, and `tests/kernel-bits`
+//! compares every kernel of a debug build with a release build's). That brings
+//! a debug build's `base_to_body` to about 0.24 µs with no setting asked of
+//! the user. The vector functions stay un-inlined in such builds, so that
+//! code calling them directly runs them as optimised as this crate was built.
+
 //! # Accuracy
 //!
 //! `tests/tests/sin_cos.rs` asserts every result within 1 ULP of the exact
@@ -87,6 +93,17 @@ use nalgebra::SimdRealField;
 use simba::simd::{WideF32x8, WideF64x4};
 use wide::bytemuck::cast;
 use wide::{f32x8, f64x4, u32x8, u64x4};
+
+mod scalar;
+
+/// Whether [`packed`] and [`lanes`] go one value at a time through
+/// `scalar`'s forms (the same bits, see the module docs on debug builds): where debug
+/// assertions are on, on the targets whose multiply-add choice `scalar`
+/// copies from `wide`.
+const ONE_AT_A_TIME: bool = cfg!(all(
+    debug_assertions,
+    any(target_arch = "x86_64", target_arch = "aarch64")
+));
 
 /// Beyond this |x| a lane is computed by the scalar libm `sin_cos`: `k·P1`
 /// and `k·P2` stay exact for |k| < 2²⁰.
@@ -435,9 +452,21 @@ pub fn packed<T: SimdRealField + Copy, const N: usize>(x: [T; N]) -> [(T, T); N]
     if N <= 4
         && let Some(x) = any.downcast_ref::<[f64; N]>()
     {
-        let (s, c) = sin_cos_f64x4(pack_f64(x));
-        let (s, c) = (s.to_array(), c.to_array());
-        let out: [(f64, f64); N] = core::array::from_fn(|i| (s[i], c[i]));
+        let out: [(f64, f64); N] = if ONE_AT_A_TIME {
+            // A `while` loop: unoptimised, every step of an iterator or a
+            // range is a call.
+            let mut out = [(0.0, 0.0); N];
+            let mut i = 0;
+            while i < N {
+                out[i] = scalar::sin_cos_f64(x[i]);
+                i += 1;
+            }
+            out
+        } else {
+            let (s, c) = sin_cos_f64x4(pack_f64(x));
+            let (s, c) = (s.to_array(), c.to_array());
+            core::array::from_fn(|i| (s[i], c[i]))
+        };
         if let Some(out) = (&out as &dyn Any).downcast_ref::<[(T, T); N]>() {
             return *out;
         }
@@ -445,9 +474,21 @@ pub fn packed<T: SimdRealField + Copy, const N: usize>(x: [T; N]) -> [(T, T); N]
     if N <= 8
         && let Some(x) = any.downcast_ref::<[f32; N]>()
     {
-        let (s, c) = sin_cos_f32x8(pack_f32(x));
-        let (s, c) = (s.to_array(), c.to_array());
-        let out: [(f32, f32); N] = core::array::from_fn(|i| (s[i], c[i]));
+        let out: [(f32, f32); N] = if ONE_AT_A_TIME {
+            // A `while` loop: unoptimised, every step of an iterator or a
+            // range is a call.
+            let mut out = [(0.0, 0.0); N];
+            let mut i = 0;
+            while i < N {
+                out[i] = scalar::sin_cos_f32(x[i]);
+                i += 1;
+            }
+            out
+        } else {
+            let (s, c) = sin_cos_f32x8(pack_f32(x));
+            let (s, c) = (s.to_array(), c.to_array());
+            core::array::from_fn(|i| (s[i], c[i]))
+        };
         if let Some(out) = (&out as &dyn Any).downcast_ref::<[(T, T); N]>() {
             return *out;
         }
@@ -463,27 +504,45 @@ pub fn packed<T: SimdRealField + Copy, const N: usize>(x: [T; N]) -> [(T, T); N]
 pub fn lanes<T: SimdRealField + Copy>(x: T) -> (T, T) {
     let any: &dyn Any = &x;
     if let Some(x) = any.downcast_ref::<WideF64x4>() {
-        let (s, c) = sin_cos_f64x4(x.0);
+        let (s, c) = if ONE_AT_A_TIME {
+            let x = x.0.to_array().map(scalar::sin_cos_f64);
+            (x.map(|x| x.0).into(), x.map(|x| x.1).into())
+        } else {
+            sin_cos_f64x4(x.0)
+        };
         if let Some(&out) = (&(WideF64x4(s), WideF64x4(c)) as &dyn Any).downcast_ref::<(T, T)>() {
             return out;
         }
     }
     if let Some(x) = any.downcast_ref::<WideF32x8>() {
-        let (s, c) = sin_cos_f32x8(x.0);
+        let (s, c) = if ONE_AT_A_TIME {
+            let x = x.0.to_array().map(scalar::sin_cos_f32);
+            (x.map(|x| x.0).into(), x.map(|x| x.1).into())
+        } else {
+            sin_cos_f32x8(x.0)
+        };
         if let Some(&out) = (&(WideF32x8(s), WideF32x8(c)) as &dyn Any).downcast_ref::<(T, T)>() {
             return out;
         }
     }
     if let Some(&x) = any.downcast_ref::<f64>() {
-        let (s, c) = sin_cos_f64x4(f64x4::splat(x));
-        let out = (s.to_array()[0], c.to_array()[0]);
+        let out = if ONE_AT_A_TIME {
+            scalar::sin_cos_f64(x)
+        } else {
+            let (s, c) = sin_cos_f64x4(f64x4::splat(x));
+            (s.to_array()[0], c.to_array()[0])
+        };
         if let Some(&out) = (&out as &dyn Any).downcast_ref::<(T, T)>() {
             return out;
         }
     }
     if let Some(&x) = any.downcast_ref::<f32>() {
-        let (s, c) = sin_cos_f32x8(f32x8::splat(x));
-        let out = (s.to_array()[0], c.to_array()[0]);
+        let out = if ONE_AT_A_TIME {
+            scalar::sin_cos_f32(x)
+        } else {
+            let (s, c) = sin_cos_f32x8(f32x8::splat(x));
+            (s.to_array()[0], c.to_array()[0])
+        };
         if let Some(&out) = (&out as &dyn Any).downcast_ref::<(T, T)>() {
             return out;
         }
@@ -494,6 +553,8 @@ pub fn lanes<T: SimdRealField + Copy>(x: T) -> (T, T) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use alloc::vec;
+    use alloc::vec::Vec;
 
     #[test]
     fn the_reduction_constants_split_half_pi() {
@@ -533,6 +594,62 @@ mod tests {
                 53 - m.trailing_zeros() <= 16,
                 "{part:e} has at most 16 significant bits"
             );
+        }
+    }
+
+    /// Inputs for the two forms: every path of both widths (the fast path,
+    /// the multiples of π/2 and their neighbours, the widened `f32` path, libm
+    /// beyond the limit, signed zeros, subnormals, infinities and NaN), and a
+    /// spread of random magnitudes.
+    fn inputs() -> Vec<f64> {
+        let mut x = vec![0.0, -0.0, f64::MIN_POSITIVE / 8.0, 1e-300, f64::INFINITY];
+        x.extend([
+            f64::NAN,
+            f64::MAX,
+            256.0,
+            256.5,
+            FAST_LIMIT,
+            1.0e6 + 0.5,
+            3.0e9,
+        ]);
+        for k in -2000..=2000 {
+            let m = f64::from(k) * core::f64::consts::FRAC_PI_2;
+            x.extend([m, m.next_up(), m.next_down()]);
+            x.push(f64::from(k) * 0.0123);
+        }
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        for _ in 0..100_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let unit = (state >> 11) as f64 / (1u64 << 53) as f64;
+            x.push((unit - 0.5) * 10f64.powf(f64::from((state % 17) as u32) - 8.0));
+        }
+        x.extend(x.clone().iter().map(|v| -v));
+        x
+    }
+
+    #[test]
+    fn the_one_at_a_time_forms_give_the_lanes_bits() {
+        let x = inputs();
+        for chunk in x.chunks_exact(4) {
+            let (s, c) = sin_cos_f64x4(f64x4::from([chunk[0], chunk[1], chunk[2], chunk[3]]));
+            let (s, c) = (s.to_array(), c.to_array());
+            for (i, &v) in chunk.iter().enumerate() {
+                let (ss, cc) = scalar::sin_cos_f64(v);
+                assert_eq!(ss.to_bits(), s[i].to_bits(), "sin {v:e}");
+                assert_eq!(cc.to_bits(), c[i].to_bits(), "cos {v:e}");
+            }
+        }
+        let x: Vec<f32> = x.iter().map(|&v| v as f32).collect();
+        for chunk in x.chunks_exact(8) {
+            let (s, c) = sin_cos_f32x8(f32x8::from(<[f32; 8]>::try_from(chunk).unwrap()));
+            let (s, c) = (s.to_array(), c.to_array());
+            for (i, &v) in chunk.iter().enumerate() {
+                let (ss, cc) = scalar::sin_cos_f32(v);
+                assert_eq!(ss.to_bits(), s[i].to_bits(), "sin {v:e}");
+                assert_eq!(cc.to_bits(), c[i].to_bits(), "cos {v:e}");
+            }
         }
     }
 

@@ -54,6 +54,16 @@ fn statements(k: &ChainKinematics, roots: &[Id]) -> (Vec<TokenStream>, Vec<Token
     let na = nalgebra();
     let p = Program::new(k, roots);
     let mut out = Vec::new();
+    // Each joint vector read, as a slice: unoptimised, nalgebra's `Index` is a
+    // chain of calls per element, a slice's one bounds test.
+    for array in ["q", "qd", "qdd"] {
+        let read = (array == "q" && !p.trig.is_empty())
+            || p.inputs.iter().any(|&s| program::source(k, s).0 == array);
+        if read {
+            let array = format_ident!("{array}");
+            out.push(quote!(let #array: &[T] = #array.as_slice();));
+        }
+    }
     for chunk in p.trig.chunks(4) {
         let pattern = chunk.iter().map(|&(j, sin, cos)| {
             let bind = |on: bool, s: Sym| {

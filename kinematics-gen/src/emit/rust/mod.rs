@@ -334,6 +334,19 @@ fn body(program: &Program, k: &Kinematics, lanes: bool) -> TokenStream {
         .copied()
         .filter(|step| matches!(step, Setup::Trig { .. }))
         .collect();
+    // Each input the body reads, as the array it is: unoptimised, nalgebra's
+    // `Index` is a chain of calls per element, an array's one instruction.
+    for input in q.inputs() {
+        let read = setup.iter().any(|step| match *step {
+            Setup::Trig { .. } => input.name() == "angles",
+            Setup::Input(v) => program::source(v).0 == input.name(),
+            Setup::Guard { .. } => false,
+        });
+        if read {
+            let name = format_ident!("{}", input.name());
+            stmts.push(quote!(let #name: &[T; 3] = ::core::convert::AsRef::as_ref(#name);));
+        }
+    }
     let half = trig
         .iter()
         .any(|step| matches!(step, Setup::Trig { half: true, .. }))
