@@ -239,18 +239,23 @@ impl Args {
 /// caret under the offending characters (under all of it when something is
 /// missing at the end).
 fn report(spec: &str, error: &ParseSpecError) -> String {
-    let range = error.range();
+    format!(
+        "error: {error}\n  |\n  | {spec}\n  | {}\n",
+        underline(spec, error.range())
+    )
+}
+
+/// Spaces and carets under the characters of `range` in `text`, or under all
+/// of it when the range is empty (something is missing at the end), so that
+/// the carets never reach past the text.
+fn underline(text: &str, range: core::ops::Range<usize>) -> String {
     let columns = |bytes: &str| bytes.chars().count();
     let (start, width) = if range.is_empty() {
-        (0, columns(spec).max(1))
+        (0, columns(text).max(1))
     } else {
-        (columns(&spec[..range.start]), columns(&spec[range]))
+        (columns(&text[..range.start]), columns(&text[range]))
     };
-    format!(
-        "error: {error}\n  |\n  | {spec}\n  | {}{}\n",
-        " ".repeat(start),
-        "^".repeat(width)
-    )
+    format!("{}{}", " ".repeat(start), "^".repeat(width))
 }
 
 fn stats(ks: &[(Kinematics, f64)]) -> String {
@@ -403,13 +408,9 @@ fn chain_output(spec: &str, format: Format) -> Result<String, Failure> {
     let chain: kinematics_spec::chain::Chain =
         spec.parse()
             .map_err(|e: kinematics_spec::chain::ParseChainError| {
-                let r = e.range();
-                let width = spec[r.clone()].chars().count().max(1);
-                let column = spec[..r.start].chars().count();
                 Failure::Usage(format!(
-                    "error: {e}\n  {spec}\n  {}{}\n",
-                    " ".repeat(column),
-                    "^".repeat(width)
+                    "error: {e}\n  {spec}\n  {}\n",
+                    underline(spec, e.range())
                 ))
             })?;
     let k = crate::chain::derive::derive(&chain);

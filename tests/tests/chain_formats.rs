@@ -190,6 +190,11 @@ fn the_cli_points_at_the_token_and_prints_every_format() {
         err,
         "error: a unit of angle on a length: `°`, `deg` and `rad` belong in rotations\n  Rz(q1) Tx(0.5°)\n               ^\n"
     );
+    // Found by the `cli` fuzz target: a chain that ends too soon was marked one
+    // column past its end; like a spec, it is underlined whole.
+    let (code, _, err) = run(&["--chain", "DH(d"]);
+    assert_eq!(code, 2);
+    assert!(err.ends_with("\n  DH(d\n  ^^^^\n"), "{err}");
     for format in ["latex", "markdown", "json", "rust"] {
         let (code, out, err) = run(&["--chain", "Rz(q1) Tx(1)", "--format", format]);
         assert_eq!(code, 0, "{format}: {err}");
