@@ -277,6 +277,12 @@ fn compute_rows<T: Lanes + Pod + Send + Sync>(
     })
 }
 
+/// Whether two slices share any memory.
+fn overlap<T>(a: &[T], b: &[T]) -> bool {
+    let (a, b) = (a.as_ptr_range(), b.as_ptr_range());
+    !a.is_empty() && !b.is_empty() && a.start < b.end && b.start < a.end
+}
+
 /// The options of one call, as the Python methods take them.
 #[derive(Clone, Copy)]
 struct Options {
@@ -335,17 +341,29 @@ fn call<'py, T: Lanes + Pod + Element + Send + Sync>(
     let Ok(mut writable) = out.try_readwrite() else {
         return Ok(None);
     };
-    let mut slices: Vec<&[T]> = readonly
+    // A misaligned array has no slice: the Python side copies it.
+    let Ok(mut slices) = readonly
         .iter()
-        .map(|a| a.as_slice().expect("checked C-contiguous"))
-        .collect();
+        .map(|a| a.as_slice())
+        .collect::<Result<Vec<&[T]>, _>>()
+    else {
+        return Ok(None);
+    };
+    let Ok(o) = writable.as_slice_mut() else {
+        return Ok(None);
+    };
+    // The borrows above see an `out` that is an input's view, not one that
+    // overlaps an input through another base object (`as_strided`, two
+    // arrays over one buffer): compare the memory itself.
+    if slices.iter().any(|x| overlap(x, o)) {
+        return Ok(None);
+    }
     let radians: Vec<T>;
     if options.degrees && k.takes_angles() {
         let per_degree = T::pi() / nalgebra::convert::<f64, T>(180.0);
         radians = slices[0].iter().map(|&x| x * per_degree).collect();
         slices[0] = &radians;
     }
-    let o = writable.as_slice_mut().expect("checked C-contiguous");
     // Releasing the GIL costs more than a few rows' kernels.
     let stopped = if o.len() < DETACHED_SCALARS {
         compute_rows(s, k, &slices, o, options.nan, options.check)
@@ -857,12 +875,18 @@ impl Chain {
             .map_err(|_| {
                 PyValueError::new_err("an input array is being written by another call")
             })?;
-        let slices: Vec<&[f64]> = readonly
+        // A misaligned array has no slice: the Python side copies it.
+        let Ok(slices) = readonly
             .iter()
-            .map(|a| a.as_slice().expect("checked C-contiguous"))
-            .collect();
+            .map(|a| a.as_slice())
+            .collect::<Result<Vec<&[f64]>, _>>()
+        else {
+            return Ok(None);
+        };
         let mut writable = out.readwrite();
-        let o = writable.as_slice_mut().expect("new and C-contiguous");
+        let o = writable
+            .as_slice_mut()
+            .expect("new, so aligned and C-contiguous");
         let (qd, qdd) = (
             slices.get(1).copied().unwrap_or(&[]),
             slices.get(2).copied().unwrap_or(&[]),

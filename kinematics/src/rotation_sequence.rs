@@ -6,6 +6,23 @@ use crate::{Frame, NotARotation, Orientation, SingularFactor, Singularity};
 use alloc::vec::Vec;
 use nalgebra::{Isometry3, Matrix3, RealField, Rotation3, UnitQuaternion, Vector3};
 
+/// The batched extractions' rows with a NaN or infinite entry, again by the
+/// scalar method: the lanes choose their branches by masks, in which NaN
+/// compares unlike the scalar code's `if`s, so such rows would otherwise
+/// give finite angles where the single call gives NaN.
+fn non_finite_rows<'a, I: 'a, T: RealField + Copy, E: Iterator<Item = &'a T>>(
+    inputs: &'a [I],
+    out: &mut [Vector3<T>],
+    entries: impl Fn(&'a I) -> E,
+    scalar: impl Fn(&I) -> Vector3<T>,
+) {
+    for (x, o) in inputs.iter().zip(out) {
+        if !entries(x).all(|e| e.is_finite()) {
+            *o = scalar(x);
+        }
+    }
+}
+
 /// A `*_batch` method: the kernel over plain slices, in SIMD lanes.
 macro_rules! batch {
     ($(#[$doc:meta])* $name:ident => $kernel:ident($($arg:ident),+) -> $out:ty) => {
@@ -249,6 +266,7 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
             |[r]| self.angles_from_base_to_body_lanes::<T>(r),
             |[r]| self.angles_from_base_to_body(r),
         );
+        non_finite_rows(rs, out, |r| r.iter(), |r| self.angles_from_base_to_body(r));
     }
     /// [`angles_from_body_to_base`](Self::angles_from_body_to_base) of every
     /// rotation, in SIMD lanes, as
@@ -267,6 +285,9 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
             |[r]| self.angles_from_base_to_body_lanes::<T>(&r.matrix().transpose()),
             |[r]| self.angles_from_body_to_base(r),
         );
+        non_finite_rows(rotations, out, |r| r.matrix().iter(), |r| {
+            self.angles_from_body_to_base(r)
+        });
     }
     /// [`angles_from_quaternion`](Self::angles_from_quaternion) of every
     /// body-to-base unit quaternion, in SIMD lanes (`atan2` and the square
@@ -296,6 +317,7 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
             |[q]| crate::euler::lanes_angles_from_quaternion::<T>(spec, q),
             |[q]| self.angles_from_quaternion(q),
         );
+        non_finite_rows(qs, out, |q| q.coords.iter(), |q| self.angles_from_quaternion(q));
     }
     /// `angles_from_base_to_body`, continued from `previous`: of all the
     /// triples that give `[R]` (both θ2 branches, every 2π shift of each

@@ -695,3 +695,45 @@ fn a_factor_at_the_threshold_is_not_singular() {
             .is_err()
     );
 }
+
+/// Found by the Python suite's property tests: a batched extraction gave
+/// finite angles for a matrix or quaternion with a NaN entry where the single
+/// call gives NaN. Rows with a NaN or infinite entry, in the lanes and in the
+/// remainder, give the single call's bits (the others are within ULPs of it,
+/// `batched_extraction_matches_the_scalar_one`).
+#[test]
+fn batched_extraction_of_non_finite_rows_is_the_single_calls() {
+    // Two rows in the first lanes, one in the second, one in the remainder.
+    const BAD: [usize; 4] = [0, 3, 9, 20];
+    fn same<S: RotationSequence>(s: S) {
+        let angles = inputs::<f64>(21, 3.0, 7);
+        let mut matrices: Vec<Matrix3<f64>> = angles.iter().map(|a| s.base_to_body(a)).collect();
+        let mut quaternions: Vec<UnitQuaternion<f64>> = angles.iter().map(|a| s.quaternion(a)).collect();
+        for (i, bad) in BAD.into_iter().zip([f64::NAN, f64::INFINITY, f64::NEG_INFINITY, f64::NAN]) {
+            matrices[i][(i % 3, (i / 3) % 3)] = bad;
+            let mut q = quaternions[i].into_inner();
+            q.coords[i % 4] = bad;
+            quaternions[i] = UnitQuaternion::new_unchecked(q);
+        }
+        let rotations: Vec<Rotation3<f64>> =
+            matrices.iter().map(|m| Rotation3::from_matrix_unchecked(m.transpose())).collect();
+        let bits = |v: &Vector3<f64>| v.map(f64::to_bits);
+        let mut out = vec![Vector3::zeros(); angles.len()];
+        s.angles_from_base_to_body_batch(&matrices, &mut out);
+        for &i in &BAD {
+            assert_eq!(bits(&out[i]), bits(&s.angles_from_base_to_body(&matrices[i])), "{i}");
+        }
+        s.angles_from_body_to_base_batch(&rotations, &mut out);
+        for &i in &BAD {
+            assert_eq!(bits(&out[i]), bits(&s.angles_from_body_to_base(&rotations[i])), "{i}");
+        }
+        s.angles_from_quaternion_batch(&quaternions, &mut out);
+        for &i in &BAD {
+            assert_eq!(bits(&out[i]), bits(&s.angles_from_quaternion(&quaternions[i])), "{i}");
+        }
+    }
+    same(Body123);
+    same(Body313);
+    same(Space321);
+    same(Space212);
+}

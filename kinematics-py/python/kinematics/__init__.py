@@ -97,7 +97,10 @@ class PropagationError(ValueError):
 def _tolerance(absolute, relative, min_step, initial_step, max_steps):
     if not (absolute > 0):
         raise ValueError(f"absolute must be positive (a purely relative tolerance has no scale at zero); got {absolute!r}")
-    return (float(absolute), float(relative), float(min_step), float(initial_step), int(max_steps))
+    steps = int(max_steps)
+    if not 0 < steps < 2**63:
+        raise ValueError(f"max_steps must be a positive integer below 2**63; got {max_steps!r}")
+    return (float(absolute), float(relative), float(min_step), float(initial_step), steps)
 
 
 def _times(times):
@@ -139,7 +142,10 @@ def _float(x, what):
             f"{what} is a masked array, and the kernels cannot carry its mask; "
             "pass a.filled(np.nan) for NaN rows, or only the unmasked rows"
         )
-    a = _np.asarray(x)
+    try:
+        a = _np.asarray(x)
+    except OverflowError:
+        raise ValueError(f"{what} holds an integer too large for a float") from None
     dtype = a.dtype
     if dtype == _np.float32 or dtype == _np.float64:
         return a
@@ -147,11 +153,13 @@ def _float(x, what):
         return a.astype(dtype.newbyteorder("="))
     if dtype.kind in "biu":
         return a.astype(_np.float64)
-    if dtype == _np.float16:
+    if dtype.kind == "f" and dtype.itemsize == 2:
         return a.astype(_np.float32)
     if dtype.kind == "O":
         try:
             b = a.astype(_np.float64)
+        except OverflowError:
+            raise ValueError(f"{what} holds a number too large for a float") from None
         except (TypeError, ValueError):
             pass
         else:
@@ -354,23 +362,40 @@ class Sequence:
             shapes = ", ".join(f"{n} {a.shape}" for n, a in zip(names, arrays))
             raise ValueError(f"the inputs do not broadcast together: {shapes}") from None
         shape = batch + core_out
+        if 0 in batch:
+            # Nothing to compute (and an empty `out` may be an empty input,
+            # which no overlap test sees).
+            if out is not None:
+                self._check_out(out, shape, dtype)
+                return out
+            return _np.empty(shape, dtype)
         if out is not None:
-            if not isinstance(out, _np.ndarray) or isinstance(out, _np.ma.MaskedArray):
-                raise TypeError("out must be a NumPy array")
-            if out.shape != shape or out.dtype != dtype:
-                raise ValueError(f"out must have shape {shape} and dtype {dtype}; got {out.shape} and {out.dtype}")
-            if not out.flags.c_contiguous or not out.flags.writeable:
-                raise ValueError("out must be C-contiguous and writeable")
+            self._check_out(out, shape, dtype)
+        # The kernel writes an exact, aligned array; any other `out` (a
+        # subclass, a misaligned view) receives a copy of the result.
+        target = out if out is None or (type(out) is _np.ndarray and out.flags.aligned) else None
         ready = []
         for a, core in zip(arrays, core_in):
-            a = _np.ascontiguousarray(_np.broadcast_to(a, batch + core).astype(dtype, copy=False))
-            if out is not None and _np.may_share_memory(a, out):
+            a = _np.require(_np.broadcast_to(a, batch + core).astype(dtype, copy=False), requirements="CA")
+            if target is not None and _np.may_share_memory(a, target):
                 a = a.copy()
             ready.append(a)
-        result = self._core._call(quantity, tuple(ready), out, degrees, singular == "nan", check)
+        result = self._core._call(quantity, tuple(ready), target, degrees, singular == "nan", check)
         if result is None:
             raise AssertionError(f"{quantity}: the kernel refused prepared arrays")
+        if out is not None and target is None:
+            out[...] = result
+            return out
         return result
+
+    @staticmethod
+    def _check_out(out, shape, dtype):
+        if not isinstance(out, _np.ndarray) or isinstance(out, _np.ma.MaskedArray):
+            raise TypeError("out must be a NumPy array")
+        if out.shape != shape or out.dtype != dtype:
+            raise ValueError(f"out must have shape {shape} and dtype {dtype}; got {out.shape} and {out.dtype}")
+        if not out.flags.c_contiguous or not out.flags.writeable:
+            raise ValueError("out must be C-contiguous and writeable")
 
     def angles_from_base_to_body(self, matrix, *, degrees=False, out=None, check=False):
         """The angles of ``[R]`` by ``atan2`` only: θ2 in [−π/2, π/2] (three
@@ -391,9 +416,11 @@ class Sequence:
         return r
 
     def angles_from_quaternion(self, quaternion, *, degrees=False, scalar_first=False, out=None):
-        """The angles of a body-to-base quaternion (any non-zero norm), with the
-        ranges of ``angles_from_base_to_body``; ``q`` and ``-q`` agree. A zero
-        quaternion raises ``ValueError`` with its row's index."""
+        """The angles of a body-to-base quaternion of any norm from about
+        1e-150 to 1e150 (1e-19 to 1e19 in float32; beyond, its squared norm
+        over- or underflows), with the ranges of ``angles_from_base_to_body``;
+        ``q`` and ``-q`` agree. A zero quaternion raises ``ValueError`` with
+        its row's index."""
         if not scalar_first:
             r = self._core._call("angles_from_quaternion", (quaternion,), out, degrees, False, False)
             if r is not None:
@@ -424,11 +451,11 @@ class Sequence:
                 p = _np.broadcast_to(p, want)
             except ValueError:
                 raise ValueError(f"previous must have shape {want}; got {p.shape}") from None
-            p = _np.ascontiguousarray(p).reshape(-1)
+            p = _np.require(p, requirements="CA").reshape(-1)
         else:
             p = None
         out = _np.empty(batch + (3,))
-        self._core._continued(kernel, _np.ascontiguousarray(r).reshape(-1), p, series, out.reshape(-1))
+        self._core._continued(kernel, _np.require(r, requirements="CA").reshape(-1), p, series, out.reshape(-1))
         return _np.rad2deg(out) if degrees else out
 
     def angles_from_base_to_body_near(self, matrix, previous, *, degrees=False):
@@ -469,7 +496,7 @@ class Sequence:
             raise ValueError(f"angles must have shape (..., 3); got {a.shape}")
         if degrees:
             a = _np.deg2rad(a)
-        flat = _np.ascontiguousarray(a).reshape(-1)
+        flat = _np.require(a, requirements="CA").reshape(-1)
         out = _np.empty(a.shape[:-1], dtype=bool)
         if out.size:
             self._core._is_singular(flat, out.reshape(-1))

@@ -85,7 +85,10 @@ class Chain:
             joint = row.get("joint", "R")
             if joint not in ("R", "P"):
                 raise ValueError(f"DH row {i}: joint must be 'R' or 'P'; got {joint!r}")
-            values = tuple(float(row.get(k, 0.0)) for k in _DH_KEYS[:5])
+            try:
+                values = tuple(float(row.get(k, 0.0)) for k in _DH_KEYS[:5])
+            except OverflowError:
+                raise ValueError(f"DH row {i} holds a number too large for a float") from None
             tuples.append(values + (joint == "P",))
         core = _kinematics.Chain.from_dh(tuples, bool(modified), _transform(base, "base"), _transform(tool, "tool"))
         return cls(core)
@@ -123,7 +126,7 @@ class Chain:
         except ValueError:
             shapes = ", ".join(f"{n} {a.shape}" for n, a in zip(names, ready))
             raise ValueError(f"the inputs do not broadcast together: {shapes}") from None
-        ready = tuple(_np.ascontiguousarray(_np.broadcast_to(a, batch + (self.dof,))) for a in ready)
+        ready = tuple(_np.require(_np.broadcast_to(a, batch + (self.dof,)), requirements="CA") for a in ready)
         r = self._core._call(quantity, ready)
         if r is None:
             raise AssertionError(f"{quantity}: the kernel refused prepared arrays")
@@ -177,7 +180,7 @@ class Chain:
         """Whether each configuration is singular (a factor of det J below √ε
         times the chain's size to its power of length); shape (...)."""
         a = _joints(q, "q", self.dof)
-        flat = _np.ascontiguousarray(a).reshape(-1)
+        flat = _np.require(a, requirements="CA").reshape(-1)
         return _np.array([c is not None for c in self._core._singular(flat)], dtype=bool).reshape(a.shape[:-1])
 
     def tool_angles(self, q, sequence, *, degrees=False):
