@@ -891,8 +891,11 @@ def test_malformed_inputs_raise_only_documented_errors(data):
         assert result.dtype == np.result_type(*dtypes), (result.dtype, dtypes)
     elif len(args) == 1 and not isinstance(error, TypeError) and expected_dtype(args[0]) is None:
         # One input of a refused dtype: "other dtypes raise TypeError" (a
-        # ragged list is a ValueError of NumPy's, as np.asarray raises).
-        assert not isinstance(args[0], np.ndarray), f"dtype {args[0].dtype} raised {error!r}, not TypeError"
+        # ragged list is a ValueError of NumPy's, as np.asarray raises, and
+        # an integer beyond float64's range one of the package's).
+        assert not isinstance(args[0], np.ndarray) or "too large for a float" in str(error), (
+            f"dtype {args[0].dtype} raised {error!r}, not TypeError"
+        )
 
 
 @examples(150)

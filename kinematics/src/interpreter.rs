@@ -351,3 +351,58 @@ impl Code {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `to = a ∘ b`, unfused.
+    fn op(kind: Kind, a: u32, b: u32, to: u32) -> Instruction {
+        Instruction {
+            kind,
+            a,
+            b,
+            c: a,
+            mid: to,
+            to,
+        }
+    }
+
+    fn shape(i: &Instruction) -> (Kind, u32, u32, u32, u32, u32) {
+        (i.kind, i.a, i.b, i.c, i.mid, i.to)
+    }
+
+    #[test]
+    fn only_a_product_fuses_with_the_one_sum_after_it_that_reads_it_once() {
+        // r2 = r0·r1, then r3 = r2 + r1, r2 − r1, r1 − r2 and r1 + r2.
+        for (sum, kind) in [
+            (op(Kind::Add, 2, 1, 3), Kind::MulAdd),
+            (op(Kind::Sub, 2, 1, 3), Kind::MulSub),
+            (op(Kind::Sub, 1, 2, 3), Kind::MulSubFrom),
+            (op(Kind::Add, 1, 2, 3), Kind::MulAdd),
+        ] {
+            let fused = fuse(vec![op(Kind::Mul, 0, 1, 2), sum]);
+            assert_eq!(fused.len(), 1, "{sum:?}");
+            assert_eq!(shape(&fused[0]), (kind, 0, 1, 1, 2, 3), "{sum:?}");
+        }
+        // A sum, a difference or a negation is not a product: kept apart.
+        for first in [Kind::Add, Kind::Sub, Kind::Neg] {
+            let kept = fuse(vec![op(first, 0, 1, 2), op(Kind::Add, 2, 1, 3)]);
+            assert_eq!(kept.len(), 2, "{first:?}");
+            assert_eq!(shape(&kept[0]), (first, 0, 1, 0, 2, 2));
+        }
+        // A sum that reads the product twice, or not at all, and a product
+        // after a product: kept apart.
+        for next in [
+            op(Kind::Add, 2, 2, 3),
+            op(Kind::Add, 0, 1, 3),
+            op(Kind::Mul, 2, 1, 3),
+        ] {
+            assert_eq!(
+                fuse(vec![op(Kind::Mul, 0, 1, 2), next]).len(),
+                2,
+                "{next:?}"
+            );
+        }
+    }
+}

@@ -285,9 +285,12 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
             |[r]| self.angles_from_base_to_body_lanes::<T>(&r.matrix().transpose()),
             |[r]| self.angles_from_body_to_base(r),
         );
-        non_finite_rows(rotations, out, |r| r.matrix().iter(), |r| {
-            self.angles_from_body_to_base(r)
-        });
+        non_finite_rows(
+            rotations,
+            out,
+            |r| r.matrix().iter(),
+            |r| self.angles_from_body_to_base(r),
+        );
     }
     /// [`angles_from_quaternion`](Self::angles_from_quaternion) of every
     /// body-to-base unit quaternion, in SIMD lanes (`atan2` and the square
@@ -317,7 +320,12 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
             |[q]| crate::euler::lanes_angles_from_quaternion::<T>(spec, q),
             |[q]| self.angles_from_quaternion(q),
         );
-        non_finite_rows(qs, out, |q| q.coords.iter(), |q| self.angles_from_quaternion(q));
+        non_finite_rows(
+            qs,
+            out,
+            |q| q.coords.iter(),
+            |q| self.angles_from_quaternion(q),
+        );
     }
     /// `angles_from_base_to_body`, continued from `previous`: of all the
     /// triples that give `[R]` (both θ2 branches, every 2π shift of each

@@ -708,28 +708,46 @@ fn batched_extraction_of_non_finite_rows_is_the_single_calls() {
     fn same<S: RotationSequence>(s: S) {
         let angles = inputs::<f64>(21, 3.0, 7);
         let mut matrices: Vec<Matrix3<f64>> = angles.iter().map(|a| s.base_to_body(a)).collect();
-        let mut quaternions: Vec<UnitQuaternion<f64>> = angles.iter().map(|a| s.quaternion(a)).collect();
-        for (i, bad) in BAD.into_iter().zip([f64::NAN, f64::INFINITY, f64::NEG_INFINITY, f64::NAN]) {
+        let mut quaternions: Vec<UnitQuaternion<f64>> =
+            angles.iter().map(|a| s.quaternion(a)).collect();
+        for (i, bad) in BAD
+            .into_iter()
+            .zip([f64::NAN, f64::INFINITY, f64::NEG_INFINITY, f64::NAN])
+        {
             matrices[i][(i % 3, (i / 3) % 3)] = bad;
             let mut q = quaternions[i].into_inner();
             q.coords[i % 4] = bad;
             quaternions[i] = UnitQuaternion::new_unchecked(q);
         }
-        let rotations: Vec<Rotation3<f64>> =
-            matrices.iter().map(|m| Rotation3::from_matrix_unchecked(m.transpose())).collect();
+        let rotations: Vec<Rotation3<f64>> = matrices
+            .iter()
+            .map(|m| Rotation3::from_matrix_unchecked(m.transpose()))
+            .collect();
         let bits = |v: &Vector3<f64>| v.map(f64::to_bits);
         let mut out = vec![Vector3::zeros(); angles.len()];
         s.angles_from_base_to_body_batch(&matrices, &mut out);
         for &i in &BAD {
-            assert_eq!(bits(&out[i]), bits(&s.angles_from_base_to_body(&matrices[i])), "{i}");
+            assert_eq!(
+                bits(&out[i]),
+                bits(&s.angles_from_base_to_body(&matrices[i])),
+                "{i}"
+            );
         }
         s.angles_from_body_to_base_batch(&rotations, &mut out);
         for &i in &BAD {
-            assert_eq!(bits(&out[i]), bits(&s.angles_from_body_to_base(&rotations[i])), "{i}");
+            assert_eq!(
+                bits(&out[i]),
+                bits(&s.angles_from_body_to_base(&rotations[i])),
+                "{i}"
+            );
         }
         s.angles_from_quaternion_batch(&quaternions, &mut out);
         for &i in &BAD {
-            assert_eq!(bits(&out[i]), bits(&s.angles_from_quaternion(&quaternions[i])), "{i}");
+            assert_eq!(
+                bits(&out[i]),
+                bits(&s.angles_from_quaternion(&quaternions[i])),
+                "{i}"
+            );
         }
     }
     same(Body123);
