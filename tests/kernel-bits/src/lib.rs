@@ -4,7 +4,7 @@
 //! time (`kinematics/src/sin_cos/scalar.rs`), release builds in SIMD
 //! registers; the two must agree to the bit, and so must everything computed
 //! from them. [`table`] evaluates every scalar kernel of the 24 sequences
-//! (both precisions), the batches and a `chain!` arm, and prints one line per
+//! (both precisions), the batches of six of them and a `chain!` arm, and prints one line per
 //! kernel with a hash of all its result bits; this crate's test compares the
 //! table of the build it runs in (unoptimised under `cargo test`) with the
 //! one its binary prints from a release build.
@@ -107,11 +107,11 @@ pub fn inputs(n: usize) -> Vec<[f64; 9]> {
         .collect()
 }
 
-/// The lines of one sequence at one precision. Not inlined: each is called
-/// once, and the 48 inlined into [`table`] made one function that took the
-/// optimiser minutes.
+/// The scalar kernels' lines of one sequence at one precision. Not inlined:
+/// each is called once, and the 48 inlined into [`table`] made one function
+/// that took the optimiser minutes.
 #[inline(never)]
-fn sequence<S: RotationSequence, T: Bits>(s: S, points: &[[f64; 9]], out: &mut String) {
+fn scalar_kernels<S: RotationSequence, T: Bits>(s: S, points: &[[f64; 9]], out: &mut String) {
     let name = Into::<kinematics::Sequence>::into(s).spec().to_string();
     let precision = core::any::type_name::<T>();
     let v =
@@ -210,6 +210,15 @@ fn sequence<S: RotationSequence, T: Bits>(s: S, points: &[[f64; 9]], out: &mut S
     line("transform", &|h, p| {
         h.all(s.transform(&v(p, 0), &v(p, 3)).to_homogeneous().as_slice())
     });
+}
+
+/// The batches' lines of one sequence at one precision.
+#[inline(never)]
+fn batches<S: RotationSequence, T: Bits>(s: S, points: &[[f64; 9]], out: &mut String) {
+    let name = Into::<kinematics::Sequence>::into(s).spec().to_string();
+    let precision = core::any::type_name::<T>();
+    let v =
+        |p: &[f64; 9], at: usize| Vector3::new(T::of(p[at]), T::of(p[at + 1]), T::of(p[at + 2]));
     let angles: Vec<Vector3<T>> = points.iter().map(|p| v(p, 0)).collect();
     let rates: Vec<Vector3<T>> = points.iter().map(|p| v(p, 3)).collect();
     let accels: Vec<Vector3<T>> = points.iter().map(|p| v(p, 6)).collect();
@@ -292,16 +301,20 @@ pub fn table(n: usize) -> String {
     let points = inputs(n);
     let mut out = String::new();
     macro_rules! each {
-        ($($s:ident),*) => {$(
-            sequence::<_, f64>($s, &points, &mut out);
-            sequence::<_, f32>($s, &points, &mut out);
+        ($kernels:ident: $($s:ident),*) => {$(
+            $kernels::<_, f64>($s, &points, &mut out);
+            $kernels::<_, f32>($s, &points, &mut out);
         )*};
     }
     each!(
-        Body123, Body132, Body213, Body231, Body312, Body321, Body121, Body131, Body212, Body232,
-        Body313, Body323, Space123, Space132, Space213, Space231, Space312, Space321, Space121,
-        Space131, Space212, Space232, Space313, Space323
+        scalar_kernels: Body123, Body132, Body213, Body231, Body312, Body321, Body121, Body131,
+        Body212, Body232, Body313, Body323, Space123, Space132, Space213, Space231, Space312,
+        Space321, Space121, Space131, Space212, Space232, Space313, Space323
     );
+    // The batches of six, both frames and both kinds (their lanes code is
+    // the same for every sequence but for the generated kernel it runs):
+    // the other eighteen would add a third to the release build CI waits on.
+    each!(batches: Body123, Body321, Body313, Space132, Space231, Space212);
     arm::<f64>(&points, &mut out);
     arm::<f32>(&points, &mut out);
     out

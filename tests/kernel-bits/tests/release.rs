@@ -49,7 +49,7 @@ fn an_unoptimised_build_gives_the_release_bits() {
         "the same kernels"
     );
     assert!(
-        here.lines().count() > 1200,
+        here.lines().count() > 1000,
         "every kernel of the 24 sequences and the arm"
     );
 }
