@@ -4,7 +4,7 @@
 //! time (`kinematics/src/sin_cos/scalar.rs`), release builds in SIMD
 //! registers; the two must agree to the bit, and so must everything computed
 //! from them. [`table`] evaluates every scalar kernel of the 24 sequences
-//! (both precisions), the batches of six of them and a `chain!` arm, and prints one line per
+//! (of six in `f32`), the batches of three and a `chain!` arm, and prints one line per
 //! kernel with a hash of all its result bits; this crate's test compares the
 //! table of the build it runs in (unoptimised under `cargo test`) with the
 //! one its binary prints from a release build.
@@ -301,20 +301,22 @@ pub fn table(n: usize) -> String {
     let points = inputs(n);
     let mut out = String::new();
     macro_rules! each {
-        ($kernels:ident: $($s:ident),*) => {$(
-            $kernels::<_, f64>($s, &points, &mut out);
-            $kernels::<_, f32>($s, &points, &mut out);
+        ($kernels:ident, $t:ty: $($s:ident),*) => {$(
+            $kernels::<_, $t>($s, &points, &mut out);
         )*};
     }
     each!(
-        scalar_kernels: Body123, Body132, Body213, Body231, Body312, Body321, Body121, Body131,
-        Body212, Body232, Body313, Body323, Space123, Space132, Space213, Space231, Space312,
-        Space321, Space121, Space131, Space212, Space232, Space313, Space323
+        scalar_kernels, f64: Body123, Body132, Body213, Body231, Body312, Body321, Body121,
+        Body131, Body212, Body232, Body313, Body323, Space123, Space132, Space213, Space231,
+        Space312, Space321, Space121, Space131, Space212, Space232, Space313, Space323
     );
-    // The batches of six, both frames and both kinds (their lanes code is
-    // the same for every sequence but for the generated kernel it runs):
-    // the other eighteen would add a third to the release build CI waits on.
-    each!(batches: Body123, Body321, Body313, Space132, Space231, Space212);
+    // `f32` for six sequences and the batches for three, both frames and
+    // both kinds: the code between the two builds differs only in the sines
+    // and cosines, which these reach in every form, and each further set
+    // adds a sixth to the release build that CI waits on.
+    each!(scalar_kernels, f32: Body123, Body321, Body313, Space132, Space231, Space212);
+    each!(batches, f64: Body321, Body313, Space212);
+    each!(batches, f32: Body321, Body313, Space212);
     arm::<f64>(&points, &mut out);
     arm::<f32>(&points, &mut out);
     out

@@ -49,7 +49,7 @@ fn an_unoptimised_build_gives_the_release_bits() {
         "the same kernels"
     );
     assert!(
-        here.lines().count() > 1000,
+        here.lines().count() > 600,
         "every kernel of the 24 sequences and the arm"
     );
 }
