@@ -73,7 +73,7 @@
 //! of fused or separate multiply-adds as `wide`'s for the target, so every
 //! result is the same to the bit as the vector form's (a unit test compares
 //! the two forms over every path of both widths, and `tests/kernel-bits`
-//! compares every kernel of a debug build with a release build's). That brings
+//! compares the kernels of a debug build with a release build's). That brings
 //! a debug build's `base_to_body` to about 0.24 µs with no setting asked of
 //! the user. The vector functions stay un-inlined in such builds, so that
 //! code calling them directly runs them as optimised as this crate was built.
