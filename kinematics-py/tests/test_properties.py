@@ -556,9 +556,9 @@ def test_singular_rows_raise_with_the_first_index_into_the_broadcast_batch(data)
 # out=
 
 
-@examples(100)
-@given(st.data())
-def test_out_receives_the_result_and_is_returned(data):
+def draw_call(data):
+    """A method of a sequence, inputs of drawn batch shapes and dtype, its
+    options, and the result of calling it: the set-up of the ``out=`` tests."""
     s = data.draw(SEQUENCE, "sequence")
     name = data.draw(st.sampled_from(METHODS), "method")
     shapes = data.draw(batch_shapes(len(core_in(name))), "batch shapes")
@@ -566,7 +566,13 @@ def test_out_receives_the_result_and_is_returned(data):
     xs = draw_inputs(data, s, name, shapes.input_shapes, dtype)
     options = draw_options(data, name)
     f = getattr(s, name)
-    want = run(f, *xs, **options)
+    return f, xs, options, run(f, *xs, **options)
+
+
+@examples(100)
+@given(st.data())
+def test_out_receives_the_result_and_is_returned(data):
+    f, xs, options, want = draw_call(data)
     kind = data.draw(st.sampled_from(("empty", "nan", "view of a larger buffer")), "out")
     if kind == "empty":
         out = np.empty(want.shape, want.dtype)
@@ -690,14 +696,7 @@ def wrong_outs(shape, dtype):
 @examples(100)
 @given(st.data())
 def test_a_wrong_out_raises_a_documented_error_and_is_left_as_it_was(data):
-    s = data.draw(SEQUENCE, "sequence")
-    name = data.draw(st.sampled_from(METHODS), "method")
-    shapes = data.draw(batch_shapes(len(core_in(name))), "batch shapes")
-    dtype = data.draw(st.sampled_from(FLOATS), "dtype")
-    xs = draw_inputs(data, s, name, shapes.input_shapes, dtype)
-    options = draw_options(data, name)
-    f = getattr(s, name)
-    want = run(f, *xs, **options)
+    f, xs, options, want = draw_call(data)
     for what, out in wrong_outs(want.shape, want.dtype):
         before = np.array(out, copy=True) if isinstance(out, np.ndarray) else None
         result, error = outcome(f, *xs, out=out, **options)
@@ -717,14 +716,7 @@ def test_out_may_be_an_ndarray_subclass(data):
     """``np.memmap`` and other subclasses are arrays of the result's shape
     and dtype; ``isinstance(out, np.ndarray)`` is what the Python layer
     asks."""
-    s = data.draw(SEQUENCE, "sequence")
-    name = data.draw(st.sampled_from(METHODS), "method")
-    shapes = data.draw(batch_shapes(len(core_in(name))), "batch shapes")
-    dtype = data.draw(st.sampled_from(FLOATS), "dtype")
-    xs = draw_inputs(data, s, name, shapes.input_shapes, dtype)
-    options = draw_options(data, name)
-    f = getattr(s, name)
-    want = run(f, *xs, **options)
+    f, xs, options, want = draw_call(data)
     if data.draw(st.booleans(), "memmap") and want.size:
         backing = mmap.mmap(-1, want.nbytes)
         out = np.ndarray.__new__(np.memmap, want.shape, want.dtype, buffer=backing)
