@@ -56,8 +56,8 @@
 //! ```
 
 use nalgebra::{
-    Matrix3, RealField, Rotation3, SMatrix, SVector, SimdBool, SimdComplexField, SimdPartialOrd,
-    SimdRealField, SimdValue, UnitQuaternion, Vector3,
+    Matrix3, RealField, Rotation3, SMatrix, SVector, SimdBool, SimdRealField, UnitQuaternion,
+    Vector3,
 };
 pub use simba::simd::{WideF32x8, WideF64x4};
 
@@ -81,8 +81,33 @@ mod sealed {
 pub trait Lanes: RealField + Copy + sealed::Sealed {
     /// The lane type.
     type Simd: SimdRealField<Element = Self> + Copy;
+    /// The lanes of the run-time AVX2 batches: simba's `AutoSimd` array of
+    /// `LANES` scalars (`batch/avx2.rs`).
+    #[doc(hidden)]
+    type Auto: SimdRealField<Element = Self> + Copy;
     /// How many scalars one lane value holds.
     const LANES: usize;
+    /// The [`Auto`](Self::Auto) lanes `f(0)` to `f(LANES − 1)`.
+    #[doc(hidden)]
+    fn auto(f: impl FnMut(usize) -> Self) -> Self::Auto;
+    /// The [`Auto`](Self::Auto) lanes of `xs[0..LANES]`.
+    #[doc(hidden)]
+    fn auto_load(xs: &[Self]) -> Self::Auto;
+    /// Writes the [`Auto`](Self::Auto) lanes `v` to `out[0..LANES]`.
+    #[doc(hidden)]
+    fn auto_store(v: Self::Auto, out: &mut [Self]);
+    /// The [`Auto`](Self::Auto) lanes of the `LANES` vectors `v[0..LANES]`,
+    /// by AVX2 shuffles.
+    #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx2")))]
+    #[doc(hidden)]
+    #[allow(private_interfaces, reason = "sealed: only this crate calls it")]
+    fn avx2_split3(avx2: avx2::Avx2, v: &[Vector3<Self>]) -> Vector3<Self::Auto>;
+    /// [`transpose`](Self::transpose) of [`Auto`](Self::Auto) rows, by AVX2
+    /// shuffles.
+    #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx2")))]
+    #[doc(hidden)]
+    #[allow(private_interfaces, reason = "sealed: only this crate calls it")]
+    fn avx2_transpose(avx2: avx2::Avx2, rows: &[Self::Auto], f: impl FnMut(usize, usize, &[Self]));
     /// The lane value of `LANES` scalars, `f(0)` to `f(LANES − 1)`.
     #[doc(hidden)]
     fn gather(f: impl FnMut(usize) -> Self) -> Self::Simd;
@@ -177,11 +202,54 @@ fn entrywise_rotations<T: Lanes>(xs: &[Rotation3<T>]) -> Matrix3<T::Simd> {
 ))]
 mod x86;
 
+#[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx2")))]
+mod avx2;
+
 macro_rules! lanes {
     ($t:ty, $simd:ident, $n:literal, $split:ident, $merge:ident, $gather:ident, $transpose:ident) => {
         impl Lanes for $t {
+            #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx2")))]
+            #[inline(always)]
+            #[allow(private_interfaces, reason = "sealed: only this crate calls it")]
+            fn avx2_split3(avx2: avx2::Avx2, v: &[Vector3<$t>]) -> Vector3<Self::Auto> {
+                avx2::$split(avx2, v)
+            }
+            #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx2")))]
+            #[inline(always)]
+            #[allow(private_interfaces, reason = "sealed: only this crate calls it")]
+            fn avx2_transpose(
+                avx2: avx2::Avx2,
+                rows: &[Self::Auto],
+                f: impl FnMut(usize, usize, &[$t]),
+            ) {
+                avx2::$transpose(avx2, rows, f)
+            }
             type Simd = $simd;
+            type Auto = simba::simd::AutoSimd<[$t; $n]>;
             const LANES: usize = $n;
+            /// A loop rather than `core::array::from_fn`, whose closure the
+            /// compiler left out of line (outside the AVX2 functions).
+            #[inline(always)]
+            fn auto(mut f: impl FnMut(usize) -> $t) -> Self::Auto {
+                let mut lanes = [0.0; $n];
+                for (l, x) in lanes.iter_mut().enumerate() {
+                    *x = f(l);
+                }
+                simba::simd::AutoSimd(lanes)
+            }
+            /// Element by element: a `copy_from_slice` was split into
+            /// pieces that went through the stack and were loaded back whole,
+            /// which the processor cannot forward (a fifth of an `f32`
+            /// `_columns` call).
+            #[inline(always)]
+            fn auto_load(xs: &[$t]) -> Self::Auto {
+                let lanes: [$t; $n] = xs[..$n].try_into().expect("LANES scalars");
+                simba::simd::AutoSimd(lanes)
+            }
+            #[inline(always)]
+            fn auto_store(v: Self::Auto, out: &mut [$t]) {
+                out[..$n].copy_from_slice(&v.0);
+            }
             #[inline]
             fn gather(f: impl FnMut(usize) -> $t) -> $simd {
                 <$simd>::from(core::array::from_fn::<$t, $n, _>(f))
@@ -446,6 +514,91 @@ impl<T: Lanes> Columns<T> for [Matrix3<T>; 3] {
     }
 }
 
+/// An output of a generated kernel over the [`Lanes::Auto`] lanes of the
+/// run-time AVX2 entry points (`batch/avx2.rs`).
+#[cfg_attr(
+    not(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx2"))),
+    allow(dead_code, reason = "the AVX2 entry points alone read it")
+)]
+pub(crate) trait AutoLanes<T: Lanes>: Sized {
+    /// The same output over lanes.
+    type Auto;
+    /// Calls `f(offset, entries)` for each part of `v` whose entries are
+    /// contiguous, with its first entry's place in storage order.
+    fn parts(v: &Self::Auto, f: impl FnMut(usize, &[T::Auto]));
+    /// The entries of `self` from `offset` (a part's) in storage order.
+    fn part_mut(&mut self, offset: usize) -> &mut [T];
+    /// Entry `k` in [`Columns`]' order: row-major for matrices, the scalar
+    /// first for quaternions.
+    fn column(v: &Self::Auto, k: usize) -> T::Auto;
+}
+
+impl<T: Lanes, const R: usize, const C: usize> AutoLanes<T> for SMatrix<T, R, C> {
+    type Auto = SMatrix<T::Auto, R, C>;
+    #[inline(always)]
+    fn parts(v: &Self::Auto, mut f: impl FnMut(usize, &[T::Auto])) {
+        f(0, v.as_slice());
+    }
+    #[inline(always)]
+    fn part_mut(&mut self, offset: usize) -> &mut [T] {
+        &mut self.as_mut_slice()[offset..]
+    }
+    #[inline(always)]
+    fn column(v: &Self::Auto, k: usize) -> T::Auto {
+        v[(k / C, k % C)]
+    }
+}
+
+impl<T: Lanes> AutoLanes<T> for Rotation3<T> {
+    type Auto = Rotation3<T::Auto>;
+    #[inline(always)]
+    fn parts(v: &Self::Auto, mut f: impl FnMut(usize, &[T::Auto])) {
+        f(0, v.matrix().as_slice());
+    }
+    #[inline(always)]
+    fn part_mut(&mut self, offset: usize) -> &mut [T] {
+        &mut self.matrix_mut_unchecked().as_mut_slice()[offset..]
+    }
+    #[inline(always)]
+    fn column(v: &Self::Auto, k: usize) -> T::Auto {
+        v.matrix()[(k / 3, k % 3)]
+    }
+}
+
+impl<T: Lanes> AutoLanes<T> for UnitQuaternion<T> {
+    type Auto = UnitQuaternion<T::Auto>;
+    #[inline(always)]
+    fn parts(v: &Self::Auto, mut f: impl FnMut(usize, &[T::Auto])) {
+        f(0, v.coords.as_slice());
+    }
+    #[inline(always)]
+    fn part_mut(&mut self, offset: usize) -> &mut [T] {
+        &mut self.as_mut_unchecked().coords.as_mut_slice()[offset..]
+    }
+    #[inline(always)]
+    fn column(v: &Self::Auto, k: usize) -> T::Auto {
+        v.coords[(k + 3) % 4]
+    }
+}
+
+impl<T: Lanes> AutoLanes<T> for [Matrix3<T>; 3] {
+    type Auto = [Matrix3<T::Auto>; 3];
+    #[inline(always)]
+    fn parts(v: &Self::Auto, mut f: impl FnMut(usize, &[T::Auto])) {
+        for (j, m) in v.iter().enumerate() {
+            f(9 * j, m.as_slice());
+        }
+    }
+    #[inline(always)]
+    fn part_mut(&mut self, offset: usize) -> &mut [T] {
+        self[offset / 9].as_mut_slice()
+    }
+    #[inline(always)]
+    fn column(v: &Self::Auto, k: usize) -> T::Auto {
+        v[k / 9][((k % 9) / 3, k % 3)]
+    }
+}
+
 /// Panics unless every column, in and out, has the same length; returns it.
 fn column_length<T, const K: usize, const M: usize>(
     inputs: &[[&[T]; 3]; K],
@@ -508,27 +661,32 @@ pub(crate) fn run_columns<T, O, const K: usize, const M: usize>(
 
 /// The singularity of the first lane whose singular factor is below the
 /// threshold, as the scalar method would report it: one vector comparison,
-/// the lanes looked at one by one only when it finds one.
-#[inline]
-fn check_factors<T: Lanes>(factors: T::Simd, spec: Spec) -> Result<(), Singularity> {
+/// the lanes looked at one by one only when it finds one. For the lanes
+/// `S` of either path, [`Lanes::Simd`] or [`Lanes::Auto`].
+#[inline(always)]
+fn check_factors<T: Lanes, S: SimdRealField<Element = T> + Copy>(
+    factors: S,
+    spec: Spec,
+) -> Result<(), Singularity> {
     let threshold = singularity_threshold::<T>();
-    if !factors.simd_abs().simd_lt(T::Simd::splat(threshold)).any() {
+    if !factors.simd_abs().simd_lt(S::splat(threshold)).any() {
         return Ok(());
     }
-    first_singular::<T>(factors, threshold, spec)
+    first_singular(factors, threshold, spec)
 }
 
 /// [`check_factors`]' cold path.
 #[cold]
 #[inline(never)]
-fn first_singular<T: Lanes>(factors: T::Simd, threshold: T, spec: Spec) -> Result<(), Singularity> {
-    let mut singular = None;
-    T::spread(factors, |_, f| {
-        if singular.is_none() && f.abs() < threshold {
-            singular = Some(f);
-        }
-    });
-    match singular {
+fn first_singular<T: Lanes, S: SimdRealField<Element = T> + Copy>(
+    factors: S,
+    threshold: T,
+    spec: Spec,
+) -> Result<(), Singularity> {
+    match (0..S::LANES)
+        .map(|l| factors.extract(l))
+        .find(|f| f.abs() < threshold)
+    {
         Some(f) => Err(Singularity::new(spec, f)),
         None => Ok(()),
     }
@@ -554,7 +712,7 @@ where
     let full = len / n * n;
     for start in (0..full).step_by(n) {
         let (v, factors) = simd(&lanes_of(&inputs, start));
-        check_factors::<T>(factors, spec)?;
+        check_factors(factors, spec)?;
         for (k, column) in out.iter_mut().enumerate() {
             T::store(v[k], &mut column[start..]);
         }
@@ -724,13 +882,119 @@ where
     let full = out.len() / n * n;
     for (c, chunk) in out[..full].chunks_exact_mut(n).enumerate() {
         let (values, factors) = simd(&gather(&inputs, c * n));
-        check_factors::<T>(factors, spec)?;
+        check_factors(factors, spec)?;
         Vector3::<T>::scatter(&values, chunk);
     }
     for (i, o) in out.iter_mut().enumerate().skip(full) {
         *o = scalar(&core::array::from_fn(|k| inputs[k][i]))?;
     }
     Ok(())
+}
+
+/// `$avx2`, an `avx2` entry point given the proof as `$a`, where the
+/// build's target lacks AVX2 and the processor has it; `$sse2` otherwise,
+/// which leaves the `$auto` kernel unused.
+macro_rules! dispatch {
+    (|$a:ident| $avx2:expr, $sse2:expr, $auto:ident) => {{
+        #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx2")))]
+        if let Some($a) = avx2::available() {
+            return $avx2;
+        }
+        let _ = &$auto;
+        $sse2
+    }};
+}
+
+/// [`run`] for a generated kernel, with its [`Lanes::Auto`] form `auto`
+/// for the run-time AVX2 entry point where the build's target lacks AVX2
+/// and the processor has it (`batch/avx2.rs`; the same bits either way).
+///
+/// # Panics
+/// If an input slice and `out` differ in length.
+#[inline]
+pub(crate) fn kernel<T, O, const K: usize>(
+    inputs: [&[Vector3<T>]; K],
+    out: &mut [O],
+    simd: impl Fn(&[Vector3<T::Simd>; K]) -> O::Simd,
+    auto: impl Fn(&[Vector3<T::Auto>; K]) -> <O as AutoLanes<T>>::Auto,
+    scalar: impl Fn(&[Vector3<T>; K]) -> O,
+) where
+    T: Lanes,
+    O: Scatter<T> + AutoLanes<T>,
+{
+    dispatch!(
+        |avx2| avx2::run(avx2, inputs, out, auto, scalar),
+        run(inputs, out, simd, scalar),
+        auto
+    );
+}
+
+/// [`run_checked`] with the AVX2 entry point, as [`kernel`].
+///
+/// # Panics
+/// If an input slice and `out` differ in length.
+#[inline]
+pub(crate) fn kernel_checked<T, const K: usize>(
+    inputs: [&[Vector3<T>]; K],
+    out: &mut [Vector3<T>],
+    simd: impl Fn(&[Vector3<T::Simd>; K]) -> (Vector3<T::Simd>, T::Simd),
+    auto: impl Fn(&[Vector3<T::Auto>; K]) -> (Vector3<T::Auto>, T::Auto),
+    scalar: impl Fn(&[Vector3<T>; K]) -> Result<Vector3<T>, Singularity>,
+    spec: Spec,
+) -> Result<(), Singularity>
+where
+    T: Lanes,
+{
+    dispatch!(
+        |avx2| avx2::run_checked(avx2, inputs, out, auto, scalar, spec),
+        run_checked(inputs, out, simd, scalar, spec),
+        auto
+    )
+}
+
+/// [`run_columns`] with the AVX2 entry point, as [`kernel`].
+///
+/// # Panics
+/// If the columns differ in length.
+#[inline]
+pub(crate) fn kernel_columns<T, O, const K: usize, const M: usize>(
+    inputs: [[&[T]; 3]; K],
+    out: [&mut [T]; M],
+    simd: impl Fn(&[Vector3<T::Simd>; K]) -> <O as Columns<T>>::Simd,
+    auto: impl Fn(&[Vector3<T::Auto>; K]) -> <O as AutoLanes<T>>::Auto,
+    scalar: impl Fn(&[Vector3<T>; K]) -> O,
+) where
+    T: Lanes,
+    O: Columns<T> + AutoLanes<T>,
+{
+    dispatch!(
+        |avx2| avx2::run_columns::<T, O, K, M>(avx2, inputs, out, auto, scalar),
+        run_columns::<T, O, K, M>(inputs, out, simd, scalar),
+        auto
+    );
+}
+
+/// [`run_columns_checked`] with the AVX2 entry point, as [`kernel`].
+///
+/// # Panics
+/// If the columns differ in length.
+#[inline]
+pub(crate) fn kernel_columns_checked<T, const K: usize>(
+    inputs: [[&[T]; 3]; K],
+    out: [&mut [T]; 3],
+    simd: impl Fn(&[Vector3<T::Simd>; K]) -> (Vector3<T::Simd>, T::Simd),
+    auto: impl Fn(&[Vector3<T::Auto>; K]) -> (Vector3<T::Auto>, T::Auto),
+    scalar: impl Fn(&[Vector3<T>; K]) -> Result<Vector3<T>, Singularity>,
+    spec: Spec,
+) -> Result<(), Singularity>
+where
+    T: Lanes,
+{
+    dispatch!(
+        |avx2| avx2::run_columns_checked(avx2, inputs, out, auto, scalar, spec),
+        run_columns_checked(inputs, out, simd, scalar, spec),
+        auto
+    )
 }
 
 /// The portable paths, which on x86 the shuffles of `batch/x86.rs` replace,

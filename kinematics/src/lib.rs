@@ -1,5 +1,8 @@
 #![doc = include_str!("../README.md")]
-#![forbid(unsafe_code)]
+// `deny`, not `forbid`: the one exception is `batch/avx2.rs`, whose safe
+// entry points call `#[target_feature]` functions after the processor was
+// found to have the feature.
+#![deny(unsafe_code)]
 #![no_std]
 
 extern crate alloc;

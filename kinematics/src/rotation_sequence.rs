@@ -31,9 +31,10 @@ macro_rules! batch {
         /// # Panics
         /// If an input slice and `out` differ in length.
         fn $name<T: Lanes>(&self, $($arg: &[Vector3<T>],)+ out: &mut [$out]) {
-            crate::batch::run(
+            crate::batch::kernel(
                 [$($arg),+],
                 out,
+                |[$($arg),+]| self.$kernel($($arg),+),
                 |[$($arg),+]| self.$kernel($($arg),+),
                 |[$($arg),+]| self.$kernel($($arg),+),
             )
@@ -59,9 +60,10 @@ macro_rules! checked_batch {
             $($arg: &[Vector3<T>],)+
             out: &mut [Vector3<T>],
         ) -> Result<(), Singularity> {
-            crate::batch::run_checked(
+            crate::batch::kernel_checked(
                 [$($arg),+],
                 out,
+                |[$($arg),+]| self.$lanes($($arg),+),
                 |[$($arg),+]| self.$lanes($($arg),+),
                 |[$($arg),+]| self.$kernel($($arg),+),
                 Into::<crate::Sequence>::into(*self).spec(),
@@ -83,9 +85,10 @@ macro_rules! columns {
         /// # Panics
         /// If the columns, in and out, differ in length.
         fn $name<T: Lanes>(&self, $($arg: [&[T]; 3],)+ out: [&mut [T]; $n]) {
-            crate::batch::run_columns::<T, $out, _, $n>(
+            crate::batch::kernel_columns::<T, $out, _, $n>(
                 [$($arg),+],
                 out,
+                |[$($arg),+]| self.$kernel($($arg),+),
                 |[$($arg),+]| self.$kernel($($arg),+),
                 |[$($arg),+]| self.$kernel($($arg),+),
             )
@@ -113,9 +116,10 @@ macro_rules! checked_columns {
             $($arg: [&[T]; 3],)+
             out: [&mut [T]; 3],
         ) -> Result<(), Singularity> {
-            crate::batch::run_columns_checked(
+            crate::batch::kernel_columns_checked(
                 [$($arg),+],
                 out,
+                |[$($arg),+]| self.$lanes($($arg),+),
                 |[$($arg),+]| self.$lanes($($arg),+),
                 |[$($arg),+]| self.$kernel($($arg),+),
                 Into::<crate::Sequence>::into(*self).spec(),

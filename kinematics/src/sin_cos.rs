@@ -90,7 +90,7 @@
 use core::any::Any;
 
 use nalgebra::SimdRealField;
-use simba::simd::{WideF32x8, WideF64x4};
+use simba::simd::{AutoF32x8, AutoF64x4, AutoSimd, WideF32x8, WideF64x4};
 use wide::bytemuck::cast;
 use wide::{f32x8, f64x4, u32x8, u64x4};
 
@@ -493,13 +493,84 @@ pub fn packed<T: SimdRealField + Copy, const N: usize>(x: [T; N]) -> [(T, T); N]
             return *out;
         }
     }
-    x.map(lanes)
+    // A loop, not `x.map(lanes)`, whose closure the compiler left out of
+    // line: outside the batches' AVX2 functions, and so unvectorised.
+    let mut out = [(x[0], x[0]); N];
+    for i in 0..N {
+        out[i] = lanes(x[i]);
+    }
+    out
 }
 
+/// The lanes of the run-time AVX2 batches (`crate::batch`'s `Lanes::Auto`,
+/// plain arrays that the compiler vectorises inside their
+/// `#[target_feature]` entry points, where `wide`'s types keep the SSE2 code
+/// they were compiled with) at one width: `scalar`'s fast path on every lane,
+/// without a branch, then the lanes outside it one at a time, so that each
+/// lane gives the vector form's bits. The input by reference and the slow
+/// lanes' function by value: either way round kept the arrays in memory,
+/// written in pieces and read back whole, which the processor cannot
+/// forward. Loops, not `array::from_fn` or `map`, whose closures the
+/// compiler left out of line, outside the AVX2 code.
+macro_rules! auto_lanes {
+    ($(#[$doc:meta])* $name:ident, $slow:ident, $t:ty, $n:literal, $fast:path, $outside:path, $one:path) => {
+        $(#[$doc])*
+        #[inline(always)]
+        fn $name(x: &[$t; $n]) -> ([$t; $n], [$t; $n]) {
+            let (mut s, mut c) = ([0.0; $n], [0.0; $n]);
+            // `|`, not `||`: one vector comparison, no branch a lane.
+            let mut slow = false;
+            for i in 0..$n {
+                let (sin, cos) = $fast(x[i]);
+                s[i] = sin;
+                c[i] = cos;
+                slow |= $outside(x[i]);
+            }
+            if slow {
+                (s, c) = $slow(*x, s, c);
+            }
+            (s, c)
+        }
+
+        /// The lanes outside the fast path, again one at a time.
+        #[cold]
+        #[inline(never)]
+        fn $slow(x: [$t; $n], mut s: [$t; $n], mut c: [$t; $n]) -> ([$t; $n], [$t; $n]) {
+            for i in 0..$n {
+                if $outside(x[i]) {
+                    (s[i], c[i]) = $one(x[i]);
+                }
+            }
+            (s, c)
+        }
+    };
+}
+auto_lanes!(
+    /// Four `f64` lanes, [`sin_cos_f64x4`]'s bits.
+    sin_cos_auto_f64,
+    fix_slow_auto_lanes,
+    f64,
+    4,
+    scalar::fast_f64,
+    scalar::outside,
+    scalar::sin_cos_f64
+);
+auto_lanes!(
+    /// Eight `f32` lanes, [`sin_cos_f32x8`]'s bits.
+    sin_cos_auto_f32,
+    fix_slow_auto_lanes_f32,
+    f32,
+    8,
+    scalar::fast_f32,
+    scalar::outside_f32,
+    scalar::widened_f32
+);
+
 /// The sine and cosine of one value: this module's polynomial for `f64`,
-/// `f32`, [`WideF64x4`] and [`WideF32x8`], the type's own `simd_sin_cos`
-/// otherwise.
-#[inline]
+/// `f32`, [`WideF64x4`], [`WideF32x8`] and the run-time AVX2 batches'
+/// `AutoF64x4` and `AutoF32x8`, the type's own `simd_sin_cos` otherwise.
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 #[must_use]
 pub fn lanes<T: SimdRealField + Copy>(x: T) -> (T, T) {
     let any: &dyn Any = &x;
@@ -522,6 +593,28 @@ pub fn lanes<T: SimdRealField + Copy>(x: T) -> (T, T) {
             sin_cos_f32x8(x.0)
         };
         if let Some(&out) = (&(WideF32x8(s), WideF32x8(c)) as &dyn Any).downcast_ref::<(T, T)>() {
+            return out;
+        }
+    }
+    if let Some(x) = any.downcast_ref::<AutoF64x4>() {
+        let (s, c) = if ONE_AT_A_TIME {
+            let x = x.0.map(scalar::sin_cos_f64);
+            (x.map(|x| x.0), x.map(|x| x.1))
+        } else {
+            sin_cos_auto_f64(&x.0)
+        };
+        if let Some(&out) = (&(AutoSimd(s), AutoSimd(c)) as &dyn Any).downcast_ref::<(T, T)>() {
+            return out;
+        }
+    }
+    if let Some(x) = any.downcast_ref::<AutoF32x8>() {
+        let (s, c) = if ONE_AT_A_TIME {
+            let x = x.0.map(scalar::sin_cos_f32);
+            (x.map(|x| x.0), x.map(|x| x.1))
+        } else {
+            sin_cos_auto_f32(&x.0)
+        };
+        if let Some(&out) = (&(AutoSimd(s), AutoSimd(c)) as &dyn Any).downcast_ref::<(T, T)>() {
             return out;
         }
     }
@@ -633,22 +726,46 @@ mod tests {
     fn the_one_at_a_time_forms_give_the_lanes_bits() {
         let x = inputs();
         for chunk in x.chunks_exact(4) {
-            let (s, c) = sin_cos_f64x4(f64x4::from([chunk[0], chunk[1], chunk[2], chunk[3]]));
+            let chunk: &[f64; 4] = chunk.try_into().unwrap();
+            let (s, c) = sin_cos_f64x4(f64x4::from(*chunk));
             let (s, c) = (s.to_array(), c.to_array());
+            let (auto_s, auto_c) = sin_cos_auto_f64(chunk);
             for (i, &v) in chunk.iter().enumerate() {
                 let (ss, cc) = scalar::sin_cos_f64(v);
                 assert_eq!(ss.to_bits(), s[i].to_bits(), "sin {v:e}");
                 assert_eq!(cc.to_bits(), c[i].to_bits(), "cos {v:e}");
+                assert_eq!(
+                    auto_s[i].to_bits(),
+                    s[i].to_bits(),
+                    "AVX2 batches' sin {v:e}"
+                );
+                assert_eq!(
+                    auto_c[i].to_bits(),
+                    c[i].to_bits(),
+                    "AVX2 batches' cos {v:e}"
+                );
             }
         }
         let x: Vec<f32> = x.iter().map(|&v| v as f32).collect();
         for chunk in x.chunks_exact(8) {
-            let (s, c) = sin_cos_f32x8(f32x8::from(<[f32; 8]>::try_from(chunk).unwrap()));
+            let chunk: &[f32; 8] = chunk.try_into().unwrap();
+            let (s, c) = sin_cos_f32x8(f32x8::from(*chunk));
             let (s, c) = (s.to_array(), c.to_array());
+            let (auto_s, auto_c) = sin_cos_auto_f32(chunk);
             for (i, &v) in chunk.iter().enumerate() {
                 let (ss, cc) = scalar::sin_cos_f32(v);
                 assert_eq!(ss.to_bits(), s[i].to_bits(), "sin {v:e}");
                 assert_eq!(cc.to_bits(), c[i].to_bits(), "cos {v:e}");
+                assert_eq!(
+                    auto_s[i].to_bits(),
+                    s[i].to_bits(),
+                    "AVX2 batches' sin {v:e}"
+                );
+                assert_eq!(
+                    auto_c[i].to_bits(),
+                    c[i].to_bits(),
+                    "AVX2 batches' cos {v:e}"
+                );
             }
         }
     }

@@ -13,12 +13,13 @@ use std::path::Path;
 /// generated types, the chains' trait on the rotation sequences' (its analytic
 /// Jacobian runs through their rate maps), the dispatch and the propagators
 /// on top, and the prelude, which names items of all of them, last.
-const LAYERS: [&str; 20] = [
+const LAYERS: [&str; 21] = [
     "error",
     "sin_cos::scalar",
     "sin_cos",
     "interpreter",
     "batch::x86",
+    "batch::avx2",
     "batch",
     "euler",
     "orientation",

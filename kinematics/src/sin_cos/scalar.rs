@@ -195,7 +195,7 @@ fn unfold_f32(s: f32, c: f32, quadrant: u32) -> (f32, f32) {
 
 /// The lanes outside the fast path (|x| above the limit, or NaN), by libm.
 #[inline(always)]
-fn outside(x: f64) -> bool {
+pub(super) fn outside(x: f64) -> bool {
     x.is_nan() || x.abs() > FAST_LIMIT
 }
 
@@ -206,6 +206,14 @@ pub fn sin_cos_f64(x: f64) -> (f64, f64) {
     if outside(x) {
         return <f64 as nalgebra::ComplexField>::sin_cos(x);
     }
+    fast_f64(x)
+}
+
+/// [`sin_cos_f64`] inside the fast path, without a branch: the run-time
+/// AVX2 batches evaluate it on every lane at once and recompute the lanes
+/// [`outside`] it.
+#[inline(always)]
+pub(super) fn fast_f64(x: f64) -> (f64, f64) {
     let (r, lo, quadrant) = reduce(x);
     let z = r * r;
     let v = z * r;
@@ -237,11 +245,29 @@ fn sin_cos_f64_for_f32(x: f64) -> (f64, f64) {
 #[cfg_attr(debug_assertions, inline(never))]
 #[must_use]
 pub fn sin_cos_f32(x: f32) -> (f32, f32) {
-    // NaN takes the widened path, as in the lanes.
-    if x.is_nan() || x.abs() > FAST_LIMIT_F32 {
-        let (s, c) = sin_cos_f64_for_f32(x.into());
-        return (s as f32, c as f32);
+    if outside_f32(x) {
+        return widened_f32(x);
     }
+    fast_f32(x)
+}
+
+/// The `f32` lanes outside the fast path: NaN takes the widened path, as in
+/// the lanes.
+#[inline(always)]
+pub(super) fn outside_f32(x: f32) -> bool {
+    x.is_nan() || x.abs() > FAST_LIMIT_F32
+}
+
+/// The widened path, rounded once to `f32`.
+#[inline(always)]
+pub(super) fn widened_f32(x: f32) -> (f32, f32) {
+    let (s, c) = sin_cos_f64_for_f32(x.into());
+    (s as f32, c as f32)
+}
+
+/// [`sin_cos_f32`] inside the fast path, without a branch, as [`fast_f64`].
+#[inline(always)]
+pub(super) fn fast_f32(x: f32) -> (f32, f32) {
     let (r, lo, quadrant) = reduce_f32(x);
     let z = r * r;
     let v = z * r;

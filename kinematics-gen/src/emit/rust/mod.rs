@@ -191,7 +191,10 @@ fn bound(q: Quantity) -> TokenStream {
 }
 
 /// The trait method, forwarding to the inherent one (and, for a rate map,
-/// its lanes form).
+/// its lanes form). Both are `#[inline(always)]`: the run-time AVX2 batches
+/// (`kinematics/src/batch/avx2.rs`) vectorise a kernel only where it is
+/// inlined into their `#[target_feature]` functions, and left to its own
+/// judgement the compiler kept the larger kernels out of line there.
 fn forward(q: Quantity) -> TokenStream {
     let name = format_ident!("{}", q.name());
     let (params, ret) = signature(q);
@@ -201,7 +204,7 @@ fn forward(q: Quantity) -> TokenStream {
         let na = nalgebra();
         let lanes = format_ident!("{}_lanes", q.name());
         quote! {
-            #[inline]
+            #[inline(always)]
             fn #lanes<T>(&self, #params) -> (#na::Vector3<T>, T)
             where T: #na::SimdRealField + ::core::marker::Copy {
                 Self::#lanes(self, #args)
@@ -209,7 +212,7 @@ fn forward(q: Quantity) -> TokenStream {
         }
     });
     quote! {
-        #[inline]
+        #[inline(always)]
         fn #name<T>(&self, #params) -> #ret where #bound {
             Self::#name(self, #args)
         }
@@ -255,7 +258,7 @@ fn method(q: Quantity, k: &Kinematics) -> TokenStream {
     let lanes = q.is_fallible().then(|| lanes_method(&program, k));
     quote! {
         #[doc = #doc]
-        #[inline]
+        #[inline(always)]
         #must_use
         pub fn #name<T>(&self, #params) -> #ret where #bound {
             #body
@@ -283,7 +286,7 @@ fn lanes_method(program: &Program, k: &Kinematics) -> TokenStream {
     );
     quote! {
         #[doc = #doc]
-        #[inline]
+        #[inline(always)]
         #[must_use]
         pub fn #name<T>(&self, #params) -> (#na::Vector3<T>, T)
         where T: #na::SimdRealField + ::core::marker::Copy {
