@@ -11,7 +11,9 @@
 #   default target compiles;
 # - native: RUSTFLAGS="-C target-cpu=native" (AVX2 and FMA here);
 # - debug+tip: a debug build with the guide's tip, every dependency (the
-#   kinematics crate among them) at opt-level 2 and the calling crate at 0.
+#   kinematics crate among them) at opt-level 2 and the calling crate at 0,
+#   KINEMATICS_DEBUG_LANES=0 as in a user's crate (this repository's
+#   .cargo/config.toml sets it to 1 for its tests).
 #
 #   scripts/dispatch-bench.sh
 set -euo pipefail
@@ -19,30 +21,39 @@ cd "$(dirname "$0")/.."
 root="$PWD/target/criterion"
 filter='body 3-2-1( rates_from_omega_body)?$'
 only='(generated|columns|scalar_loop)/'
-args=(--warm-up-time 1 --measurement-time 4)
+args=(--warm-up-time 1 --measurement-time 3)
 bench() {
   local name=$1
   shift
   "$@" -p kinematics --bench batch -- "${args[@]}" --save-baseline "$name" "$only.*$filter" \
     >/dev/null
 }
-bench default cargo bench
-KINEMATICS_NO_AVX2=1 bench sse2 cargo bench
-RUSTFLAGS="-C target-cpu=native" CARGO_TARGET_DIR=target/native CRITERION_HOME="$root" \
-  bench native cargo bench
-bench debug-tip cargo bench --profile dev \
-  --config 'profile.dev.package."*".opt-level = 2' \
-  --config 'profile.dev.package.kinematics.opt-level = 2'
+# Three rounds, each build once a round, and the least median of the three:
+# this machine's speed drifts by up to 2x over minutes, more than the
+# differences measured.
+rounds=${ROUNDS:-3}
+for round in $(seq "$rounds"); do
+  bench "default-$round" cargo bench
+  KINEMATICS_NO_AVX2=1 bench "sse2-$round" cargo bench
+  RUSTFLAGS="-C target-cpu=native" CARGO_TARGET_DIR=target/native CRITERION_HOME="$root" \
+    bench "native-$round" cargo bench
+  KINEMATICS_DEBUG_LANES=0 bench "debug-tip-$round" cargo bench --profile dev \
+    --config 'profile.dev.package."*".opt-level = 2' \
+    --config 'profile.dev.package.kinematics.opt-level = 2'
+done
 python3 - "$root" <<'PY'
 import json, pathlib, sys
 root = pathlib.Path(sys.argv[1])
 runs = ["default", "sse2", "native", "debug-tip"]
 rows = {}
 for run in runs:
-    for f in root.glob(f"batch f*/**/{run}/estimates.json"):
+    for f in root.glob(f"batch f*/**/{run}-*/estimates.json"):
+        if not f.parent.name.removeprefix(run + "-").isdigit():
+            continue
         bench = json.loads((f.parent / "benchmark.json").read_text())
         ms = json.loads(f.read_text())["median"]["point_estimate"] / 1e6
-        rows.setdefault((bench["group_id"], bench["value_str"]), {}).setdefault(bench["function_id"], {})[run] = ms
+        form = rows.setdefault((bench["group_id"], bench["value_str"]), {}).setdefault(bench["function_id"], {})
+        form[run] = min(form.get(run, ms), ms)
 print("| group | quantity | form | default | default, SSE2 lanes | native | debug + tip | default / native |")
 print("| --- | --- | --- | --- | --- | --- | --- | --- |")
 for (group, case), forms in sorted(rows.items()):

@@ -23,6 +23,18 @@
 //!   Jacobians one matrix after the other): a chunk of lanes is a plain load
 //!   or store per component, with no transposing.
 //!
+//! **Run-time AVX2.** On x86-64 a build for the default target compiles the
+//! lanes for SSE2 (`wide` chooses its code when it is compiled). Where the
+//! processor has AVX2, the `*_batch` and `*_columns` forms of the generated
+//! kernels run AVX2 entry points instead (`batch/avx2.rs`): the same kernels
+//! on simba's `AutoSimd` arrays, vectorised inside `#[target_feature]`
+//! functions. They fuse no multiply-add, as the default target's lanes
+//! fuse none, so either path gives the scalar kernel's bits; a native build
+//! (`-C target-cpu=native`) fuses them and is faster still. Setting the
+//! environment variable `KINEMATICS_NO_AVX2` before the first batch keeps
+//! the SSE2 lanes. The extraction batches, the lanes types used directly and
+//! the `chain!` batches run the SSE2 lanes.
+//!
 //! The lanes and the scalar kernels compute their sines and cosines with
 //! the crate's own SIMD polynomial ([`crate::sin_cos`], within 1 ULP of the
 //! exact values), lane by lane, then the same arithmetic: a batch of a
@@ -644,7 +656,7 @@ pub(crate) fn run_columns<T, O, const K: usize, const M: usize>(
     const { assert!(M == O::N, "one output column per entry") };
     let len = column_length(&inputs, &out);
     let n = <T as Lanes>::LANES;
-    let full = len / n * n;
+    let full = lanes_end(len, n);
     for start in (0..full).step_by(n) {
         let v = simd(&lanes_of(&inputs, start));
         for (k, column) in out.iter_mut().enumerate() {
@@ -657,6 +669,50 @@ pub(crate) fn run_columns<T, O, const K: usize, const M: usize>(
             column[i] = o.entry(k);
         }
     }
+}
+
+/// The environment variable that makes a build with debug assertions run
+/// the closed-form batches on lanes: set to `1` before the first batch (this
+/// repository's `.cargo/config.toml` sets it for its tests).
+#[cfg(feature = "std")]
+const DEBUG_LANES: &str = "KINEMATICS_DEBUG_LANES";
+
+/// Whether the closed-form batches (the generated kernels', bit for bit
+/// the scalar kernels') run on lanes: always where debug assertions are off.
+/// Where they are on (`cargo run`, `cargo test`), each lane operation is a
+/// call compiled in the calling crate, unoptimised even when the
+/// dependencies are optimised, since the batches are generic: 5–9× slower
+/// than a loop of single calls, which give the same bits. There they loop
+/// over the single calls, unless [`DEBUG_LANES`] is `1`. Decided once (0
+/// undecided, 1 no, 2 yes).
+#[inline]
+fn on_lanes() -> bool {
+    if !cfg!(debug_assertions) {
+        return true;
+    }
+    #[cfg(feature = "std")]
+    {
+        use core::sync::atomic::{AtomicU8, Ordering};
+        static STATE: AtomicU8 = AtomicU8::new(0);
+        match STATE.load(Ordering::Relaxed) {
+            0 => {
+                let yes = std::env::var_os(DEBUG_LANES).is_some_and(|v| v == "1");
+                STATE.store(if yes { 2 } else { 1 }, Ordering::Relaxed);
+                yes
+            }
+            state => state == 2,
+        }
+    }
+    #[cfg(not(feature = "std"))]
+    false
+}
+
+/// Where the chunks of lanes end and the elements one at a time begin, for
+/// `len` elements of `n` lanes: the last whole chunk, or `0` where
+/// [`on_lanes`] is false.
+#[inline]
+fn lanes_end(len: usize, n: usize) -> usize {
+    if on_lanes() { len / n * n } else { 0 }
 }
 
 /// The singularity of the first lane whose singular factor is below the
@@ -709,7 +765,7 @@ where
 {
     let len = column_length(&inputs, &out);
     let n = <T as Lanes>::LANES;
-    let full = len / n * n;
+    let full = lanes_end(len, n);
     for start in (0..full).step_by(n) {
         let (v, factors) = simd(&lanes_of(&inputs, start));
         check_factors(factors, spec)?;
@@ -754,7 +810,9 @@ fn check_lengths<I, const K: usize>(inputs: &[&[I]; K], n: usize) {
 }
 
 /// Runs `simd` on each full chunk of lanes of the `K` input slices and
-/// `scalar` on the rest, writing `out`.
+/// `scalar` on the rest, writing `out`. `exact`: the two give the same bits
+/// (a closed form, not an extraction), so a build with debug assertions may
+/// run `scalar` on every element ([`on_lanes`]).
 ///
 /// # Panics
 /// If an input slice and `out` differ in length.
@@ -764,13 +822,18 @@ pub(crate) fn run<I, O, const K: usize>(
     out: &mut [O],
     simd: impl Fn(&[I::Simd; K]) -> O::Simd,
     scalar: impl Fn(&[I; K]) -> O,
+    exact: bool,
 ) where
     I: Gather,
     O: Scatter<I::Scalar>,
 {
     check_lengths(&inputs, out.len());
     let n = <I::Scalar as Lanes>::LANES;
-    let full = out.len() / n * n;
+    let full = if exact {
+        lanes_end(out.len(), n)
+    } else {
+        out.len() / n * n
+    };
     for (c, chunk) in out[..full].chunks_exact_mut(n).enumerate() {
         O::scatter(&simd(&gather(&inputs, c * n)), chunk);
     }
@@ -796,7 +859,7 @@ pub fn matrices<T, const N: usize, const R: usize, const C: usize, const K: usiz
 {
     check_lengths(&inputs, out.len());
     let n = <T as Lanes>::LANES;
-    let full = out.len() / n * n;
+    let full = lanes_end(out.len(), n);
     for (c, chunk) in out[..full].chunks_exact_mut(n).enumerate() {
         let lanes: [SVector<T::Simd, N>; K] = core::array::from_fn(|k| {
             SVector::from_fn(|i, _| T::gather(|l| inputs[k][c * n + l][i]))
@@ -841,7 +904,7 @@ pub fn matrix_columns<
         inputs.iter().flatten().all(|c| c.len() == len) && out.iter().all(|c| c.len() == len);
     assert!(same, "every column, in and out, must have the same length");
     let n = <T as Lanes>::LANES;
-    let full = len / n * n;
+    let full = lanes_end(len, n);
     for start in (0..full).step_by(n) {
         let lanes: [SVector<T::Simd, N>; K] =
             core::array::from_fn(|k| SVector::from_fn(|i, _| T::load(&inputs[k][i][start..])));
@@ -879,7 +942,7 @@ where
 {
     check_lengths(&inputs, out.len());
     let n = <T as Lanes>::LANES;
-    let full = out.len() / n * n;
+    let full = lanes_end(out.len(), n);
     for (c, chunk) in out[..full].chunks_exact_mut(n).enumerate() {
         let (values, factors) = simd(&gather(&inputs, c * n));
         check_factors(factors, spec)?;
@@ -897,7 +960,7 @@ where
 macro_rules! dispatch {
     (|$a:ident| $avx2:expr, $sse2:expr, $auto:ident) => {{
         #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx2")))]
-        if let Some($a) = avx2::available() {
+        if let Some($a) = avx2::available().filter(|_| on_lanes()) {
             return $avx2;
         }
         let _ = &$auto;
@@ -924,7 +987,7 @@ pub(crate) fn kernel<T, O, const K: usize>(
 {
     dispatch!(
         |avx2| avx2::run(avx2, inputs, out, auto, scalar),
-        run(inputs, out, simd, scalar),
+        run(inputs, out, simd, scalar, true),
         auto
     );
 }

@@ -269,6 +269,7 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
             out,
             |[r]| self.angles_from_base_to_body_lanes::<T>(r),
             |[r]| self.angles_from_base_to_body(r),
+            false,
         );
         non_finite_rows(rs, out, |r| r.iter(), |r| self.angles_from_base_to_body(r));
     }
@@ -288,6 +289,7 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
             out,
             |[r]| self.angles_from_base_to_body_lanes::<T>(&r.matrix().transpose()),
             |[r]| self.angles_from_body_to_base(r),
+            false,
         );
         non_finite_rows(
             rotations,
@@ -323,6 +325,7 @@ pub trait RotationSequence: Copy + Into<crate::Sequence> {
             out,
             |[q]| crate::euler::lanes_angles_from_quaternion::<T>(spec, q),
             |[q]| self.angles_from_quaternion(q),
+            false,
         );
         non_finite_rows(
             qs,

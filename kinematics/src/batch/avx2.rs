@@ -311,6 +311,7 @@ const fn pick(i: i32, j: i32, k: i32, l: i32) -> i32 {
 /// `AutoSimd` filled one scalar at a time was stored in pieces and loaded
 /// back whole, which the processor cannot forward.
 #[target_feature(enable = "avx2")]
+#[inline]
 fn split3_f32_avx2(v: &[Vector3<f32>]) -> Vector3<AutoSimd<[f32; 8]>> {
     let v: &[f32] = bytemuck::cast_slice(&v[..8]);
     let quads = v.as_chunks::<4>().0;
@@ -331,6 +332,7 @@ fn split3_f32_avx2(v: &[Vector3<f32>]) -> Vector3<AutoSimd<[f32; 8]>> {
 /// Four 3-vectors as the lanes of their `x`, `y` and `z`: `x86.rs`'s
 /// `split3_f64` on 256 bits, one `vshufpd` a component.
 #[target_feature(enable = "avx2")]
+#[inline]
 fn split3_f64_avx2(v: &[Vector3<f64>]) -> Vector3<AutoSimd<[f64; 4]>> {
     let v: &[f64] = bytemuck::cast_slice(&v[..4]);
     let pairs = v.as_chunks::<2>().0;
@@ -351,6 +353,7 @@ fn split3_f64_avx2(v: &[Vector3<f64>]) -> Vector3<AutoSimd<[f64; 4]>> {
 /// block of fewer padded with zeros, which are not passed on), unpacks,
 /// shuffles and 128-bit permutes.
 #[target_feature(enable = "avx2")]
+#[inline]
 fn transpose_f32_avx2(rows: &[AutoSimd<[f32; 8]>], mut f: impl FnMut(usize, usize, &[f32])) {
     for (b, block) in rows.chunks(8).enumerate() {
         let mut r = [_mm256_setzero_ps(); 8];
@@ -391,6 +394,7 @@ fn transpose_f32_avx2(rows: &[AutoSimd<[f32; 8]>], mut f: impl FnMut(usize, usiz
 
 /// [`transpose_f32_avx2`] for four `f64` lanes, in 4×4 blocks.
 #[target_feature(enable = "avx2")]
+#[inline]
 fn transpose_f64_avx2(rows: &[AutoSimd<[f64; 4]>], mut f: impl FnMut(usize, usize, &[f64])) {
     for (b, block) in rows.chunks(4).enumerate() {
         let mut r = [_mm256_setzero_pd(); 4];
