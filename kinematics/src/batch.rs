@@ -625,7 +625,30 @@ fn column_length<T, const K: usize, const M: usize>(
 /// Element `i` of column-wise vectors.
 #[inline]
 fn row<T: Copy, const K: usize>(inputs: &[[&[T]; 3]; K], i: usize) -> [Vector3<T>; K] {
-    core::array::from_fn(|k| Vector3::new(inputs[k][0][i], inputs[k][1][i], inputs[k][2][i]))
+    let v = |k: usize| Vector3::new(inputs[k][0][i], inputs[k][1][i], inputs[k][2][i]);
+    let mut out = [v(0); K];
+    let mut k = 1;
+    while k < K {
+        out[k] = v(k);
+        k += 1;
+    }
+    out
+}
+
+/// Element `i` of each input slice. `while` loops here and in the loops
+/// over single elements, not `core::array::from_fn` or iterator adaptors:
+/// a debug build runs every element of the closed-form batches through them
+/// ([`on_lanes`]), compiled unoptimised in the calling crate, where each
+/// adaptor step is a call.
+#[inline]
+pub(crate) fn element<I: Copy, const K: usize>(inputs: &[&[I]; K], i: usize) -> [I; K] {
+    let mut out = [inputs[0][i]; K];
+    let mut k = 1;
+    while k < K {
+        out[k] = inputs[k][i];
+        k += 1;
+    }
+    out
 }
 
 /// The lanes of elements `start..start + LANES` of column-wise vectors: one
@@ -663,11 +686,15 @@ pub(crate) fn run_columns<T, O, const K: usize, const M: usize>(
             T::store(O::lane_entry(&v, k), &mut column[start..]);
         }
     }
-    for i in full..len {
+    let mut i = full;
+    while i < len {
         let o = scalar(&row(&inputs, i));
-        for (k, column) in out.iter_mut().enumerate() {
-            column[i] = o.entry(k);
+        let mut k = 0;
+        while k < M {
+            out[k][i] = o.entry(k);
+            k += 1;
         }
+        i += 1;
     }
 }
 
@@ -773,11 +800,15 @@ where
             T::store(v[k], &mut column[start..]);
         }
     }
-    for i in full..len {
+    let mut i = full;
+    while i < len {
         let o = scalar(&row(&inputs, i))?;
-        for (k, column) in out.iter_mut().enumerate() {
-            column[i] = o[k];
+        let mut k = 0;
+        while k < 3 {
+            out[k][i] = o[k];
+            k += 1;
         }
+        i += 1;
     }
     Ok(())
 }
@@ -837,8 +868,10 @@ pub(crate) fn run<I, O, const K: usize>(
     for (c, chunk) in out[..full].chunks_exact_mut(n).enumerate() {
         O::scatter(&simd(&gather(&inputs, c * n)), chunk);
     }
-    for (i, o) in out.iter_mut().enumerate().skip(full) {
-        *o = scalar(&core::array::from_fn(|k| inputs[k][i]));
+    let mut i = full;
+    while i < out.len() {
+        out[i] = scalar(&element(&inputs, i));
+        i += 1;
     }
 }
 
@@ -869,8 +902,10 @@ pub fn matrices<T, const N: usize, const R: usize, const C: usize, const K: usiz
             T::spread(*entry, |l, x| chunk[l].as_mut_slice()[e] = x);
         }
     }
-    for (i, o) in out.iter_mut().enumerate().skip(full) {
-        *o = scalar(&core::array::from_fn(|k| inputs[k][i]));
+    let mut i = full;
+    while i < out.len() {
+        out[i] = scalar(&element(&inputs, i));
+        i += 1;
     }
 }
 
@@ -948,8 +983,10 @@ where
         check_factors(factors, spec)?;
         Vector3::<T>::scatter(&values, chunk);
     }
-    for (i, o) in out.iter_mut().enumerate().skip(full) {
-        *o = scalar(&core::array::from_fn(|k| inputs[k][i]))?;
+    let mut i = full;
+    while i < out.len() {
+        out[i] = scalar(&element(&inputs, i))?;
+        i += 1;
     }
     Ok(())
 }

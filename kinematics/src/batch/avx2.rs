@@ -127,7 +127,7 @@ fn run_avx2<T: Lanes, O: AutoLanes<T>, const K: usize>(
         scatter::<T, O>(avx2, &auto(&gather(avx2, &inputs, c * n)), chunk);
     }
     for (i, o) in out.iter_mut().enumerate().skip(full) {
-        *o = scalar(&core::array::from_fn(|k| inputs[k][i]));
+        *o = scalar(&super::element(&inputs, i));
     }
 }
 
@@ -156,7 +156,7 @@ fn run_checked_avx2<T: Lanes, const K: usize>(
         scatter::<T, Vector3<T>>(avx2, &values, chunk);
     }
     for (i, o) in out.iter_mut().enumerate().skip(full) {
-        *o = scalar(&core::array::from_fn(|k| inputs[k][i]))?;
+        *o = scalar(&super::element(&inputs, i))?;
     }
     Ok(())
 }
@@ -355,6 +355,35 @@ fn split3_f64_avx2(v: &[Vector3<f64>]) -> Vector3<AutoSimd<[f64; 4]>> {
 #[target_feature(enable = "avx2")]
 #[inline]
 fn transpose_f32_avx2(rows: &[AutoSimd<[f32; 8]>], mut f: impl FnMut(usize, usize, &[f32])) {
+    if let [x, y, z] = rows {
+        // 3-vectors: `x86.rs`'s `merge3_f32` on 256 bits, seven shuffles
+        // where the 8×8 transpose of three rows takes twenty-four.
+        let [x, y, z]: [__m256; 3] = [
+            bytemuck::cast(x.0),
+            bytemuck::cast(y.0),
+            bytemuck::cast(z.0),
+        ];
+        let xy = _mm256_unpackhi_ps(x, y); // x2 y2 x3 y3
+        let yz = _mm256_unpacklo_ps(y, z); // y0 z0 y1 z1
+        let xxyz = _mm256_shuffle_ps::<{ pick(0, 1, 0, 1) }>(x, yz); // x0 x1 y0 z0
+        let zzxy = _mm256_shuffle_ps::<{ pick(2, 3, 2, 3) }>(z, xy); // z2 z3 x3 y3
+        let quads: [[f32; 8]; 3] = [
+            bytemuck::cast(_mm256_shuffle_ps::<{ pick(0, 2, 3, 1) }>(xxyz, xxyz)),
+            bytemuck::cast(_mm256_shuffle_ps::<{ pick(2, 3, 0, 1) }>(yz, xy)),
+            bytemuck::cast(_mm256_shuffle_ps::<{ pick(0, 2, 3, 1) }>(zzxy, zzxy)),
+        ];
+        // Elements 0–3 in the low 128-bit lanes, one after another; 4–7 in
+        // the high ones.
+        let mut scalars = [0.0; 24];
+        for (q, quad) in quads.iter().enumerate() {
+            scalars[4 * q..4 * q + 4].copy_from_slice(&quad[..4]);
+            scalars[12 + 4 * q..16 + 4 * q].copy_from_slice(&quad[4..]);
+        }
+        for (i, element) in scalars.chunks_exact(3).enumerate() {
+            f(i, 0, element);
+        }
+        return;
+    }
     for (b, block) in rows.chunks(8).enumerate() {
         let mut r = [_mm256_setzero_ps(); 8];
         for (r, row) in r.iter_mut().zip(block) {
@@ -396,6 +425,29 @@ fn transpose_f32_avx2(rows: &[AutoSimd<[f32; 8]>], mut f: impl FnMut(usize, usiz
 #[target_feature(enable = "avx2")]
 #[inline]
 fn transpose_f64_avx2(rows: &[AutoSimd<[f64; 4]>], mut f: impl FnMut(usize, usize, &[f64])) {
+    if let [x, y, z] = rows {
+        // 3-vectors: `x86.rs`'s `merge3_f64` on 256 bits, one unpack or
+        // `vshufpd` a pair.
+        let [x, y, z]: [__m256d; 3] = [
+            bytemuck::cast(x.0),
+            bytemuck::cast(y.0),
+            bytemuck::cast(z.0),
+        ];
+        let pairs: [[f64; 4]; 3] = [
+            bytemuck::cast(_mm256_unpacklo_pd(x, y)),
+            bytemuck::cast(_mm256_shuffle_pd::<0b1010>(z, x)),
+            bytemuck::cast(_mm256_unpackhi_pd(y, z)),
+        ];
+        let mut scalars = [0.0; 12];
+        for (p, pair) in pairs.iter().enumerate() {
+            scalars[2 * p..2 * p + 2].copy_from_slice(&pair[..2]);
+            scalars[6 + 2 * p..8 + 2 * p].copy_from_slice(&pair[2..]);
+        }
+        for (i, element) in scalars.chunks_exact(3).enumerate() {
+            f(i, 0, element);
+        }
+        return;
+    }
     for (b, block) in rows.chunks(4).enumerate() {
         let mut r = [_mm256_setzero_pd(); 4];
         for (r, row) in r.iter_mut().zip(block) {
