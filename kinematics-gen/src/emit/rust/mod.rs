@@ -191,10 +191,14 @@ fn bound(q: Quantity) -> TokenStream {
 }
 
 /// The trait method, forwarding to the inherent one (and, for a rate map,
-/// its lanes form). Both are `#[inline(always)]`: the run-time AVX2 batches
-/// (`kinematics/src/batch/avx2.rs`) vectorise a kernel only where it is
-/// inlined into their `#[target_feature]` functions, and left to its own
-/// judgement the compiler kept the larger kernels out of line there.
+/// its lanes form). Both are `#[inline(always)]` in optimised builds: the
+/// run-time AVX2 batches (`kinematics/src/batch/avx2.rs`) vectorise a kernel
+/// only where it is inlined into their `#[target_feature]` functions, and
+/// left to its own judgement the compiler kept the larger kernels out of
+/// line there. Only `#[inline]` where debug assertions are on (the batches
+/// loop over single calls there), which keeps debug builds as quick to
+/// compile as before: every kernel inlined at every call cost minutes of
+/// this repository's CI.
 fn forward(q: Quantity) -> TokenStream {
     let name = format_ident!("{}", q.name());
     let (params, ret) = signature(q);
@@ -204,7 +208,8 @@ fn forward(q: Quantity) -> TokenStream {
         let na = nalgebra();
         let lanes = format_ident!("{}_lanes", q.name());
         quote! {
-            #[inline(always)]
+            #[cfg_attr(debug_assertions, inline)]
+            #[cfg_attr(not(debug_assertions), inline(always))]
             fn #lanes<T>(&self, #params) -> (#na::Vector3<T>, T)
             where T: #na::SimdRealField + ::core::marker::Copy {
                 Self::#lanes(self, #args)
@@ -212,7 +217,8 @@ fn forward(q: Quantity) -> TokenStream {
         }
     });
     quote! {
-        #[inline(always)]
+        #[cfg_attr(debug_assertions, inline)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
         fn #name<T>(&self, #params) -> #ret where #bound {
             Self::#name(self, #args)
         }
@@ -258,7 +264,8 @@ fn method(q: Quantity, k: &Kinematics) -> TokenStream {
     let lanes = q.is_fallible().then(|| lanes_method(&program, k));
     quote! {
         #[doc = #doc]
-        #[inline(always)]
+        #[cfg_attr(debug_assertions, inline)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
         #must_use
         pub fn #name<T>(&self, #params) -> #ret where #bound {
             #body
@@ -286,7 +293,8 @@ fn lanes_method(program: &Program, k: &Kinematics) -> TokenStream {
     );
     quote! {
         #[doc = #doc]
-        #[inline(always)]
+        #[cfg_attr(debug_assertions, inline)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
         #[must_use]
         pub fn #name<T>(&self, #params) -> (#na::Vector3<T>, T)
         where T: #na::SimdRealField + ::core::marker::Copy {
