@@ -15,9 +15,10 @@
 //! kernel's results bit for bit whichever path runs (`tests/tests/batch.rs`
 //! runs on both: by default, and with [`DISABLE`] set).
 //!
-//! Gathering and scattering move one scalar at a time: the in-register
-//! transposes of `x86.rs` are `wide`'s SSE2 types again. The `_columns`
-//! forms need neither.
+//! The slice forms gather and scatter with this module's own AVX2 shuffles
+//! (`x86.rs`'s work on `wide`'s SSE2 types); the `_columns` forms need
+//! neither. Builds with debug assertions never come here unless
+//! `KINEMATICS_DEBUG_LANES=1`: their batches loop over single calls.
 
 use core::arch::x86_64::{
     __m256, __m256d, _mm256_permute2f128_pd, _mm256_permute2f128_ps, _mm256_set_m128,
