@@ -99,9 +99,6 @@ pub trait Lanes: RealField + Copy + sealed::Sealed {
     type Auto: SimdRealField<Element = Self> + Copy;
     /// How many scalars one lane value holds.
     const LANES: usize;
-    /// The [`Auto`](Self::Auto) lanes `f(0)` to `f(LANES − 1)`.
-    #[doc(hidden)]
-    fn auto(f: impl FnMut(usize) -> Self) -> Self::Auto;
     /// The [`Auto`](Self::Auto) lanes of `xs[0..LANES]`.
     #[doc(hidden)]
     fn auto_load(xs: &[Self]) -> Self::Auto;
@@ -239,20 +236,7 @@ macro_rules! lanes {
             type Simd = $simd;
             type Auto = simba::simd::AutoSimd<[$t; $n]>;
             const LANES: usize = $n;
-            /// A loop rather than `core::array::from_fn`, whose closure the
-            /// compiler left out of line (outside the AVX2 functions).
-            #[inline(always)]
-            fn auto(mut f: impl FnMut(usize) -> $t) -> Self::Auto {
-                let mut lanes = [0.0; $n];
-                for (l, x) in lanes.iter_mut().enumerate() {
-                    *x = f(l);
-                }
-                simba::simd::AutoSimd(lanes)
-            }
-            /// Element by element: a `copy_from_slice` was split into
-            /// pieces that went through the stack and were loaded back whole,
-            /// which the processor cannot forward (a fifth of an `f32`
-            /// `_columns` call).
+            /// One array copy, which the AVX2 columns load as one register.
             #[inline(always)]
             fn auto_load(xs: &[$t]) -> Self::Auto {
                 let lanes: [$t; $n] = xs[..$n].try_into().expect("LANES scalars");

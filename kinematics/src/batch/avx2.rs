@@ -526,7 +526,12 @@ mod tests {
     fn transpose_passes_every_entry_once<T: Lanes + PartialEq>(avx2: Avx2, rows: usize) {
         let n = <T as Lanes>::LANES;
         let lanes: Vec<T::Auto> = (0..rows)
-            .map(|k| T::auto(|l| nalgebra::convert((100 * l + k) as f64)))
+            .map(|k| {
+                let lanes: Vec<T> = (0..n)
+                    .map(|l| nalgebra::convert((100 * l + k) as f64))
+                    .collect();
+                T::auto_load(&lanes)
+            })
             .collect();
         let mut seen = Vec::from_iter((0..n).map(|_| Vec::from_iter((0..rows).map(|_| None))));
         T::avx2_transpose(avx2, &lanes, |i, first, entries| {
