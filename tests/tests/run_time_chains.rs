@@ -45,6 +45,22 @@ kinematics::chain!(pub Stanford =
     DH(theta = q6, d = 0.263)
 );
 
+// PUMA 560 again with a2 a constant, so that its size (the sum of its
+// lengths) has a constant and a named part.
+kinematics::chain!(pub PumaMixed =
+    MDH(theta = q1)
+    MDH(alpha = -90 deg, theta = q2)
+    MDH(a = 0.4318, theta = q3, d = d3)
+    MDH(alpha = -90 deg, a = a3, theta = q4, d = d4)
+    MDH(alpha = 90 deg, theta = q5)
+    MDH(alpha = -90 deg, theta = q6)
+);
+const MIXED: PumaMixed = PumaMixed {
+    d3: 0.1501,
+    a3: 0.0203,
+    d4: 0.4318,
+};
+
 kinematics::chain!(pub PandaUrdf = urdf("urdf/panda.urdf", base = "panda_link0", tip = "panda_hand_tcp"));
 
 fn urdf_text() -> String {
@@ -464,4 +480,144 @@ fn bad_input_is_an_error_that_says_what() {
             .transpose()
             .as_slice()[..]
     );
+}
+
+#[test]
+fn it_keeps_its_source_and_its_lengths_in_order_of_first_use() {
+    // Given out of order, a2 twice: the last value counts.
+    let given = [
+        ("d4", 0.4318),
+        ("a2", 0.4),
+        ("a3", 0.0203),
+        ("d3", 0.1501),
+        ("a2", 0.4318),
+    ];
+    let puma = Chain::new(PUMA_TEXT, &given).unwrap();
+    assert_eq!(puma.source(), PUMA_TEXT);
+    assert_eq!(
+        puma.dimensions(),
+        [
+            ("a2", 0.4318),
+            ("d3", 0.1501),
+            ("a3", 0.0203),
+            ("d4", 0.4318)
+        ]
+    );
+    // What `new` takes to build it again.
+    let again = Chain::new(puma.source(), &puma.dimensions()).unwrap();
+    let q = [0.3, -0.2, 0.4, 0.1, 0.6, -0.5];
+    assert_eq!(
+        again.tool_to_base_matrix(&q).unwrap(),
+        PUMA.tool_to_base_matrix(&SVector::from(q))
+    );
+    // DH rows with negative offsets are written as differences, and read
+    // back as θ = q1 − 0.5 and d = q2 − 0.25.
+    let rows = [
+        DhRow {
+            theta: 0.0,
+            d: 0.1,
+            a: 0.2,
+            alpha: 0.0,
+            offset: -0.5,
+            joint: Joint::Revolute,
+        },
+        DhRow {
+            theta: 0.0,
+            d: 0.0,
+            a: 0.0,
+            alpha: 0.0,
+            offset: -0.25,
+            joint: Joint::Prismatic,
+        },
+    ];
+    let arm = Chain::from_dh(&rows, false, None, None).unwrap();
+    let text = arm.source();
+    assert!(
+        text.starts_with("DH(theta=q1 - ") && text.contains("d=q2 - 0.25") && !text.contains("+ -"),
+        "{text}"
+    );
+    let (q1, q2) = (0.7, 0.3);
+    let p = arm.tool_to_base(&[q1, q2]).unwrap().translation.vector;
+    let expected = Vector3::new(
+        0.2 * (q1 - 0.5).cos(),
+        0.2 * (q1 - 0.5).sin(),
+        0.1 + q2 - 0.25,
+    );
+    assert!((p - expected).norm() < 1e-15, "{p} against {expected}");
+}
+
+/// `is_singular` compares each factor with √ε times the chain's size (the
+/// sum of its constant and named lengths) to the factor's power of length,
+/// as the macro's does: the elbow factor a2(a3 S3 + d4 C3), of length², at
+/// 0.9 and 1.1 times that threshold (size² is 1.07, so a threshold not
+/// scaled, or divided by size², is on the wrong side of one of them).
+#[test]
+fn the_singularity_threshold_scales_with_the_chains_size() {
+    let text = "MDH(theta=q1) MDH(alpha=-90°, theta=q2) MDH(a=0.4318, theta=q3, d=d3) \
+        MDH(alpha=-90°, a=a3, theta=q4, d=d4) MDH(alpha=90°, theta=q5) MDH(alpha=-90°, theta=q6)";
+    let arm = Chain::new(text, &[("d3", 0.1501), ("a3", 0.0203), ("d4", 0.4318)]).unwrap();
+    let size = 0.4318 + 0.1501 + 0.0203 + 0.4318;
+    let conditions = arm.singular_conditions();
+    let elbow = conditions
+        .iter()
+        .position(|c| c.starts_with("elbow"))
+        .unwrap();
+    let at = |q3: f64| [0.2, 0.3, q3, 0.4, 1.0, 0.5];
+    let factors = |q3: f64| arm.singular_factors(&at(q3)).unwrap();
+    // The elbow factor vanishes where a3 S3 + d4 C3 = 0.
+    let root = (-0.4318f64).atan2(0.0203);
+    for (times, singular) in [(0.9, true), (1.1, false)] {
+        let target = times * kinematics::singularity_threshold::<f64>() * size * size;
+        let (mut lo, mut hi) = (root - 0.01, root + 0.01);
+        let rising = factors(hi)[elbow] > factors(lo)[elbow];
+        for _ in 0..80 {
+            let mid = 0.5 * (lo + hi);
+            if (factors(mid)[elbow] < target) == rising {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let f = factors(lo);
+        assert!(
+            (f[elbow] / target - 1.0).abs() < 1e-3,
+            "{f:?} against {target}"
+        );
+        for (i, v) in f.iter().enumerate() {
+            assert!(i == elbow || v.abs() > 1e-3, "{}: {v}", conditions[i]);
+        }
+        let expected = singular.then(|| conditions[elbow].as_str());
+        assert_eq!(arm.is_singular(&at(lo)).unwrap(), expected, "{times}");
+        assert_eq!(
+            MIXED.is_singular(&SVector::from(at(lo))),
+            expected,
+            "{times}"
+        );
+    }
+}
+
+/// From 16 384 rows a batch runs on the machine's threads, each on its own
+/// range of rows; every row is still the single call's.
+#[test]
+fn a_batch_over_threads_gives_the_single_calls_bits() {
+    let arm: Chain = "Rz(q1) Tx(1) Ry(q2) Tx(0.5) Rx(q3)".parse().unwrap();
+    let rows = 16_384 + 37;
+    let mut rng = Rng(2403);
+    let q: Vec<f64> = (0..3 * rows).map(|_| rng.uniform(-3.0, 3.0)).collect();
+    let qd: Vec<f64> = (0..3 * rows).map(|_| rng.uniform(-2.0, 2.0)).collect();
+    let mut poses = vec![0.0; 16 * rows];
+    arm.batch(ChainQuantity::ToolToBase, &q, &[], &[], &mut poses)
+        .unwrap();
+    // qdd, which the velocity does not read, may have any length.
+    let mut twists = vec![0.0; 6 * rows];
+    arm.batch(ChainQuantity::ToolVelocity, &q, &qd, &[1.0], &mut twists)
+        .unwrap();
+    for r in 0..rows {
+        let (qr, qdr) = (&q[3 * r..3 * r + 3], &qd[3 * r..3 * r + 3]);
+        let m = arm.tool_to_base_matrix(qr).unwrap().transpose();
+        assert_eq!(poses[16 * r..16 * r + 16], m.as_slice()[..], "row {r}");
+        let t = arm.tool_velocity(qr, qdr).unwrap();
+        let single = [t.linear.as_slice(), t.angular.as_slice()].concat();
+        assert_eq!(twists[6 * r..6 * r + 6], single[..], "row {r}");
+    }
 }
