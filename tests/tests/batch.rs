@@ -694,6 +694,17 @@ fn a_factor_at_the_threshold_is_not_singular() {
             .rates_from_omega_body_columns(refs(&b), refs(&w), [r1, r2, r3])
             .is_err()
     );
+    // Element 0 at the threshold and element 1 below it, in one chunk of
+    // lanes: the batch reports element 1's factor, as its single call does.
+    let mut mixed = angles.clone();
+    mixed[1] = below[1];
+    let single = Body313
+        .rates_from_omega_body(&mixed[1], &omega[1])
+        .unwrap_err();
+    let batch = Body313
+        .rates_from_omega_body_batch(&mixed, &omega, &mut out)
+        .unwrap_err();
+    assert_eq!(batch, single);
 }
 
 /// Found by the Python suite's property tests: a batched extraction gave

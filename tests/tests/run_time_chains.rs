@@ -444,9 +444,16 @@ fn bad_input_is_an_error_that_says_what() {
     assert_eq!(e.to_string(), "q has 3 values; this chain needs 2");
     assert!(arm.tool_velocity(&[0.1, 0.2], &[0.3]).is_err());
     let mut out = vec![0.0; 5];
-    assert!(
-        arm.batch(ChainQuantity::ToolToBase, &[0.1, 0.2], &[], &[], &mut out)
-            .is_err()
+    let e = arm
+        .batch(ChainQuantity::ToolToBase, &[0.1, 0.2], &[], &[], &mut out)
+        .unwrap_err();
+    assert_eq!(
+        e,
+        ChainError::Length {
+            what: "out",
+            expected: 16,
+            got: 5
+        }
     );
     assert!(
         arm.batch(
