@@ -402,6 +402,33 @@ fn batched_extraction_matches_the_scalar_one() {
     assert!(w32 <= 4.0 && w64 <= 4.0, "f32 {w32}, f64 {w64}");
 }
 
+/// Every length from 0 to 17, so that every count of elements after the
+/// last whole chunk of lanes comes up in both widths: the extraction
+/// batches give each element within 4 ULPs of π of its single call.
+#[test]
+fn batched_extraction_of_every_short_length() {
+    fn lengths<T: Lanes>(eps: T) {
+        let tolerance = nalgebra_convert::<T>(4.0) * T::pi() * eps;
+        for n in 0..=17 {
+            let angles = inputs::<T>(n, 1.5, 40 + n as u64);
+            let rs: Vec<Matrix3<T>> = angles.iter().map(|a| Body321.base_to_body(a)).collect();
+            let qs: Vec<UnitQuaternion<T>> = angles.iter().map(|a| Body321.quaternion(a)).collect();
+            let mut from_r = vec![Vector3::zeros(); n];
+            let mut from_q = vec![Vector3::zeros(); n];
+            Body321.angles_from_base_to_body_batch(&rs, &mut from_r);
+            Body321.angles_from_quaternion_batch(&qs, &mut from_q);
+            for i in 0..n {
+                let r = Body321.angles_from_base_to_body(&rs[i]);
+                let q = Body321.angles_from_quaternion(&qs[i]);
+                assert!((from_r[i] - r).amax() <= tolerance, "{n} elements, {i}");
+                assert!((from_q[i] - q).amax() <= tolerance, "{n} elements, {i}");
+            }
+        }
+    }
+    lengths(f64::EPSILON);
+    lengths(f32::EPSILON);
+}
+
 /// Three columns as slices.
 fn refs<T>(c: &[Vec<T>; 3]) -> [&[T]; 3] {
     [c[0].as_slice(), c[1].as_slice(), c[2].as_slice()]
