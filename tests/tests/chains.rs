@@ -752,20 +752,8 @@ fn columns_are_the_scalar_kernels() {
     let mut pose = vec![vec![0.0; len]; 16];
     let mut jd = vec![vec![0.0; len]; 42];
     {
-        let out: [&mut [f64]; 16] = pose
-            .iter_mut()
-            .map(Vec::as_mut_slice)
-            .collect::<Vec<_>>()
-            .try_into()
-            .unwrap();
-        Panda.tool_to_base_matrix_columns(qs, out);
-        let out: [&mut [f64]; 42] = jd
-            .iter_mut()
-            .map(Vec::as_mut_slice)
-            .collect::<Vec<_>>()
-            .try_into()
-            .unwrap();
-        Panda.jacobian_base_dot_columns(qs, qds, out);
+        Panda.tool_to_base_matrix_columns(qs, columns_mut(&mut pose));
+        Panda.jacobian_base_dot_columns(qs, qds, columns_mut(&mut jd));
     }
     for i in 0..len {
         let x = SVector::<f64, 7>::from_fn(|j, _| q[j][i]);
@@ -779,6 +767,28 @@ fn columns_are_the_scalar_kernels() {
             assert_eq!(jd[e][i], d[(e / 7, e % 7)]);
         }
     }
+}
+
+/// Columns of different lengths are refused, an input as well as an output.
+#[test]
+#[should_panic(expected = "every column, in and out, must have the same length")]
+fn columns_of_different_lengths_panic() {
+    let q: Vec<Vec<f64>> = (0..7)
+        .map(|j| vec![0.1; if j == 3 { 4 } else { 5 }])
+        .collect();
+    let qs: [&[f64]; 7] = std::array::from_fn(|j| q[j].as_slice());
+    let mut pose = vec![vec![0.0; 5]; 16];
+    Panda.tool_to_base_matrix_columns(qs, columns_mut(&mut pose));
+}
+
+/// `M` output columns as the mutable slices the columns forms take.
+fn columns_mut<const M: usize>(columns: &mut [Vec<f64>]) -> [&mut [f64]; M] {
+    columns
+        .iter_mut()
+        .map(Vec::as_mut_slice)
+        .collect::<Vec<_>>()
+        .try_into()
+        .expect("M columns")
 }
 
 // A 6R arm whose axes 2 and 3 are not parallel (the generic arm factor), and
