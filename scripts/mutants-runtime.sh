@@ -38,7 +38,7 @@ run() {
     ;;
   euler) group euler -f kinematics/src/euler.rs -f kinematics/src/continuous.rs \
     -- -p kinematics --lib -p kinematics-tests --test attitude --test extraction \
-    --test continuity --test ranges --test numeric ;;
+    --test continuity --test ranges --test numeric --test batch ;;
   propagate) group propagate -f 'kinematics/src/propagate/*.rs' -f kinematics/src/motion.rs \
     -- -p kinematics --lib -p kinematics-tests --test propagation --test attitude --test numeric ;;
   plumbing) group plumbing -f kinematics/src/rotation_sequence.rs -f kinematics/src/dynamic.rs \

@@ -73,20 +73,30 @@ impl NotARotation {
         });
         let det = r.determinant();
         let tolerance = rotation_tolerance::<T>();
+        let finite = r.iter().all(|e| e.is_finite());
         // Written so that NaN fails every comparison into an error.
-        let ok = error <= tolerance && det > T::zero() && r.iter().all(|e| e.is_finite());
+        let ok = finite && error <= tolerance && det > T::zero();
         if ok {
             Ok(())
         } else {
+            // Finite entries so large that R Rᵀ overflows can leave ∞ − ∞
+            // in it: report that as an infinite error, and keep NaN to say
+            // that an entry is not finite.
+            let error = match f64_of(error) {
+                _ if !finite => f64::NAN,
+                e if e.is_nan() => f64::INFINITY,
+                e => e,
+            };
             Err(NotARotation {
-                orthogonality_error: f64_of(error),
+                orthogonality_error: error,
                 determinant: f64_of(det),
                 tolerance: f64_of(tolerance),
             })
         }
     }
 
-    /// The largest entry of `|R Rᵀ − I|` (NaN for non-finite input).
+    /// The largest entry of `|R Rᵀ − I|`: NaN if an entry of the matrix is
+    /// not finite, ∞ if its entries are finite but `R Rᵀ` overflows.
     pub fn orthogonality_error(&self) -> f64 {
         self.orthogonality_error
     }
@@ -104,7 +114,7 @@ impl NotARotation {
 
 impl fmt::Display for NotARotation {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.orthogonality_error.is_nan() || self.determinant.is_nan() {
+        if self.orthogonality_error.is_nan() {
             write!(
                 f,
                 "not a rotation matrix: it has an entry that is not finite"
@@ -237,6 +247,8 @@ mod tests {
         let scaled = Matrix3::<f64>::identity() * 1.001;
         let e = NotARotation::check(&scaled).unwrap_err();
         assert!((e.orthogonality_error() - 0.002001).abs() < 1e-12);
+        assert!((e.determinant() - 1.001f64.powi(3)).abs() < 1e-15);
+        assert_eq!(e.tolerance(), f64::EPSILON.sqrt());
         assert!(e.to_string().contains("differs from the identity"), "{e}");
         let mirror = Matrix3::new(-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0);
         let e = NotARotation::check(&mirror).unwrap_err();
@@ -245,9 +257,28 @@ mod tests {
         nan[(1, 2)] = f32::NAN;
         let e = NotARotation::check(&nan).unwrap_err();
         assert!(e.to_string().contains("not finite"), "{e}");
+        assert_eq!(e.tolerance(), f64::from(f32::EPSILON.sqrt()));
+        // An infinite entry, whether the determinant comes out NaN or
+        // infinite.
         let mut inf = Matrix3::<f64>::identity();
         inf[(0, 0)] = f64::INFINITY;
-        assert!(NotARotation::check(&inf).is_err());
+        let e = NotARotation::check(&inf).unwrap_err();
+        assert!(e.to_string().contains("not finite"), "{e}");
+        let inf = Matrix3::new(f64::INFINITY, 1.0, 1.0, 1.0, 2.0, 3.0, 1.0, 3.0, 2.0);
+        let e = NotARotation::check(&inf).unwrap_err();
+        assert_eq!(e.determinant(), f64::NEG_INFINITY);
+        assert!(e.orthogonality_error().is_nan());
+        assert!(e.to_string().contains("not finite"), "{e}");
+        // Finite entries whose R Rᵀ overflows into ∞ − ∞.
+        let huge = Matrix3::new(0.0, 0.0, 1.0, 1e300, -1e300, 0.0, 1e10, 1e10, 0.0);
+        let e = NotARotation::check(&huge).unwrap_err();
+        assert_eq!(e.orthogonality_error(), f64::INFINITY);
+        assert!(e.to_string().contains("by inf, above"), "{e}");
+        // A shear: the error is in an off-diagonal entry, not the last one.
+        let shear = Matrix3::new(1.0, 0.1, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0);
+        let e = NotARotation::check(&shear).unwrap_err();
+        assert!((e.orthogonality_error() - 0.1).abs() < 1e-15, "{e}");
+        assert_eq!(e.determinant(), 1.0);
         let tilted = nalgebra::Rotation3::from_euler_angles(0.1f32, -0.2, 0.3);
         assert!(NotARotation::check(tilted.matrix()).is_ok());
         let just_off = Matrix3::<f64>::identity() * (1.0 + 0.4e-8);

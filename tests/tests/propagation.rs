@@ -173,6 +173,31 @@ fn adaptive_angles_and_quaternions_agree_for_every_sequence() {
     }
 }
 
+/// Fixed and adaptive steps over an interval that does not start at 0, with
+/// a rate that varies in time: a yaw rate t² about body z from level flight,
+/// so that body 3-2-1's yaw is ∫₁³ t² dt = 26/3 and the others stay 0. RK4
+/// integrates a cubic in t exactly, so the fixed-step angles meet it to
+/// rounding; an interval read from 0, or times counted backwards from t0,
+/// would integrate another part of t².
+#[test]
+fn steps_start_at_t0_and_follow_a_rate_that_varies_in_time() {
+    let omega = |t: f64| Vector3::new(0.0, 0.0, t * t);
+    let want = Vector3::new(26.0 / 3.0, 0.0, 0.0);
+    let zero = Vector3::zeros();
+    let a = propagate::angles(&Body321, &zero, omega, Along::Body, 1.0, 3.0, 10).unwrap();
+    assert!((a - want).norm() < 1e-13, "{a:?}");
+    let yaw = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), want[0]);
+    let one = UnitQuaternion::identity();
+    let q = propagate::quaternion(&one, omega, Along::Body, 1.0, 3.0, 2000);
+    assert!(q.angle_to(&yaw) < 1e-10, "{}", q.angle_to(&yaw));
+    let tolerance = Tolerance::new(1e-12, 1e-12);
+    let a = propagate::angles_adaptive(&Body321, &zero, omega, Along::Body, 1.0, 3.0, &tolerance)
+        .unwrap();
+    assert!((a - want).norm() < 1e-10, "{a:?}");
+    let q = propagate::quaternion_adaptive(&one, omega, Along::Base, 1.0, 3.0, &tolerance).unwrap();
+    assert!(q.angle_to(&yaw) < 1e-10, "{}", q.angle_to(&yaw));
+}
+
 #[test]
 fn bad_omega_is_an_error_not_a_hang() {
     let tolerance = Tolerance::new(1e-10, 1e-10);
