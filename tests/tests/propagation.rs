@@ -198,6 +198,30 @@ fn steps_start_at_t0_and_follow_a_rate_that_varies_in_time() {
     assert!(q.angle_to(&yaw) < 1e-10, "{}", q.angle_to(&yaw));
 }
 
+/// The step control at the end of the interval: a step that lands within
+/// the step floor of t1 leaves a last step shorter than the floor, which is
+/// not a failure; a budget of exactly the steps needed is enough, and one
+/// of none is not. A constant yaw rate from level flight turns body 3-2-1's
+/// yaw at that rate.
+#[test]
+fn the_last_step_may_be_below_the_floor_and_the_budget_exact() {
+    let omega = |_t: f64| Vector3::new(0.0, 0.0, 0.2);
+    let zero = Vector3::zeros();
+    let want = Vector3::new(0.2, 0.0, 0.0);
+    let run = |tolerance: &Tolerance<f64>| {
+        propagate::angles_adaptive(&Body321, &zero, omega, Along::Body, 0.0, 1.0, tolerance)
+    };
+    let floor = Tolerance::new(1e-10, 1e-10).with_min_step(1e-6);
+    let a = run(&floor.with_initial_step(1.0 - 1e-9)).unwrap();
+    assert!((a - want).norm() < 1e-14, "{a:?}");
+    let one = floor.with_initial_step(1.0).with_max_steps(1);
+    let a = run(&one).unwrap();
+    assert!((a - want).norm() < 1e-14, "{a:?}");
+    let err = run(&one.with_max_steps(0)).unwrap_err();
+    assert_eq!(err.reason(), &Reason::TooManySteps);
+    assert_eq!(err.time(), 0.0);
+}
+
 #[test]
 fn bad_omega_is_an_error_not_a_hang() {
     let tolerance = Tolerance::new(1e-10, 1e-10);
