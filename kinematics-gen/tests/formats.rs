@@ -757,3 +757,122 @@ fn chain_json_holds_the_tables_entries() {
         assert!(entries >= 12 + 6 * k.chain.dof());
     }
 }
+
+/// The LaTeX and Markdown of the planar two-link arm, entry for entry the
+/// text table that `tests/tests/snapshots/chain_tables__planar_two_link.snap`
+/// pins against Craig's closed forms, in the LaTeX names (`s_{12}`, `l_{1}`,
+/// `\dot{q}_{1}`); and the PUMA 560's singular factors, which are printed
+/// as equations rather than entries (the KaTeX test above only shows that
+/// they render).
+#[test]
+fn chain_tables_in_latex_and_markdown() {
+    let k = kinematics_gen::chain::derive::derive(&"Rz(q1) Tx(l1) Rz(q2) Tx(l2)".parse().unwrap());
+    insta::assert_snapshot!("chain_latex", latex::chain(&k));
+    insta::assert_snapshot!("chain_markdown", markdown::chain(&k));
+    let puma = &chains()[0];
+    assert!(latex::chain(puma).ends_with(
+        "\\begin{align}\n\\text{wrist} &: -s_{5} = 0 \\\\\n\\text{shoulder} &: a_{2}c_{2} + a_{3}c_{23} \
+         - d_{4}s_{23} = 0 \\\\\n\\text{elbow} &: a_{2}\\left(a_{3}s_{3} + d_{4}c_{3}\\right) = 0\n\\end{align}\n"
+    ));
+    assert!(markdown::chain(puma).ends_with(
+        "| $\\text{wrist}$ | $-s_{5} = 0$ |\n\
+         | $\\text{shoulder}$ | $a_{2}c_{2} + a_{3}c_{23} - d_{4}s_{23} = 0$ |\n\
+         | $\\text{elbow}$ | $a_{2}\\left(a_{3}s_{3} + d_{4}c_{3}\\right) = 0$ |\n\n"
+    ));
+}
+
+/// Entries past what a reader can check are replaced by their length in the
+/// text table (480 characters) and by a pointer to the code in LaTeX (960,
+/// since LaTeX spends more characters on the same formula); the Panda has
+/// entries on both sides of both bounds.
+#[test]
+fn long_entries_are_left_to_the_generated_code() {
+    use kinematics_gen::chain::expr::Infix;
+    use kinematics_gen::emit::chain_table;
+    let k = kinematics_gen::chain::derive::derive(
+        &"MDH(theta=q1, d=0.333) MDH(alpha=-90°, theta=q2) MDH(alpha=90°, theta=q3, d=0.316) \
+          MDH(alpha=90°, a=0.0825, theta=q4) MDH(alpha=-90°, a=-0.0825, theta=q5, d=0.384) \
+          MDH(alpha=90°, theta=q6) MDH(alpha=90°, a=0.088, theta=q7) Tz(0.107) Rz(-45°) Tz(0.1034)"
+            .parse()
+            .unwrap(),
+    );
+    let table = chain_table::table(&k);
+    let tex = latex::chain(&k);
+    let (mut text_long, mut text_short, mut tex_long, mut tex_short) = (0, 0, 0, 0);
+    for section in chain_table::sections(&k) {
+        for e in section.entries {
+            let written = |latex| {
+                Infix {
+                    graph: &k.graph,
+                    id: e.value,
+                    dims: k.chain.dimensions(),
+                    latex,
+                }
+                .to_string()
+            };
+            let (text, latex) = (written(false), written(true));
+            let n = text.chars().count();
+            if n > 480 {
+                text_long += 1;
+                let note = format!(
+                    "{} = ({n} characters written out; read the generated code)\n",
+                    e.label
+                );
+                assert!(table.contains(&note) && !table.contains(&text), "{n}");
+            } else {
+                text_short += usize::from(n > 240);
+                assert!(table.contains(&format!("{} = {text}\n", e.label)), "{text}");
+            }
+            let n = latex.chars().count();
+            let omitted = format!("% {}: too long to read; see the generated code\n", e.label);
+            if n > 960 {
+                tex_long += 1;
+                assert!(tex.contains(&omitted) && !tex.contains(&latex), "{n}");
+            } else {
+                tex_short += usize::from(n > 480);
+                assert!(
+                    tex.contains(&format!("&= {latex}")) && !tex.contains(&omitted),
+                    "{latex}"
+                );
+            }
+        }
+    }
+    assert!(
+        text_long > 0 && text_short > 0 && tex_long > 0 && tex_short > 0,
+        "{text_long} {text_short} {tex_long} {tex_short}"
+    );
+}
+
+/// Every method of a `chain!` type reads the joint vectors it uses as
+/// slices, once (unoptimised, nalgebra's `Index` is a chain of calls per
+/// element), and no other: a revolute joint's angle through its sine and
+/// cosine, a prismatic joint's value directly, the rates where they appear.
+#[test]
+fn chain_methods_read_the_joint_vectors_they_use_as_slices() {
+    let code = |chain: &str| {
+        kinematics_gen::emit::rust::chain::pretty(&kinematics_gen::chain::derive::derive(
+            &chain.parse().unwrap(),
+        ))
+    };
+    let reads = |code: &str, method: &str| -> Vec<&'static str> {
+        let start = code.find(&format!("pub fn {method}<T>(")).expect(method);
+        let end = code[start + 1..]
+            .find("pub fn ")
+            .map_or(code.len(), |e| start + 1 + e);
+        ["q", "qd", "qdd"]
+            .into_iter()
+            .filter(|a| code[start..end].contains(&format!("let {a}: &[T] = {a}.as_slice();")))
+            .collect()
+    };
+    // Revolute joints: the pose and the Jacobian read q, the velocity q and q̇.
+    let planar = code("Rz(q1) Tx(l1) Rz(q2) Tx(l2)");
+    assert_eq!(reads(&planar, "tool_to_base"), ["q"]);
+    assert_eq!(reads(&planar, "jacobian_base"), ["q"]);
+    assert_eq!(reads(&planar, "tool_velocity"), ["q", "qd"]);
+    assert_eq!(reads(&planar, "tool_acceleration"), ["q", "qd", "qdd"]);
+    // Prismatic joints: the pose reads q, the constant Jacobian nothing.
+    let sliding = code("Tz(q1) Rx(90°) Tz(q2)");
+    assert_eq!(reads(&sliding, "tool_to_base"), ["q"]);
+    assert!(reads(&sliding, "jacobian_base").is_empty());
+    assert_eq!(reads(&sliding, "tool_velocity"), ["qd"]);
+}

@@ -234,6 +234,11 @@ impl Graph {
                 let s = self.add(x, b);
                 self.neg(s)
             }
+            // `x − (−c)` is `x + c`.
+            (_, Node::Const(y)) if f64::from_bits(y) < 0.0 => {
+                let c = self.constant(-f64::from_bits(y));
+                self.add(a, c)
+            }
             _ => self.add_node(Node::Sub(a, b)),
         }
     }
@@ -328,26 +333,33 @@ impl Graph {
     }
 }
 
+/// The joints of angle sum `k` as a subscript: `23` as the books write a sum
+/// of one-digit joints (the flag says so), else with their signs, `1−2` and
+/// `10+11`, where juxtaposed digits would be ambiguous (`minus` is the
+/// target's minus sign).
+fn sum_joints(g: &Graph, k: u16, minus: &str) -> (String, bool) {
+    let sum = &g.sums()[usize::from(k)];
+    if sum.iter().all(|(j, neg)| !neg && j.get() < 9) {
+        return (sum.iter().map(|(j, _)| j.to_string()).collect(), true);
+    }
+    let terms = sum
+        .iter()
+        .enumerate()
+        .map(|(i, (j, neg))| match (i, neg) {
+            (_, true) => format!("{minus}{j}"),
+            (0, false) => format!("{j}"),
+            (_, false) => format!("+{j}"),
+        })
+        .collect();
+    (terms, false)
+}
+
 /// The name a symbol is printed with in tables: `S1`, `C23`, `q3`, `q̇2`,
 /// `q̈2`, or the dimension's own name from `dims`.
 pub fn symbol_name(g: &Graph, s: Sym, dims: &[String]) -> String {
-    // `S23` as the books write a sum of one-digit joints; `S(1−2)` and
-    // `S(10+11)` where juxtaposed digits would be ambiguous.
-    let sum = |k: u16| -> String {
-        let sum = &g.sums()[usize::from(k)];
-        if sum.iter().all(|(j, neg)| !neg && j.get() < 9) {
-            return sum.iter().map(|(j, _)| j.to_string()).collect();
-        }
-        let terms: String = sum
-            .iter()
-            .enumerate()
-            .map(|(i, (j, neg))| match (i, neg) {
-                (_, true) => format!("−{j}"),
-                (0, false) => format!("{j}"),
-                (_, false) => format!("+{j}"),
-            })
-            .collect();
-        format!("({terms})")
+    let sum = |k: u16| match sum_joints(g, k, "−") {
+        (joints, true) => joints,
+        (joints, false) => format!("({joints})"),
     };
     match s {
         Sym::Sin(k) => format!("S{k}"),
@@ -374,18 +386,7 @@ pub struct Infix<'a> {
 /// A symbol in LaTeX: `s_{1}`, `c_{23}`, `q_{3}`, `\dot{q}_{2}`, `\ddot{q}_{2}`;
 /// a dimension `a_{2}` where its name is letters then digits, else upright.
 pub fn latex_name(g: &Graph, s: Sym, dims: &[String]) -> String {
-    let sum = |k: u16| -> String {
-        g.sums()[usize::from(k)]
-            .iter()
-            .map(|(j, neg)| {
-                if *neg {
-                    format!("-{j}")
-                } else {
-                    format!("{j}")
-                }
-            })
-            .collect()
-    };
+    let sum = |k: u16| sum_joints(g, k, "-").0;
     match s {
         Sym::Sin(k) => format!("s_{{{k}}}"),
         Sym::Cos(k) => format!("c_{{{k}}}"),
@@ -604,6 +605,10 @@ mod tests {
         let p = g.mul(m, s);
         let ps = g.mul(two, s);
         assert_eq!(g.node(p), Node::Neg(ps));
+        // A negative constant on either side moves out; a positive one stays.
+        assert_eq!(g.mul(s, m), p);
+        assert_eq!(g.mul(s, two), ps);
+        assert_eq!(g.mul(s, minus), ns);
         let env = |v: Sym| match v {
             Sym::Sin(_) => 0.6,
             _ => 0.8,
@@ -646,5 +651,157 @@ mod tests {
             latex: false,
         };
         assert_eq!(shown.to_string(), "q3²S2");
+        let shown = Infix {
+            graph: &g,
+            id: p,
+            dims: &[],
+            latex: true,
+        };
+        assert_eq!(shown.to_string(), "q_{3}^{2}s_{2}");
+        // Partners with different other factors, or the same square twice,
+        // are not a Pythagorean pair.
+        let r = g.sym(Sym::Q(Index::new(0)));
+        let (qs, rc) = (g.mul(q, ss), g.mul(r, cc));
+        let sum = g.add(qs, rc);
+        assert!(matches!(g.node(sum), Node::Add(..)));
+        let twice = g.add(qs, qs);
+        assert_eq!(g.node(twice), Node::Add(qs, qs));
+    }
+
+    #[test]
+    fn constants_fold_and_a_negative_one_is_subtracted() {
+        let mut g = Graph::default();
+        let q = g.sym(Sym::Q(Index::new(0)));
+        let (a, b) = (g.constant(0.25), g.constant(-0.5));
+        let sum = g.add(a, b);
+        assert_eq!(g.value(sum), Some(-0.25));
+        let difference = g.sub(a, b);
+        assert_eq!(g.value(difference), Some(0.75));
+        let half = g.constant(0.5);
+        // `q + (−0.5)` and `(−0.5) + q` are `q − 0.5`; `q + 0.25` stays a sum.
+        let right = g.add(q, b);
+        assert_eq!(g.node(right), Node::Sub(q, half));
+        let left = g.add(b, q);
+        assert_eq!(g.node(left), Node::Sub(q, half));
+        let plus = g.add(q, a);
+        assert_eq!(g.node(plus), Node::Add(a.min(q), a.max(q)));
+        let plus = g.add(a, q);
+        assert_eq!(g.node(plus), Node::Add(a.min(q), a.max(q)));
+        let shown = Infix {
+            graph: &g,
+            id: right,
+            dims: &[],
+            latex: false,
+        };
+        assert_eq!(shown.to_string(), "q1 − 0.5");
+        // `q − (−0.5)` is `q + 0.5`; `(−0.5) − q` stays a difference.
+        let plus = g.sub(q, b);
+        assert_eq!(g.node(plus), Node::Add(half.min(q), half.max(q)));
+        let minus = g.sub(b, q);
+        assert_eq!(g.node(minus), Node::Sub(b, q));
+    }
+
+    #[test]
+    fn a_product_is_written_numbers_lengths_trigonometry_rates() {
+        let mut g = Graph::default();
+        // Built in the opposite order, so that id order does not give it.
+        let qdd = g.sym(Sym::Accel(Index::new(1)));
+        let qd = g.sym(Sym::Rate(Index::new(0)));
+        let s = g.sym(Sym::Sin(Index::new(1)));
+        let q = g.sym(Sym::Q(Index::new(2)));
+        let two = g.constant(2.0);
+        let (a, b) = (g.mul(qdd, qd), g.mul(s, q));
+        let ab = g.mul(a, b);
+        let p = g.mul(ab, two);
+        let shown = Infix {
+            graph: &g,
+            id: p,
+            dims: &[],
+            latex: false,
+        };
+        assert_eq!(shown.to_string(), "2·q3S2q̈2q̇1");
+    }
+
+    #[test]
+    fn symbols_are_named_without_ambiguity() {
+        let mut g = Graph::default();
+        let j = Index::new;
+        let sums = [
+            g.sum(&[(j(1), false), (j(2), false)]),
+            g.sum(&[(j(0), false), (j(1), true)]),
+            g.sum(&[(j(7), false), (j(8), false)]),
+            g.sum(&[(j(8), false), (j(9), false)]),
+            g.sum(&[(j(0), true), (j(10), false)]),
+        ];
+        let dims: Vec<String> = ["a2", "l", "l_2", "a2b", "d10", "L"]
+            .map(String::from)
+            .to_vec();
+        let names = |latex: bool| -> Vec<String> {
+            (0..sums.len() as u16)
+                .flat_map(|k| [Sym::SinSum(k), Sym::CosSum(k)])
+                .chain((0..dims.len() as u16).map(Sym::Dim))
+                .chain([Sym::Sin(j(0)), Sym::Cos(j(11)), Sym::Q(j(2))])
+                .chain([Sym::Rate(j(3)), Sym::Accel(j(4))])
+                .map(|s| {
+                    if latex {
+                        latex_name(&g, s, &dims)
+                    } else {
+                        symbol_name(&g, s, &dims)
+                    }
+                })
+                .collect()
+        };
+        assert_eq!(
+            names(false),
+            [
+                "S23",
+                "C23",
+                "S(1−2)",
+                "C(1−2)",
+                "S89",
+                "C89",
+                "S(9+10)",
+                "C(9+10)",
+                "S(−1+11)",
+                "C(−1+11)",
+                "a2",
+                "l",
+                "l_2",
+                "a2b",
+                "d10",
+                "L",
+                "S1",
+                "C12",
+                "q3",
+                "q̇4",
+                "q̈5"
+            ]
+        );
+        assert_eq!(
+            names(true),
+            [
+                "s_{23}",
+                "c_{23}",
+                "s_{1-2}",
+                "c_{1-2}",
+                "s_{89}",
+                "c_{89}",
+                "s_{9+10}",
+                "c_{9+10}",
+                "s_{-1+11}",
+                "c_{-1+11}",
+                "a_{2}",
+                "l",
+                "\\mathrm{l\\_2}",
+                "\\mathrm{a2b}",
+                "d_{10}",
+                "L",
+                "s_{1}",
+                "c_{12}",
+                "q_{3}",
+                "\\dot{q}_{4}",
+                "\\ddot{q}_{5}"
+            ]
+        );
     }
 }

@@ -195,7 +195,25 @@ mod tests {
         assert_eq!(suffixed.to_string(), "Rx(90°) Rz(q1)");
         let e = chain(quote!(Rz(q1) Rz(q3))).unwrap_err();
         assert!(e.to_string().contains("expected q2, found q3"), "{e}");
+        // Tokens are read apart: `a 2` is not the dimension `a2`.
+        let e = chain(quote!(Rz(q1) Tx(a 2))).unwrap_err();
+        assert!(e.to_string().contains("expected `)`"), "{e}");
         let e = syn::parse2::<ChainInput>(quote!(Rz(q1))).err().unwrap();
         assert!(e.to_string().contains("expected a type name"), "{e}");
+    }
+
+    /// The error is spanned on the token the chain language names (the
+    /// spans of tokens read from text carry their columns here, with
+    /// `proc-macro2`'s `span-locations`, which the `cli` feature turns on).
+    #[cfg(feature = "cli")]
+    #[test]
+    fn the_error_points_at_its_token() {
+        let column = |text: &str| {
+            let tokens: TokenStream = text.parse().unwrap();
+            chain(tokens).unwrap_err().span().start().column
+        };
+        assert_eq!(column("Rz(q1) Tx(0.4) Rz(q3)"), 18);
+        assert_eq!(column("Rz(q1) Tx(0.4) Qz(q2)"), 15);
+        assert_eq!(column("Rz(q1) Tx(0.4 deg)"), 14);
     }
 }

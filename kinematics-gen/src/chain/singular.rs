@@ -258,3 +258,88 @@ fn vanishing(g: &Graph, factors: Vec<SingularFactor>) -> Vec<SingularFactor> {
         .filter(|f| g.value(f.value).is_none_or(|x| x == 0.0))
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::poly::Index;
+
+    /// The wrist test's configurations hold what `sample` promises: angles
+    /// in (−3, 3) with their sines and cosines, sums of angles, lengths in
+    /// (0.5, 1.5), rates zero, and no two values alike across seeds, kinds
+    /// and joints (a generator that collapsed them would test one special
+    /// configuration three times).
+    #[test]
+    fn sampled_configurations_are_in_range_and_distinct() {
+        let mut g = Graph::default();
+        let j = Index::new;
+        g.sum(&[(j(1), false), (j(2), true)]);
+        let mut seen = Vec::new();
+        for seed in 0..3 {
+            let env = sample(&g, 0x5eed + seed);
+            for k in 0..8 {
+                let angle = env(Sym::Sin(j(k))).atan2(env(Sym::Cos(j(k))));
+                assert!(angle.abs() < 3.0, "{angle}");
+                assert!((env(Sym::Sin(j(k))).hypot(env(Sym::Cos(j(k)))) - 1.0).abs() < 1e-12);
+                let (q, d) = (env(Sym::Q(j(k))), env(Sym::Dim(k as u16)));
+                assert!(
+                    (0.5..1.5).contains(&q) && (0.5..1.5).contains(&d),
+                    "{q} {d}"
+                );
+                assert_eq!(env(Sym::Rate(j(k))), 0.0);
+                assert_eq!(env(Sym::Accel(j(k))), 0.0);
+                seen.extend([angle, q, d]);
+            }
+            let a = |k| env(Sym::Sin(j(k))).atan2(env(Sym::Cos(j(k))));
+            let sum = a(1) - a(2);
+            assert!((env(Sym::SinSum(0)) - sum.sin()).abs() < 1e-12);
+            assert!((env(Sym::CosSum(0)) - sum.cos()).abs() < 1e-12);
+        }
+        let n = seen.len();
+        seen.sort_by(f64::total_cmp);
+        seen.dedup();
+        assert_eq!(seen.len(), n);
+    }
+
+    /// Each factor's name and degree (the power of the chain's size that
+    /// `is_singular`'s threshold scales with).
+    fn names(chain: &str) -> Vec<(&'static str, i32)> {
+        match crate::chain::derive::derive(&chain.parse().unwrap()).singular {
+            Singular::Factors(f) => f.iter().map(|f| (f.name, f.degree)).collect(),
+            other => panic!("{chain}: {other:?}"),
+        }
+    }
+
+    /// The wrist test is relative to the chain's size: it finds the wrist of
+    /// a PUMA 560 written in micrometres, and of six axes through the base
+    /// origin, where the wrist centre is the zero vector.
+    #[test]
+    fn the_wrist_is_found_at_any_scale() {
+        assert_eq!(
+            names(
+                "MDH(theta=q1) MDH(alpha=-90°, theta=q2) MDH(a=431800, theta=q3, d=149100) \
+                 MDH(alpha=-90°, a=-20300, theta=q4, d=433100) MDH(alpha=90°, theta=q5) \
+                 MDH(alpha=-90°, theta=q6)"
+            ),
+            [("wrist", 0), ("shoulder", 1), ("elbow", 2)]
+        );
+        assert_eq!(
+            names("Rz(q1) Ry(q2) Rx(q3) Rz(q4) Ry(q5) Rz(q6)"),
+            [("wrist", 0), ("arm", 3)]
+        );
+    }
+
+    /// The arm factor det A is a length for each revolute column `z × r`
+    /// and none for a prismatic column `z`.
+    #[test]
+    fn the_arm_factor_is_a_length_per_revolute_joint() {
+        assert_eq!(
+            names("Rz(q1) Tz(0.4) Ry(q2) Tx(0.3) Rz(q3) Tx(0.25) Rz(q4) Ry(q5) Rz(q6)"),
+            [("wrist", 0), ("arm", 3)]
+        );
+        assert_eq!(
+            names("Rz(q1) Tz(0.4) Ry(q2) Tx(q3) Rz(q4) Ry(q5) Rz(q6)"),
+            [("wrist", 0), ("arm", 2)]
+        );
+    }
+}

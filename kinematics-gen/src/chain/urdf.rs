@@ -213,6 +213,12 @@ mod tests {
             chain_text(ARM, "upper", "fore").unwrap(),
             "Tx(0.2) Rz(0.25) Ty(-q1)"
         );
+        // An axis need not be a unit vector.
+        let scaled = ARM.replace("<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 2.5\"/>");
+        assert_eq!(
+            chain_text(&scaled, "base", "hand").unwrap(),
+            chain_text(ARM, "base", "hand").unwrap()
+        );
     }
 
     #[test]
@@ -220,6 +226,15 @@ mod tests {
         let e = |xml: &str, base, tip| chain_text(xml, base, tip).unwrap_err();
         assert!(e(ARM, "base", "wrist").contains("the tip link `wrist` is not in the file"));
         assert!(e(ARM, "hand", "base").contains("no serial path from `hand` to `base`"));
+        // Every joint on the way up and still not at the base: not a cycle.
+        let apart = ARM.replace(
+            "<link name=\"hand\"/>",
+            "<link name=\"hand\"/><link name=\"camera\"/>",
+        );
+        assert!(
+            e(&apart, "camera", "hand")
+                .contains("no serial path from `camera` to `hand`: `base` has no parent joint")
+        );
         assert!(e(ARM, "fore", "hand").contains("no moving joint"));
         let skew = ARM.replace("0 -1 0", "0 1 1");
         assert!(e(&skew, "base", "hand").contains("joint `slide` moves about the axis"));
