@@ -677,7 +677,13 @@ mod tests {
         assert_eq!(g.value(sum), Some(-0.25));
         let difference = g.sub(a, b);
         assert_eq!(g.value(difference), Some(0.75));
+        // Two positive constants too (no arm for a negative one applies).
         let half = g.constant(0.5);
+        let (sum, difference) = (g.add(a, a), g.sub(a, half));
+        assert_eq!(
+            (g.value(sum), g.value(difference)),
+            (Some(0.5), Some(-0.25))
+        );
         // `q + (−0.5)` and `(−0.5) + q` are `q − 0.5`; `q + 0.25` stays a sum.
         let right = g.add(q, b);
         assert_eq!(g.node(right), Node::Sub(q, half));
