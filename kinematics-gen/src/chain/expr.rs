@@ -573,6 +573,17 @@ impl fmt::Display for Infix<'_> {
 mod tests {
     use super::*;
 
+    /// Node `id` as the tables (or, `latex`, the LaTeX) write it.
+    fn written(g: &Graph, id: Id, latex: bool) -> String {
+        Infix {
+            graph: g,
+            id,
+            dims: &[],
+            latex,
+        }
+        .to_string()
+    }
+
     #[test]
     fn folding_and_sharing() {
         let mut g = Graph::default();
@@ -615,13 +626,7 @@ mod tests {
         };
         assert!((g.eval(p, &env) + 1.2).abs() < 1e-15);
         let id = g.sub(sc, p);
-        let shown = Infix {
-            graph: &g,
-            id,
-            dims: &[],
-            latex: false,
-        };
-        assert_eq!(shown.to_string(), "S1C1 + 2·S1");
+        assert_eq!(written(&g, id, false), "S1C1 + 2·S1");
     }
 
     #[test]
@@ -644,20 +649,8 @@ mod tests {
         assert!(matches!(g.node(sum), Node::Add(..)));
         let qq = g.mul(q, q);
         let p = g.mul(qq, s);
-        let shown = Infix {
-            graph: &g,
-            id: p,
-            dims: &[],
-            latex: false,
-        };
-        assert_eq!(shown.to_string(), "q3²S2");
-        let shown = Infix {
-            graph: &g,
-            id: p,
-            dims: &[],
-            latex: true,
-        };
-        assert_eq!(shown.to_string(), "q_{3}^{2}s_{2}");
+        assert_eq!(written(&g, p, false), "q3²S2");
+        assert_eq!(written(&g, p, true), "q_{3}^{2}s_{2}");
         // Partners with different other factors, or the same square twice,
         // are not a Pythagorean pair.
         let r = g.sym(Sym::Q(Index::new(0)));
@@ -693,13 +686,7 @@ mod tests {
         assert_eq!(g.node(plus), Node::Add(a.min(q), a.max(q)));
         let plus = g.add(a, q);
         assert_eq!(g.node(plus), Node::Add(a.min(q), a.max(q)));
-        let shown = Infix {
-            graph: &g,
-            id: right,
-            dims: &[],
-            latex: false,
-        };
-        assert_eq!(shown.to_string(), "q1 − 0.5");
+        assert_eq!(written(&g, right, false), "q1 − 0.5");
         // `q − (−0.5)` is `q + 0.5`; `(−0.5) − q` stays a difference.
         let plus = g.sub(q, b);
         assert_eq!(g.node(plus), Node::Add(half.min(q), half.max(q)));
@@ -719,13 +706,7 @@ mod tests {
         let (a, b) = (g.mul(qdd, qd), g.mul(s, q));
         let ab = g.mul(a, b);
         let p = g.mul(ab, two);
-        let shown = Infix {
-            graph: &g,
-            id: p,
-            dims: &[],
-            latex: false,
-        };
-        assert_eq!(shown.to_string(), "2·q3S2q̈2q̇1");
+        assert_eq!(written(&g, p, false), "2·q3S2q̈2q̇1");
     }
 
     #[test]
