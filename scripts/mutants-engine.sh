@@ -29,6 +29,7 @@ group() {
   local name=$1
   shift
   echo "$(date +%T) $name"
+  mkdir -p target/mutants
   cargo mutants --no-config --jobs 2 --timeout 120 --build-timeout 900 \
     ${ITERATE:+--iterate} ${LIST:+--list} -o "target/mutants/$name" "$@"
 }

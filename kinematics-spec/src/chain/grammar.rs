@@ -494,6 +494,24 @@ mod tests {
         assert_eq!(t[7], ("deg".into(), 16..19));
         assert_eq!(t.last().unwrap().0, ")");
         assert_eq!(t[t.len() - 2], ("°".into(), 30..32));
+        // An exponent with either sign or none, a number that starts with its
+        // point, a number that ends the input.
+        let t = lex("1e+2 2E3 .5 7");
+        let number = |s: &str| Token::Number(s.into());
+        assert_eq!(
+            t,
+            [
+                (number("1e+2"), 0..4),
+                (number("2E3"), 5..8),
+                (number(".5"), 9..11),
+                (number("7"), 12..13)
+            ]
+        );
+        // A lone point is punctuation, and a dangling exponent is a word.
+        assert_eq!(
+            lex(". 1e").into_iter().map(|(t, _)| t).collect::<Vec<_>>(),
+            [Token::Punct('.'), number("1"), Token::Word("e".into())]
+        );
     }
 
     #[test]
@@ -536,12 +554,29 @@ mod tests {
             ("Rz(q1) Tx(type)", "`type` cannot name a length", 10..14),
             ("Rz(q1) Tx(_)", "`_` cannot name a length", 10..11),
             ("Rz(q1) Tx(a²)", "`a²` cannot name a length", 10..13),
+            ("Rz(q1) Tx(é1)", "`é1` cannot name a length", 10..13),
+            (
+                "Rz(q1) Rx(1 b)",
+                "expected `)` to close the factor, found `b`",
+                12..13,
+            ),
         ];
         for (s, message, range) in cases {
             let (m, r) = error(s);
             assert!(m.contains(message), "{s}: {m}");
             assert_eq!(&r, range, "{s}: {m}");
         }
+        // A suggestion only within a third of the name's length, plus one:
+        // `Rot` is two edits from `Rz`, one too many for a two-letter name.
+        assert!(!error("Rot(q1)").0.contains("did you mean"));
+        assert!(error("RRz(q1)").0.contains("did you mean `Rz`?"));
+        // `q` and `qa` are names, not joints; a leading `+` is read once.
+        let named: Chain = parse("Rz(+q1 + 1) Tx(_a + b_2 - q + qa)").unwrap();
+        assert_eq!(named.dimensions(), ["_a", "b_2", "q", "qa"]);
+        assert_eq!(named.to_string(), "Rz(q1 + 1) Tx(_a + b_2 - q + qa)");
+        assert!(error("Rz(-+q1)").0.contains("expected a number"));
+        // A zero value is written `0`, not `-0`.
+        assert_eq!(parse("Rz(q1) Tz(0)").unwrap().to_string(), "Rz(q1) Tz(0)");
     }
 
     #[test]
@@ -559,8 +594,8 @@ mod tests {
             "Rx(-90°) Tx(a1) Rz(q1) Tz(0.1) Tz(-q2 + 1)"
         );
         assert_eq!(mdh.links(), [4, 5]);
-        let ets: Chain = parse("Rz(q1) * Tx(1) Ry(-q2 - 0.5 rad) Tx(-a - b)").unwrap();
-        assert_eq!(ets.to_string(), "Rz(q1) Tx(1) Ry(-q2 - 0.5) Tx(-a - b)");
+        let ets: Chain = parse("Rz(q1) * Tx(1) Ry(-q2 - 1.5 rad) Tx(-a - b)").unwrap();
+        assert_eq!(ets.to_string(), "Rz(q1) Tx(1) Ry(-q2 - 1.5) Tx(-a - b)");
         assert_eq!(ets.links(), [1, 3]);
         assert_eq!(ets.joint_factor(1), 2);
         let again: Chain = parse(&ets.to_string()).unwrap();

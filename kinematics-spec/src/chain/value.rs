@@ -129,6 +129,14 @@ mod tests {
     }
 
     #[test]
+    fn a_constant_in_radians_adds_its_degrees() {
+        let c = |plain, degrees| Constant { plain, degrees }.radians();
+        assert_eq!(c(0.25, 0.0), 0.25);
+        assert!((c(0.0, 30.0) - core::f64::consts::FRAC_PI_6).abs() < 1e-15);
+        assert!((c(0.5, -90.0) - (0.5 - core::f64::consts::FRAC_PI_2)).abs() < 1e-15);
+    }
+
+    #[test]
     fn quarter_turns_and_their_kin_are_exact() {
         assert_eq!(deg(90.0), Some((1.0, 0.0)));
         assert_eq!(deg(-90.0), Some((-1.0, 0.0)));
