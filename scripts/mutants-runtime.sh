@@ -20,6 +20,7 @@ group() {
   local name=$1
   shift
   echo "$(date +%T) $name"
+  mkdir -p target/mutants
   cargo mutants --no-config -p kinematics --jobs 2 --timeout 180 --build-timeout 900 \
     ${ITERATE:+--iterate} -o "target/mutants/$name" "$@"
 }
@@ -45,8 +46,19 @@ run() {
     -f kinematics/src/sequence.rs -f kinematics/src/quaternion.rs -f kinematics/src/error.rs \
     -- -p kinematics --lib -p kinematics-tests --test attitude --test extraction --test ranges \
     --test continuity --test propagation --test batch --test numeric ;;
-  sincos) group sincos -f kinematics/src/sin_cos.rs -f kinematics/src/sin_cos/scalar.rs \
-    -f kinematics/src/batch/x86.rs -- -p kinematics --lib -p kinematics-tests --test sin_cos --test batch ;;
+  sincos)
+    # A build with debug assertions evaluates `packed` and `lanes` one angle
+    # at a time (sin_cos.rs, "Debug builds"), and x86.rs's AVX blocks compile
+    # only for a target with AVX: what the first pass leaves is tested again
+    # with debug assertions off (the vector forms, as a release build runs
+    # them) and for the machine's own CPU (as .ci/run runs the unit tests).
+    local files=(-f kinematics/src/sin_cos.rs -f kinematics/src/sin_cos/scalar.rs
+      -f kinematics/src/batch/x86.rs)
+    local tests=(-- -p kinematics --lib -p kinematics-tests --test sin_cos --test batch)
+    group sincos "${files[@]}" "${tests[@]}"
+    CARGO_PROFILE_DEV_DEBUG_ASSERTIONS=false ITERATE=1 group sincos "${files[@]}" "${tests[@]}"
+    RUSTFLAGS="${RUSTFLAGS:-} -C target-cpu=native" ITERATE=1 group sincos "${files[@]}" "${tests[@]}"
+    ;;
   interpreter) group interpreter -f kinematics/src/interpreter.rs -f kinematics/src/chain.rs \
     -- -p kinematics --lib -p kinematics-tests --test run_time_chains --test chains ;;
   *)
