@@ -6,6 +6,7 @@
 #   scripts/mutants-engine.sh                # every group, in this order
 #   scripts/mutants-engine.sh chains         # some of them
 #   LIST=1 scripts/mutants-engine.sh         # only list each group's mutants
+#   SHARD=0/4 scripts/mutants-engine.sh sequences  # a quarter of a group
 #
 # `.cargo/mutants.toml` runs the engine's own tests, which is all the
 # rotation-sequence code needs. The chain code's tests are mostly in
@@ -19,7 +20,11 @@
 # of the spec crate rebuilds everything above it, so the tests crate is left
 # out there). Each group writes target/mutants/<group>/mutants.out; run it
 # from a clean clone, on a machine doing nothing else. `--iterate` (with
-# ITERATE=1) re-tests only what a group's last run did not catch.
+# ITERATE=1) re-tests only what a group's last run did not catch. `sequences`
+# takes about 2.5 hours: SHARD=k/n runs its k-th of n parts into
+# target/mutants/sequences-k-of-n, so that it can be run over several
+# sittings and the parts' counts added (at one commit: the parts divide the
+# list of mutants, which any change to the code reorders).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_PROFILE_DEV_DEBUG=0 PROPTEST_CASES=16
@@ -31,7 +36,8 @@ group() {
   echo "$(date +%T) $name"
   mkdir -p target/mutants
   cargo mutants --no-config --jobs 2 --timeout 120 --build-timeout 900 \
-    ${ITERATE:+--iterate} ${LIST:+--list} -o "target/mutants/$name" "$@"
+    ${ITERATE:+--iterate} ${LIST:+--list} ${SHARD:+--shard "$SHARD"} \
+    -o "target/mutants/$name${SHARD:+-${SHARD/\//-of-}}" "$@"
 }
 run() {
   case $1 in

@@ -62,6 +62,17 @@ fn the_parser_names_the_constructor() {
     assert!(message("sxyz").contains("(static axes): write `xyz space`"));
     // Mixed case is neither: the plain message.
     assert!(!message("Zyx").contains("SciPy"));
+    // An `r` or `s` before three characters that are not x, y, z is not
+    // transforms3d's: the plain count of characters.
+    for word in ["r321", "sabc"] {
+        assert_eq!(
+            message(word),
+            format!(
+                "a rotation sequence has three axes, such as `3-2-1` or `zyx`; `{word}` has 4 \
+                 characters (in `{word}`)"
+            )
+        );
+    }
     // Read as the message says, each gives the same sequence.
     assert_eq!(
         "ZYX intrinsic".parse::<Sequence>().unwrap(),
