@@ -21,7 +21,7 @@ group() {
   shift
   echo "$(date +%T) $name"
   mkdir -p target/mutants
-  cargo mutants --no-config -p kinematics --jobs 2 --timeout 180 --build-timeout 900 \
+  cargo mutants --no-config -p kinematics --jobs 2 --timeout "${TIMEOUT:-180}" --build-timeout 900 \
     ${ITERATE:+--iterate} -o "target/mutants/$name" "$@"
 }
 run() {
@@ -56,7 +56,9 @@ run() {
       -f kinematics/src/batch/x86.rs)
     local tests=(-- -p kinematics --lib -p kinematics-tests --test sin_cos --test batch)
     group sincos "${files[@]}" "${tests[@]}"
-    CARGO_PROFILE_DEV_DEBUG_ASSERTIONS=false ITERATE=1 group sincos "${files[@]}" "${tests[@]}"
+    # The vector forms at opt-level 0 are slow: the baseline's tests took
+    # 292 s of this pass on 2026-12-18, and some mutants' over 6 minutes.
+    CARGO_PROFILE_DEV_DEBUG_ASSERTIONS=false ITERATE=1 TIMEOUT=480 group sincos "${files[@]}" "${tests[@]}"
     RUSTFLAGS="${RUSTFLAGS:-} -C target-cpu=native" ITERATE=1 group sincos "${files[@]}" "${tests[@]}"
     ;;
   interpreter) group interpreter -f kinematics/src/interpreter.rs -f kinematics/src/chain.rs \
