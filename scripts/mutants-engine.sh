@@ -24,7 +24,7 @@
 # takes about 2.5 hours: SHARD=k/n runs its k-th of n parts into
 # target/mutants/sequences-k-of-n, so that it can be run over several
 # sittings and the parts' counts added (at one commit: the parts divide the
-# list of mutants, which any change to the code reorders).
+# list of mutants, which any change to the mutated files shifts).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_PROFILE_DEV_DEBUG=0 PROPTEST_CASES=16
