@@ -258,4 +258,26 @@ mod tests {
             "{error}"
         );
     }
+
+    /// `chain!` on tokens: a chain declares its type and implements it; a
+    /// malformed one is one `compile_error!` with the grammar's message.
+    #[test]
+    fn the_chain_macro_declares_its_type_or_reports_one_error() {
+        let file: syn::File = syn::parse2(chain_macro(quote!(pub Arm = "Rz(q1) Tx(1)"))).unwrap();
+        let declared = file.items.iter().any(|item| match item {
+            syn::Item::Struct(s) => s.ident == "Arm",
+            _ => false,
+        });
+        let implemented = file.items.iter().any(|item| match item {
+            syn::Item::Impl(i) => quote!(#i).to_string().contains("impl Arm"),
+            _ => false,
+        });
+        assert!(declared && implemented);
+        let error = chain_macro(quote!(pub Arm = "Rz(q1) Tw(1)")).to_string();
+        assert_eq!(error.matches("compile_error").count(), 1, "{error}");
+        let message = "Rz(q1) Tw(1)"
+            .parse::<kinematics_spec::chain::Chain>()
+            .unwrap_err();
+        assert!(error.contains(&message.to_string()), "{error}");
+    }
 }

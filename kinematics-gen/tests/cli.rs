@@ -373,6 +373,23 @@ fn list_takes_no_other_argument() {
         "--list prints the 24 sequences and takes no other argument",
     );
     refused(&["--list", "3-2-1", "body"], "takes no other argument");
+    // Each other argument on its own, so that no one of them is let through
+    // for want of another beside it.
+    let svg = scratch_svg("list.svg");
+    for other in [
+        &["--all"][..],
+        &["--quantity", "rates"],
+        &["--matrix", "body-to-base"],
+        &["--stats"],
+        &["--figure", &svg],
+        &["--angles", "30,20,10"],
+    ] {
+        refused(
+            &[&["--list"][..], other].concat(),
+            "takes no other argument",
+        );
+    }
+    assert!(!std::path::Path::new(&svg).exists());
 }
 
 #[test]
@@ -380,4 +397,43 @@ fn help_gives_the_units() {
     let help = stdout(&["--help"]);
     assert!(help.contains("in degrees"), "{help}");
     assert!(help.contains("radians"), "{help}");
+}
+
+/// `--chain` prints what the library's printers give for the same chain, in
+/// every format (text without `--format`), and a bad chain is reported with
+/// a caret under its token.
+#[test]
+fn a_chain_prints_in_every_format() {
+    use kinematics_gen::emit::{chain_code, chain_table, json, markdown, rust};
+    let text = "Rz(q1) Tx(1) Rz(q2) Tx(0.5)";
+    let k = kinematics_gen::chain::derive::derive(&text.parse().unwrap());
+    assert_eq!(stdout(&["--chain", text]), chain_table::table(&k));
+    for (format, expected) in [
+        ("text", chain_table::table(&k)),
+        ("rust", rust::chain::pretty(&k)),
+        ("python", chain_code::python(&k)),
+        ("c", chain_code::c(&k)),
+        ("latex", latex::chain(&k)),
+        ("markdown", markdown::chain(&k)),
+        ("json", json::chain(&k)),
+    ] {
+        assert_eq!(
+            stdout(&["--chain", text, "--format", format]),
+            expected,
+            "{format}"
+        );
+    }
+    let bad = "Rz(q1) Tw(1)";
+    let e = bad
+        .parse::<kinematics_spec::chain::Chain>()
+        .expect_err("Tw is no factor");
+    assert!(bad[e.range()].starts_with("Tw"), "{e}");
+    let caret = " ".repeat(e.range().start) + &"^".repeat(e.range().len());
+    let out = run(&["--chain", bad]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+    assert_eq!(
+        String::from_utf8(out.stderr).unwrap(),
+        format!("error: {e}\n  {bad}\n  {caret}\n")
+    );
 }
