@@ -671,4 +671,36 @@ mod tests {
         assert_ne!(dag.add(Node::Sub(a, b)), dag.add(Node::Sub(b, a)));
         assert_eq!(dag.nodes().len(), 6);
     }
+
+    /// An output and its negation: rewriting `−C1(S2 − S3)` without a
+    /// negation builds `C1(S3 − S2)`, two operations, where keeping it costs
+    /// one; the in-order candidate without negations comes first, so only
+    /// comparing the candidates' costs keeps the cheaper.
+    #[test]
+    fn the_cheapest_candidate_is_kept() {
+        let outputs = ["C1S2 - C1S3", "C1S3 - C1S2"].map(p);
+        let (dag, roots) = Dag::shared(&outputs);
+        let n = dag.count(&roots);
+        assert_eq!((n.mul, n.add, n.neg, n.div), (1, 1, 1, 0));
+        for (r, e) in roots.iter().zip(&outputs) {
+            assert!((dag.eval(*r, &value) - e.eval(value)).abs() < 1e-12);
+        }
+        let mut first = Dag::default();
+        let first_roots: Vec<Id> = outputs.iter().map(|e| first.poly(e)).collect();
+        assert_eq!(first.count(&first_roots).arithmetic(), 4);
+    }
+
+    /// A piece of one split is reused by a later one: `S1S2S3` splits on
+    /// `S1S2` (the pair that also divides `S1S2C1C2C3`), which is then the
+    /// largest product already needed dividing `S1S2C1C2C3`: five products
+    /// in all, where splitting the second on its own pairs would take six.
+    #[test]
+    fn the_pieces_of_a_split_are_reused() {
+        let outputs = ["S1S2S3", "S1S2C1C2C3"].map(p);
+        let (dag, roots) = Dag::shared(&outputs);
+        assert_eq!(dag.count(&roots).mul, 5);
+        for (r, e) in roots.iter().zip(&outputs) {
+            assert!((dag.eval(*r, &value) - e.eval(value)).abs() < 1e-12);
+        }
+    }
 }

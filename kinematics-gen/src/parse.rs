@@ -279,6 +279,9 @@ mod tests {
         assert!("x".parse::<Poly>().is_err());
         assert!("31^13".parse::<Poly>().is_err());
         assert!("S1^65".parse::<Poly>().is_err());
+        // 64 itself is the largest exponent read.
+        let high: Poly = "S1^64".parse().unwrap();
+        assert_eq!(high, p("S1^32 S1^32"));
         assert!("S1^60 S1^60 S1^60".parse::<Poly>().is_err());
         assert!("-9223372036854775807 - 9".parse::<Poly>().is_err());
         assert!("S1/(1/C2^64 1/C2^64)".parse::<Poly>().is_err());
