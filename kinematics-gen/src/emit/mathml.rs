@@ -262,6 +262,11 @@ mod tests {
             "rates <math><msub><mover><mi>θ</mi><mo>\u{2d9}</mo></mover>\
              <mn>2</mn></msub></math>, `θ\u{307}`"
         );
+        assert_eq!(
+            prose("θ\u{308}3, `θ\u{308}3`"),
+            "<math><msub><mover><mi>θ</mi><mo>\u{a8}</mo></mover>\
+             <mn>3</mn></msub></math>, `θ\u{308}3`"
+        );
     }
 
     #[test]
