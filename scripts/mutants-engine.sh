@@ -21,10 +21,11 @@
 # out there). Each group writes target/mutants/<group>/mutants.out; run it
 # from a clean clone, on a machine doing nothing else. `--iterate` (with
 # ITERATE=1) re-tests only what a group's last run did not catch. `sequences`
-# takes about 2.5 to 3 hours (38–59 minutes a quarter): SHARD=k/n runs its k-th of n parts into
-# target/mutants/sequences-k-of-n, so that it can be run over several
-# sittings and the parts' counts added (at one commit: the parts divide the
-# list of mutants, which any change to the mutated files shifts).
+# takes about 2.5 to 3 hours (38–59 minutes a quarter): SHARD=k/n runs its
+# k-th of n parts into target/mutants/sequences-k-of-n, so that it can be
+# run over several sittings and the parts' counts added (at one commit: the
+# parts divide the list of mutants, which any change to the mutated files
+# shifts).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_PROFILE_DEV_DEBUG=0 PROPTEST_CASES=16
