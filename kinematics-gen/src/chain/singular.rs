@@ -18,7 +18,8 @@
 //! textbooks print them (`S5`, `a2C2 + a3C23 − d4S23`).
 //!
 //! The wrist is recognised numerically (the three axes meet within 1e-9 of
-//! the chain's size at three random configurations), the factorisation is
+//! the chain's size at three pseudorandom configurations, SplitMix64's
+//! streams 0, 1 and 2), the factorisation is
 //! then exact. A six-joint chain without a spherical wrist is reported as
 //! not factoring, rather than given as an unreadable polynomial.
 
@@ -71,28 +72,46 @@ fn point(g: &mut Graph, w: &Walk, at: usize) -> Vec3 {
     w.between(g, 0, at)
 }
 
-/// Values of the symbols at a random configuration, for the numeric test of
-/// the wrist: angles in (−3, 3), lengths and prismatic variables in (0.5, 1.5).
+/// The `n`-th output (from 1) of SplitMix64 seeded with `seed` (Steele, Lea
+/// and Flood, "Fast splittable pseudorandom number generators", OOPSLA 2014;
+/// Vigna's `splitmix64.c`): the Weyl sequence `seed + n·γ`, `γ` the golden
+/// ratio's 64-bit fraction, through the generator's finaliser. Four lines
+/// with published outputs to pin them, where a random-number crate would
+/// be a dependency of every build that expands a macro, for a dozen values.
+fn splitmix64(seed: u64, n: u64) -> u64 {
+    let mut z = seed.wrapping_add(n.wrapping_mul(0x9e37_79b9_7f4a_7c15));
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
+/// A value in [0, 1) for symbol `k` of kind `kind` (1 angle, 2 joint
+/// variable, 3 length) at configuration `seed`: output `3k + kind` of its
+/// stream, to 53 bits.
+fn uniform(seed: u64, kind: u64, k: usize) -> f64 {
+    (splitmix64(seed, 3 * k as u64 + kind) >> 11) as f64 / (1u64 << 53) as f64
+}
+
+/// Angle `k` at configuration `seed`, in (−3, 3).
+fn angle(seed: u64, k: usize) -> f64 {
+    uniform(seed, 1, k) * 6.0 - 3.0
+}
+
+/// Values of the symbols at a pseudorandom configuration, for the numeric
+/// test of the wrist: angles in (−3, 3), lengths and prismatic variables in
+/// (0.5, 1.5), rates and accelerations zero.
 fn sample(g: &Graph, seed: u64) -> impl Fn(Sym) -> f64 + '_ {
-    let value = move |kind: u64, k: usize| {
-        let mut x = seed ^ (kind << 32) ^ (k as u64 + 1).wrapping_mul(0x9e37_79b9_7f4a_7c15);
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        (x >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let angle = move |k: usize| value(1, k) * 6.0 - 3.0;
     move |s| match s {
-        Sym::Sin(j) => angle(j.get()).sin(),
-        Sym::Cos(j) => angle(j.get()).cos(),
+        Sym::Sin(j) => angle(seed, j.get()).sin(),
+        Sym::Cos(j) => angle(seed, j.get()).cos(),
         Sym::SinSum(n) | Sym::CosSum(n) => {
             let a: f64 = g.sums()[usize::from(n)]
                 .iter()
                 .map(|(j, neg)| {
                     if *neg {
-                        -angle(j.get())
+                        -angle(seed, j.get())
                     } else {
-                        angle(j.get())
+                        angle(seed, j.get())
                     }
                 })
                 .sum();
@@ -102,8 +121,8 @@ fn sample(g: &Graph, seed: u64) -> impl Fn(Sym) -> f64 + '_ {
                 a.cos()
             }
         }
-        Sym::Q(j) => 0.5 + value(2, j.get()),
-        Sym::Dim(d) => 0.5 + value(3, usize::from(d)),
+        Sym::Q(j) => 0.5 + uniform(seed, 2, j.get()),
+        Sym::Dim(d) => 0.5 + uniform(seed, 3, usize::from(d)),
         Sym::Rate(_) | Sym::Accel(_) => 0.0,
     }
 }
@@ -128,7 +147,7 @@ fn wrist_centre(g: &mut Graph, w: &Walk) -> Option<usize> {
         .collect();
     candidates.into_iter().find_map(|(i, x)| {
         let on_every_line = (0..3u64).all(|seed| {
-            let env = sample(g, 0x5eed + seed);
+            let env = sample(g, seed);
             let eval = |v: &Vec3| v.map(|c| g.eval(c, &env));
             let xv = eval(&x);
             let size: f64 = 1.0 + xv.iter().map(|c| c.abs()).sum::<f64>();
@@ -264,6 +283,34 @@ mod tests {
     use super::*;
     use crate::poly::Index;
 
+    /// SplitMix64's published first outputs for seed 0 (the reference
+    /// `splitmix64.c` and Java's `SplittableRandom`), and which symbol
+    /// takes which: symbol `k` of kind `c` is output `3k + c`, mapped onto
+    /// the documented range.
+    #[test]
+    fn the_configurations_come_from_splitmix64() {
+        let first: [u64; 5] = [
+            0xe220_a839_7b1d_cdaf,
+            0x6e78_9e6a_a1b9_65f4,
+            0x06c4_5d18_8009_454f,
+            0xf88b_b8a8_724c_81ec,
+            0x1b39_896a_51a8_749b,
+        ];
+        for (n, x) in (1..).zip(first) {
+            assert_eq!(splitmix64(0, n), x, "output {n}");
+        }
+        let fraction = |x: u64| x as f64 / 2f64.powi(64);
+        let g = Graph::default();
+        let env = sample(&g, 0);
+        let j = Index::new;
+        let close = |a: f64, b: f64| assert!((a - b).abs() < 1e-12, "{a} {b}");
+        close(env(Sym::Sin(j(0))), (6.0 * fraction(first[0]) - 3.0).sin());
+        close(env(Sym::Q(j(0))), 0.5 + fraction(first[1]));
+        close(env(Sym::Dim(0)), 0.5 + fraction(first[2]));
+        close(env(Sym::Cos(j(1))), (6.0 * fraction(first[3]) - 3.0).cos());
+        close(env(Sym::Q(j(1))), 0.5 + fraction(first[4]));
+    }
+
     /// The wrist test's configurations hold what `sample` promises: angles
     /// in (−3, 3) with their sines and cosines, sums of angles, lengths in
     /// (0.5, 1.5), rates zero, and no two values alike across seeds, kinds
@@ -276,7 +323,7 @@ mod tests {
         g.sum(&[(j(1), false), (j(2), true)]);
         let mut seen = Vec::new();
         for seed in 0..3 {
-            let env = sample(&g, 0x5eed + seed);
+            let env = sample(&g, seed);
             for k in 0..8 {
                 let angle = env(Sym::Sin(j(k))).atan2(env(Sym::Cos(j(k))));
                 assert!(angle.abs() < 3.0, "{angle}");
