@@ -471,6 +471,27 @@ mod tests {
         );
     }
 
+    /// A peer library's spelling gets the message that names it: SciPy's
+    /// three letters of one case without a frame, transforms3d's `r` or `s`
+    /// before three letters. Mixed case, digits, or `r`/`s` before anything
+    /// else get the plain message.
+    #[test]
+    fn peer_spellings_get_their_own_message() {
+        assert!(error("ZYX").contains("SciPy reads uppercase `ZYX` as intrinsic"));
+        assert!(error("xyz").contains("SciPy reads lowercase `xyz` as extrinsic"));
+        assert!(
+            error("rzyx").contains("transforms3d axes string (rotating axes): write `zyx body`")
+        );
+        assert!(error("sxyz").contains("(static axes): write `xyz space`"));
+        for plain in ["Zyx", "321", "r321", "sabc", "qxyz", "rzy"] {
+            let e = error(plain);
+            assert!(
+                !e.contains("SciPy") && !e.contains("transforms3d"),
+                "{plain}: {e}"
+            );
+        }
+    }
+
     #[test]
     fn frame_suggestions() {
         assert_eq!(

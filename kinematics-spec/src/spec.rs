@@ -380,6 +380,46 @@ mod tests {
         }
     }
 
+    /// SciPy's and transforms3d's spellings of all 24, and what each
+    /// refuses with its own message rather than as letters read anyway.
+    #[test]
+    fn peer_spellings_for_all_24() {
+        for s in Spec::all() {
+            let letters: String = s
+                .axes()
+                .iter()
+                .map(|&a| ['x', 'y', 'z'][usize::from(a) - 1])
+                .collect();
+            let (scipy, t3d) = match s.frame() {
+                Frame::Body => (letters.to_ascii_uppercase(), alloc::format!("r{letters}")),
+                Frame::Space => (letters.clone(), alloc::format!("s{letters}")),
+            };
+            assert_eq!(Spec::from_scipy(&scipy).unwrap(), s, "{scipy}");
+            assert_eq!(Spec::from_transforms3d(&t3d).unwrap(), s, "{t3d}");
+        }
+        let says = |e: ParseSpecError, part: &str| {
+            assert!(e.to_string().contains(part), "{e}");
+            assert_eq!(e.range.start, 0);
+        };
+        for bad in ["Zyx", "abc", "ZY", "ZYXZ", ""] {
+            says(Spec::from_scipy(bad).unwrap_err(), "a SciPy sequence is");
+        }
+        for bad in ["zyx", "qxyz", "rzy", "rZYX", "szyxx", ""] {
+            says(
+                Spec::from_transforms3d(bad).unwrap_err(),
+                "a transforms3d axes string is",
+            );
+        }
+        says(
+            Spec::from_scipy("ZZY").unwrap_err(),
+            "rotates twice about axis 3",
+        );
+        says(
+            Spec::from_transforms3d("rxxy").unwrap_err(),
+            "rotates twice about axis 1",
+        );
+    }
+
     #[test]
     fn new_locates_the_axis() {
         assert_eq!(
