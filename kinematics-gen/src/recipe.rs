@@ -180,6 +180,18 @@ mod tests {
         }
     }
 
+    /// A combination's entries are unsigned: the sign `find` gives an entry
+    /// of the undone matrix goes into each term's coefficient. (The
+    /// printers still read an entry's sign, which a `Term` may carry.)
+    #[test]
+    fn the_combinations_entries_are_unsigned() {
+        for seq in Spec::all() {
+            for t in Recipe::new(&seq).first.iter().flatten() {
+                assert_eq!(t.entry.sign, 1, "{seq}");
+            }
+        }
+    }
+
     /// Body 3-2-1 against the textbook: Craig's (2.66) reads β from r31 and
     /// r11, r21 of the active matrix, that is from R13 and R11, R12 of `[R]`;
     /// the recipe reads θ3 from R23, R33 and θ2 from R13.

@@ -398,3 +398,25 @@ fn rows() -> TokenStream {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each trait method's documentation is its descriptor's summary, then
+    /// its example as a doctest, then an `# Errors` section exactly where
+    /// the quantity can fail.
+    #[test]
+    fn each_declaration_is_documented_from_its_descriptor() {
+        for q in Quantity::ALL {
+            let (d, doc) = (q.describe(), doc(q));
+            assert!(doc.starts_with(d.summary), "{doc}");
+            if let Some(example) = d.example {
+                assert!(doc.contains(&format!("\n\n```\n{example}\n```")), "{doc}");
+            }
+            assert_eq!(doc.contains("\n\n# Errors\n"), q.is_fallible(), "{doc}");
+        }
+        assert!(Quantity::ALL.iter().any(|q| q.describe().example.is_some()));
+        assert!(Quantity::ALL.iter().any(|q| q.is_fallible()));
+    }
+}
