@@ -282,6 +282,22 @@ mod tests {
         poly(&s.parse().unwrap())
     }
 
+    /// The recipe's `F` is the root of two squares, written without the
+    /// entries' signs (which `S3 = ±Rij/F` and `C3 = ±Rij/F` keep), for all
+    /// 24; some of the 24 have a negative one, so the signs are there to
+    /// drop.
+    #[test]
+    fn the_recipe_squares_unsigned_entries() {
+        let mut signed = 0;
+        for spec in Spec::all() {
+            let text = recipe(&crate::derivation::derive(&spec));
+            let f = text.lines().find(|l| l.trim_start().starts_with("F = "));
+            assert!(f.is_some_and(|f| !f.contains('-')), "{spec}: {text}");
+            signed += usize::from(text.contains("= -R"));
+        }
+        assert!(signed > 0);
+    }
+
     #[test]
     fn prints_textbook_notation() {
         assert_eq!(round("C1*S2*C3 + S1*S3"), "S1S3 + C1S2C3");
