@@ -19,9 +19,9 @@
 //!
 //! The wrist is recognised numerically (the three axes meet within 1e-9 of
 //! the chain's size at three pseudorandom configurations, SplitMix64's
-//! streams 0, 1 and 2), the factorisation is
-//! then exact. A six-joint chain without a spherical wrist is reported as
-//! not factoring, rather than given as an unreadable polynomial.
+//! streams 0, 1 and 2), the factorisation is then exact. A six-joint chain
+//! without a spherical wrist is reported as not factoring, rather than
+//! given as an unreadable polynomial.
 
 use super::expr::{Graph, Id, Sym};
 use super::walk::{Vec3, Walk, cross, walk};
