@@ -2,7 +2,7 @@
 # The engine's and the spec language's full mutation run, in groups, each
 # against the tests that exercise it (TESTING.md, "Mutation testing").
 #
-#   cargo install cargo-mutants
+#   cargo install cargo-mutants --locked --version 27.1.0   # the version of TESTING.md's full runs
 #   scripts/mutants-engine.sh                # every group, in this order
 #   scripts/mutants-engine.sh chains         # some of them
 #   LIST=1 scripts/mutants-engine.sh         # only list each group's mutants
@@ -25,7 +25,11 @@
 # k-th of n parts into target/mutants/sequences-k-of-n, so that it can be
 # run over several sittings and the parts' counts added (at one commit: the
 # parts divide the list of mutants, which any change to the mutated files
-# shifts).
+# shifts). `chains` takes about 3 hours too. To finish a group after a part
+# was stopped, move the part's directory to target/mutants/<group> and run
+# ITERATE=1 without SHARD, which tests all the part did not catch, the other
+# parts included: cargo-mutants shards the list left after `--iterate`'s
+# skipping, not the whole list, so ITERATE=1 SHARD=k/n is not part k again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_PROFILE_DEV_DEBUG=0 PROPTEST_CASES=16

@@ -2,7 +2,7 @@
 # The runtime crate's full mutation run, one group of files at a time, each
 # against the tests that exercise it (TESTING.md, "The runtime crate").
 #
-#   cargo install cargo-mutants
+#   cargo install cargo-mutants --locked --version 27.1.0   # the version of TESTING.md's full runs
 #   scripts/mutants-runtime.sh              # every group, in this order
 #   scripts/mutants-runtime.sh batch euler  # some of them
 #
