@@ -17,11 +17,14 @@
 //! the elbow): that joint's angle drops out, and the factors come out as the
 //! textbooks print them (`S5`, `a2C2 + a3C23 − d4S23`).
 //!
-//! The wrist is recognised numerically (the three axes meet within 1e-9 of
-//! the chain's size at three pseudorandom configurations, SplitMix64's
-//! streams 0, 1 and 2), the factorisation is then exact. A six-joint chain
-//! without a spherical wrist is reported as not factoring, rather than
-//! given as an unreadable polynomial.
+//! The wrist is recognised numerically (one of the last three joints'
+//! points lies on all three axes, within 1e-9 of the chain's size, at three
+//! pseudorandom configurations, SplitMix64's streams 0, 1 and 2), the
+//! factorisation is then exact. A six-joint chain without a spherical wrist
+//! is reported as not factoring, rather than given as an unreadable
+//! polynomial; so is a wrist whose axes meet at none of its three joints'
+//! points (each frame moved along its own axis, away from the centre),
+//! which this search does not find.
 
 use super::expr::{Graph, Id, Sym};
 use super::walk::{Vec3, Walk, cross, walk};
@@ -180,7 +183,8 @@ pub(crate) fn factors(g: &mut Graph, chain: &Chain, base: &Walk) -> Singular {
     }
     let Some(centre) = wrist_centre(g, base) else {
         return Singular::Unfactored(
-            "the last three axes do not meet in one point: no spherical wrist",
+            "none of the last three joints' points is on all three of their axes: \
+             no spherical wrist found",
         );
     };
     // The walk from just after joint k's factor, and where the wrist centre
@@ -387,6 +391,36 @@ mod tests {
         assert_eq!(
             names("Rz(q1) Tz(0.4) Ry(q2) Tx(q3) Rz(q4) Ry(q5) Rz(q6)"),
             [("wrist", 0), ("arm", 2)]
+        );
+    }
+
+    /// The centre is looked for among the wrist's own joint points. In the
+    /// first chain the three axes meet 0.35 past joint 3 along its x axis,
+    /// in the second at joint 3's point, and each wrist frame sits on its
+    /// own axis away from the centre: the search finds none (not an earlier
+    /// joint's point either), and the reason says so rather than that the
+    /// axes do not meet. With joint 5's frame moved back onto the centre, it
+    /// is found.
+    #[test]
+    fn a_wrist_centre_off_all_three_joint_points_is_not_found() {
+        for arm in ["Tx(0.35) Tz(0.3)", "Tz(0.3)"] {
+            let chain = format!(
+                "Rz(q1) Ry(q2) Tx(0.4) Ry(q3) {arm} Rz(q4) Tz(-0.3) Ty(0.2) Ry(q5) Ty(-0.2) \
+                 Tx(0.1) Rx(q6)"
+            );
+            match crate::chain::derive::derive(&chain.parse().unwrap()).singular {
+                Singular::Unfactored(why) => assert_eq!(
+                    why,
+                    "none of the last three joints' points is on all three of their axes: \
+                     no spherical wrist found",
+                    "{chain}"
+                ),
+                other => panic!("{chain}: {other:?}"),
+            }
+        }
+        assert_eq!(
+            names("Rz(q1) Ry(q2) Tx(0.4) Ry(q3) Tx(0.35) Tz(0.3) Rz(q4) Tz(-0.3) Ry(q5) Rx(q6)"),
+            [("wrist", 0), ("shoulder", 1), ("elbow", 2)]
         );
     }
 }
