@@ -352,10 +352,14 @@ mod tests {
         assert_eq!(seen.len(), n);
     }
 
+    fn singular(chain: &str) -> Singular {
+        crate::chain::derive::derive(&chain.parse().unwrap()).singular
+    }
+
     /// Each factor's name and degree (the power of the chain's size that
     /// `is_singular`'s threshold scales with).
     fn names(chain: &str) -> Vec<(&'static str, i32)> {
-        match crate::chain::derive::derive(&chain.parse().unwrap()).singular {
+        match singular(chain) {
             Singular::Factors(f) => f.iter().map(|f| (f.name, f.degree)).collect(),
             other => panic!("{chain}: {other:?}"),
         }
@@ -408,7 +412,7 @@ mod tests {
                 "Rz(q1) Ry(q2) Tx(0.4) Ry(q3) {arm} Rz(q4) Tz(-0.3) Ty(0.2) Ry(q5) Ty(-0.2) \
                  Tx(0.1) Rx(q6)"
             );
-            match crate::chain::derive::derive(&chain.parse().unwrap()).singular {
+            match singular(&chain) {
                 Singular::Unfactored(why) => assert_eq!(
                     why,
                     "none of the last three joints' points is on all three of their axes: \
